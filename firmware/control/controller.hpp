@@ -1,0 +1,112 @@
+#pragma once
+// The controller: one step() per control period, a sensor snapshot in, actuator commands out.
+//
+//   safety check -> gripper buttons -> pan sweep + vision (a panorama about once per sweep) -> navigator
+//   (place cells, couples, action evaluation, teaching) -> wheel speeds
+//
+// Construct it once (it holds about 3 MB with DefaultCapacity: allocate it at start-up, not on a stack);
+// after that step() allocates nothing and reads nothing but its argument.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/common/capacity.hpp"
+#include "firmware/control/drive_kinematics.hpp"
+#include "firmware/control/navigator.hpp"
+#include "firmware/control/pan_sweep.hpp"
+#include "firmware/control/safety_monitor.hpp"
+#include "firmware/control/teaching.hpp"
+#include "firmware/io/command.hpp"
+#include "firmware/io/snapshot.hpp"
+#include "firmware/vision/landmark_extractor.hpp"
+#include "firmware/vision/panorama.hpp"
+
+namespace leash {
+
+struct ControllerParameters {
+  NavigatorParameters navigator;
+  VisionParameters vision;
+  PanSweepParameters pan_sweep;
+  SafetyParameters safety;
+  TeachingParameters teaching;
+  GripperParameters gripper;
+  DriveGeometry drive;
+};
+
+template <class Capacity = DefaultCapacity>
+class Controller {
+ public:
+  explicit Controller(const ControllerParameters& parameters = {})
+      : parameters_(parameters),
+        navigator_(parameters.navigator),
+        extractor_(parameters.vision),
+        sweep_(parameters.pan_sweep),
+        safety_(parameters.safety) {}
+
+  ControllerCommand step(const SensorSnapshot& snapshot) {
+    ControllerCommand command;
+    command.gripper = buttons_.update(snapshot.joystick.ok() ? snapshot.joystick.value : JoystickState{},
+                                      parameters_.teaching, parameters_.gripper);
+    command.pan_servo = sweep_.command();
+
+    const SafetyVerdict verdict = safety_.check(snapshot);
+    if (verdict.stop != SafetyStop::none) {
+      command.safety_stop = verdict.stop;
+      command.safety_stop_status = static_cast<std::uint8_t>(verdict.status);
+      navigator_.reset_short_term();
+      return command;
+    }
+
+    const float heading_rad = snapshot.compass_heading_rad.value;
+    const Panorama<Capacity>* panorama = take_camera_frame(snapshot, heading_rad);
+    command.pan_servo = sweep_.command();
+
+    if (snapshot.gripper.ok() && std::isfinite(snapshot.gripper.value.width_m)) {
+      gripper_class_ = classify_gripper_width(snapshot.gripper.value.width_m, parameters_.gripper);
+    }
+    const bool joystick_usable = snapshot.joystick.ok() && snapshot.joystick.value.connected;
+    NavigatorInput input;
+    input.time_s = snapshot.time_s;
+    input.heading_rad = heading_rad;
+    input.range_m = snapshot.ultrasonic_range_m.value;
+    input.gripper = gripper_class_;
+    input.teacher = joystick_usable
+                        ? teacher_turn(snapshot.joystick.value.axes[JoystickState::kTurnAxis], parameters_.teaching)
+                        : TeacherTurn{};
+    command.wheels = wheel_command(navigator_.step(input, panorama), parameters_.drive);
+    return command;
+  }
+
+  const Navigator<Capacity>& navigator() const { return navigator_; }
+  Navigator<Capacity>& mutable_navigator() { return navigator_; }
+  const ControllerParameters& parameters() const { return parameters_; }
+
+ private:
+  /// Runs the vision on the frame the sweep waits for; returns the panorama when that frame completed one.
+  const Panorama<Capacity>* take_camera_frame(const SensorSnapshot& snapshot, float heading_rad) {
+    const CameraFrame& frame = snapshot.camera.value;
+    if (!snapshot.camera.ok() || frame.image == nullptr || !sweep_.wants(frame, snapshot.pan_servo.value)) {
+      return nullptr;
+    }
+    extractor_.extract(*frame.image, heading_rad, frame.pan_angle_rad, image_landmarks_);
+    for (const Landmark& landmark : image_landmarks_) panorama_builder_.add(landmark);
+    if (!sweep_.advance()) return nullptr;
+    completed_panorama_ = panorama_builder_.landmarks();
+    panorama_builder_.begin();
+    return &completed_panorama_;
+  }
+
+  ControllerParameters parameters_;
+  Navigator<Capacity> navigator_;
+  LandmarkExtractor extractor_;
+  PanSweep sweep_;
+  SafetyMonitor safety_;
+  GripperButtons buttons_;
+  GripperWidthClass gripper_class_ = GripperWidthClass::open;
+  BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks_;
+  PanoramaBuilder<Capacity::landmarks_per_panorama> panorama_builder_;
+  Panorama<Capacity> completed_panorama_;
+};
+
+}  // namespace leash

@@ -1,0 +1,202 @@
+#pragma once
+// The learning navigator: place cells, couples, action evaluation, couple recruitment and heading control, one
+// step at a time, from already-extracted panoramas. The Controller feeds it from the camera sweep; the scripted
+// scenarios feed it synthetic panoramas.
+//
+// A step:
+//   1. a new panorama updates PC^R (about once per second, when the pan sweep completes);
+//   2. the competition picks i_M with the previous step's inhibition I;
+//   3. the action evaluation runs Eq. 1-10;
+//   4. during an interaction, a couple is recruited when V^PC fires, or when no place cell is known or none
+//      is above the recruitment floor (trajectory learning, the paper's ref [10]); the context it was recruited
+//      in forgets its inhibitions and its vigilance (the V^PC terms of Eq. 9-10);
+//   5. couples recruited in this interaction follow the heading, and keep it when the interaction ends;
+//   6. the teacher's turn rate, or the turn toward theta_d, sets the motion; obstacles slow it.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/common/capacity.hpp"
+#include "firmware/control/heading_controller.hpp"
+#include "firmware/control/teaching.hpp"
+#include "firmware/model/action_evaluation.hpp"
+#include "firmware/model/network.hpp"
+
+namespace leash {
+
+struct NavigatorParameters {
+  NetworkParameters network;
+  ActionEvaluationParameters evaluation;
+  HeadingControlParameters heading;
+  /// During an interaction, a couple is recruited when no place cell's raw activity reaches this.
+  float place_recruitment_floor = 0.3F;
+  /// US: an echo closer than this is a frontal obstacle.
+  float obstacle_range_m = 0.5F;
+};
+
+struct NavigatorInput {
+  double time_s = 0.0;
+  float heading_rad = 0.0F;   ///< theta_cur, compass frame
+  float range_m = 0.0F;       ///< ultrasonic range ahead
+  GripperWidthClass gripper = GripperWidthClass::open;
+  TeacherTurn teacher;
+};
+
+/// What the navigator learned and refused, since it started (the refusals are how exhaustion is reported).
+struct RecruitmentCounters {
+  std::uint32_t place_cells = 0;         ///< couples recruited
+  std::uint32_t contexts = 0;            ///< contexts recruited
+  std::uint32_t corrections = 0;         ///< correction phases (NC)
+  std::uint32_t place_cells_full = 0;    ///< recruitments refused: place-cell capacity reached
+  std::uint32_t too_few_landmarks = 0;   ///< recruitments refused: the panorama is too poor
+  std::uint32_t no_panorama = 0;         ///< recruitments refused: no panorama seen yet
+  std::uint32_t contexts_full = 0;       ///< context recruitments refused: capacity reached
+};
+
+struct NavigatorState {
+  double time_s = 0.0;
+  float heading_rad = 0.0F;
+  int raw_winner = kNone;              ///< argmax PC^R
+  float raw_winner_activity = 0.0F;
+  Competition competition;             ///< i_M, PC^I_{i_M}, theta_d
+  bool interaction = false;
+  EvaluationResult evaluation;
+  int recruited_place_cell = kNone;    ///< the couple recruited this step
+  bool panorama_updated = false;
+  RecruitmentCounters counters;
+  Motion motion;
+};
+
+template <class Capacity>
+class Navigator {
+ public:
+  using Layer = std::array<float, Capacity::place_cells>;
+
+  explicit Navigator(const NavigatorParameters& parameters = {})
+      : parameters_(parameters), network_(parameters.network), evaluation_(parameters.evaluation) {}
+
+  /// One control step. `panorama` is a newly completed panorama, or nullptr.
+  Motion step(const NavigatorInput& in, const Panorama<Capacity>* panorama) {
+    const double time_s = in.time_s;
+    const float heading_rad = in.heading_rad;
+    const TeacherTurn& teacher = in.teacher;
+    const float dt_s = has_stepped_ ? static_cast<float>(time_s - state_.time_s) : 0.0F;
+    const float previous_heading_rad = has_stepped_ ? state_.heading_rad : heading_rad;
+    const bool interaction_ended = state_.interaction && !teacher.interaction;
+    state_.time_s = time_s;
+    state_.heading_rad = heading_rad;
+    state_.interaction = teacher.interaction;
+    state_.recruited_place_cell = kNone;
+    state_.panorama_updated = panorama != nullptr;
+    has_stepped_ = true;
+
+    if (panorama != nullptr) {
+      panorama_ = *panorama;
+      has_panorama_ = true;
+      network_.place_cells.compute(panorama_, network_.landmarks, raw_);
+    }
+    update_raw_winner();
+
+    state_.competition =
+        network_.couples.compete(raw_, network_.inhibition.inhibition(), network_.place_cells.size(), biased_);
+
+    EvaluationInput input;
+    input.dt_s = dt_s;
+    input.heading_rad = heading_rad;
+    input.previous_heading_rad = previous_heading_rad;
+    input.interaction = teacher.interaction;
+    input.obstacle_ahead = in.range_m < parameters_.obstacle_range_m;
+    input.gripper = in.gripper;
+    input.raw_winner = state_.raw_winner;
+    input.competition = state_.competition;
+    state_.evaluation = evaluation_.step(network_, input);
+    count(state_.evaluation);
+
+    if (teacher.interaction && recruitment_wanted()) recruit_couple(heading_rad);
+    network_.couples.follow_heading(heading_rad, interaction_ended);
+
+    state_.motion.forward_mps = obstacle_limited_speed(in.range_m, parameters_.heading);
+    if (teacher.interaction) {
+      state_.motion.turn_radps = teacher.turn_radps;
+    } else if (state_.competition.winner != kNone) {
+      state_.motion.turn_radps =
+          heading_turn_rate(state_.competition.desired_orientation_rad, heading_rad, parameters_.heading);
+    } else {
+      state_.motion.turn_radps = 0.0F;
+    }
+    return state_.motion;
+  }
+
+  /// Forget the short-term state (the robot was stopped, or a memory was loaded); learned weights stay.
+  void reset_short_term() {
+    evaluation_.reset_short_term();
+    has_stepped_ = false;
+    state_.interaction = false;
+  }
+
+  const NavigatorState& state() const { return state_; }
+  const Network<Capacity>& network() const { return network_; }
+  /// For loading a memory: call reset_short_term() afterwards.
+  Network<Capacity>& mutable_network() { return network_; }
+  const Layer& raw_activities() const { return raw_; }
+  const Layer& biased_activities() const { return biased_; }
+  const ActionEvaluation<Capacity>& evaluation() const { return evaluation_; }
+
+ private:
+  void update_raw_winner() {
+    state_.raw_winner = kNone;
+    state_.raw_winner_activity = 0.0F;
+    for (std::size_t i = 0; i < network_.place_cells.size(); ++i) {
+      if (raw_[i] > state_.raw_winner_activity) {
+        state_.raw_winner = static_cast<int>(i);
+        state_.raw_winner_activity = raw_[i];
+      }
+    }
+  }
+
+  bool recruitment_wanted() const {
+    return state_.evaluation.recruit_couple || state_.raw_winner_activity < parameters_.place_recruitment_floor;
+  }
+
+  void recruit_couple(float heading_rad) {
+    if (!has_panorama_) {
+      ++state_.counters.no_panorama;
+      return;
+    }
+    int index = kNone;
+    switch (network_.place_cells.recruit(panorama_, network_.landmarks, index)) {
+      case PlaceRecruitment::place_cells_full: ++state_.counters.place_cells_full; return;
+      case PlaceRecruitment::too_few_landmarks: ++state_.counters.too_few_landmarks; return;
+      case PlaceRecruitment::recruited: break;
+    }
+    const auto cell = static_cast<std::size_t>(index);
+    network_.couples.add_pending(cell, heading_rad);
+    raw_[cell] = network_.place_cells.activity_of(cell, panorama_, network_.landmarks);
+    update_raw_winner();
+    if (state_.evaluation.context.active != kNone) {
+      const auto context = static_cast<std::size_t>(state_.evaluation.context.active);
+      network_.inhibition.reset_context(context);
+      network_.vigilance.reset_context(context);
+    }
+    state_.recruited_place_cell = index;
+    ++state_.counters.place_cells;
+  }
+
+  void count(const EvaluationResult& evaluation) {
+    if (evaluation.context.recruited) ++state_.counters.contexts;
+    if (evaluation.context.exhausted) ++state_.counters.contexts_full;
+    if (evaluation.new_correction) ++state_.counters.corrections;
+  }
+
+  NavigatorParameters parameters_;
+  Network<Capacity> network_;
+  ActionEvaluation<Capacity> evaluation_;
+  NavigatorState state_;
+  Panorama<Capacity> panorama_;
+  bool has_panorama_ = false;
+  bool has_stepped_ = false;
+  Layer raw_{};
+  Layer biased_{};
+};
+
+}  // namespace leash

@@ -1,0 +1,32 @@
+#include "firmware/vision/local_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace leash {
+
+namespace {
+constexpr float kFlatRange = 1e-6F;
+constexpr float kFlatValue = 0.5F;
+}  // namespace
+
+LocalView normalised_local_view(const std::array<float, LocalView::kSize>& raw_samples) {
+  const auto [min_it, max_it] = std::minmax_element(raw_samples.begin(), raw_samples.end());
+  const float minimum = *min_it;
+  const float range = *max_it - minimum;
+  LocalView view;
+  if (range < kFlatRange) {
+    view.values.fill(kFlatValue);
+    return view;
+  }
+  for (std::size_t i = 0; i < raw_samples.size(); ++i) view.values[i] = (raw_samples[i] - minimum) / range;
+  return view;
+}
+
+float local_view_similarity(const LocalView& x, const LocalView& w) {
+  float sum_abs_difference = 0.0F;
+  for (std::size_t i = 0; i < x.values.size(); ++i) sum_abs_difference += std::fabs(x.values[i] - w.values[i]);
+  return 1.0F - sum_abs_difference / static_cast<float>(LocalView::kSize);
+}
+
+}  // namespace leash

@@ -1,0 +1,32 @@
+#pragma once
+// Every tunable of the vision module, with its unit and default, in one place. The defaults follow the published
+// place-cell setups (DESIGN.md, Place cells): DoG on the gradient image, log-polar 16 x 16 between 5 and 21 px.
+
+#include <cstddef>
+
+namespace leash {
+
+struct VisionParameters {
+  /// Sigma of the narrow Gaussian of the difference of Gaussians on the gradient image. About the width of an
+  /// edge's gradient band, so the narrow blur keeps corners sharp.
+  float dog_narrow_sigma_px = 1.0F;
+  /// Sigma of the wide Gaussian, subtracted from the narrow one. Must be larger than the narrow sigma; the ratio
+  /// sets how much a corner or a blob stands out from a straight edge. At most kMaxBlurSigma_px (gaussian_blur.hpp).
+  float dog_wide_sigma_px = 2.5F;
+  /// Half-width of the square non-maximum-suppression window: a salient point is strictly larger than every
+  /// other value within this Chebyshev distance, so two points are never closer than this.
+  int nms_radius_px = 4;
+  /// Smallest DoG response, in gray fraction per pixel (gray levels scaled to [0, 1]), that counts as salient.
+  /// A straight step edge of contrast c responds with about 0.24 c and its corners with about 0.3 c, so the
+  /// default keeps structures of about 10 % contrast and more, and ignores sensor noise of a few gray levels.
+  float saliency_threshold = 0.02F;
+  /// How many of the strongest points one image contributes; clamped to kMaxSalientPointsPerImage (32).
+  std::size_t max_points_per_image = 16;
+  /// Radius of the innermost log-polar ring. Inside it the point's own pixels, which carry little pattern.
+  float log_polar_inner_radius_px = 5.0F;
+  /// Radius of the outermost ring. Points closer than this to the image border are not candidates, so every
+  /// local view is sampled from real pixels.
+  float log_polar_outer_radius_px = 21.0F;
+};
+
+}  // namespace leash

@@ -1,0 +1,17 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(leash_catch_main STATIC support/catch_main.cpp)
+target_link_libraries(leash_catch_main PUBLIC Catch2::Catch2)
+
+# leash_add_test(<name> LABEL <unit|sil|vcan|bench> SOURCES <files...> [LIBRARIES <targets...>])
+# One Catch2 executable; every TEST_CASE becomes a ctest test carrying the label.
+function(leash_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE leash_catch_main leash_warnings ${ARG_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${LEASH_SOURCE_ROOT})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS ${ARG_LABEL})
+endfunction()
+
+add_subdirectory(unit)

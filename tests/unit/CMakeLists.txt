@@ -1,0 +1,3 @@
+# unit tests, one folder per module
+add_subdirectory(common)
+add_subdirectory(model)

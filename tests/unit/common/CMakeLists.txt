@@ -1,0 +1,1 @@
+leash_add_test(test_common LABEL unit SOURCES test_angles.cpp LIBRARIES leash_firmware)
