@@ -15,3 +15,4 @@ function(leash_add_test name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(scenario)

@@ -28,8 +28,9 @@ struct NavigatorParameters {
   NetworkParameters network;
   ActionEvaluationParameters evaluation;
   HeadingControlParameters heading;
-  /// During an interaction, a couple is recruited when no place cell's raw activity reaches this.
-  float place_recruitment_floor = 0.3F;
+  /// During an interaction, a couple is recruited when no place cell's raw activity reaches this
+  /// (0.3 taught the scripted circuit more slowly than 0.5: docs/model.md).
+  float place_recruitment_floor = 0.5F;
   /// US: an echo closer than this is a frontal obstacle.
   float obstacle_range_m = 0.5F;
 };

@@ -83,8 +83,8 @@ class ActionEvaluation {
 
     network.vigilance.learn(result.context.active, result.new_correction, competition.winner_activity);
     result.vigilance = network.vigilance.vigilance(result.context.active);
-    result.recruit_couple = competition.winner != kNone &&
-                            ContextualVigilance<Capacity>::recruitment_needed(result.vigilance, competition.winner_activity);
+    // With every couple inhibited there is no winner and PC^I_{i_M} = 0: any vigilance asks for a new couple.
+    result.recruit_couple = ContextualVigilance<Capacity>::recruitment_needed(result.vigilance, competition.winner_activity);
     return result;
   }
 

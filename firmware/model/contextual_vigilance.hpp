@@ -21,8 +21,9 @@ namespace leash {
 
 struct ContextualVigilanceParameters {
   /// eps_V: the fraction of the gap to PC^I_{i_M} that V closes at each new correction in a context.
-  /// 1 would recruit a new couple on the first failed inhibition.
-  float rate = 0.5F;
+  /// 1 would recruit a new couple on the first failed inhibition (and fills the place-cell memory: measured in
+  /// docs/model.md); 0.7 taught the scripted two-direction circuit fastest over six seeds.
+  float rate = 0.7F;
 };
 
 template <class Capacity>

@@ -36,8 +36,10 @@ void gradient_magnitude(const GrayImage& image, FloatImage& magnitude) {
     float* out = magnitude.values.data() + y * kW;
     for (std::size_t x = 0; x < static_cast<std::size_t>(kW); ++x) {
       // padded index x is pixel x - 1, x + 2 is pixel x + 1.
-      const float dx = (above[x + 2] + 2.0F * centre[x + 2] + below[x + 2]) - (above[x] + 2.0F * centre[x] + below[x]);
-      const float dy = (below[x] + 2.0F * below[x + 1] + below[x + 2]) - (above[x] + 2.0F * above[x + 1] + above[x + 2]);
+      const float dx =
+          (above[x + 2] + 2.0F * centre[x + 2] + below[x + 2]) - (above[x] + 2.0F * centre[x] + below[x]);
+      const float dy =
+          (below[x] + 2.0F * below[x + 1] + below[x + 2]) - (above[x] + 2.0F * above[x + 1] + above[x + 2]);
       out[x] = kSobelScale * std::sqrt(dx * dx + dy * dy);
     }
   }

@@ -18,7 +18,7 @@ void LandmarkExtractor::extract(const GrayImage& image, float compass_heading_ra
   FloatImage& dog = narrow_;
   for (std::size_t i = 0; i < dog.values.size(); ++i) dog.values[i] -= wide_.values[i];
 
-  find_salient_points(dog, parameters_, points_);
+  find_salient_points(dog, parameters_, wide_, points_);  // the wide blur is spent: its storage is the workspace
   for (const SalientPoint& point : points_) {
     const auto x_px = static_cast<float>(point.x_px);
     out.push_back(Landmark{sample_log_polar_view(image, x_px, static_cast<float>(point.y_px), parameters_),

@@ -36,7 +36,7 @@ class LandmarkExtractor {
   VisionParameters parameters_;
   FloatImage gradient_;
   FloatImage narrow_;   ///< gradient blurred with the narrow sigma, then the DoG in place
-  FloatImage wide_;     ///< gradient blurred with the wide sigma
+  FloatImage wide_;     ///< gradient blurred with the wide sigma, then the salient-point candidates
   FloatImage scratch_;  ///< the horizontal pass of each blur
   BoundedVector<SalientPoint, kMaxSalientPointsPerImage> points_;
 };

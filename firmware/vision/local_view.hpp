@@ -16,8 +16,8 @@ struct LocalView {
 };
 
 /// Min-max normalises raw samples into [0, 1]: the darkest sample becomes 0, the brightest 1.
-/// A flat patch (range below 1e-6 of the raw unit) becomes all 0.5: it holds no pattern, and mid-gray is equally
-/// far from every normalised view's extremes, so a flat patch looks neither like a dark nor like a bright one.
+/// A flat patch (range below 1e-6, in the samples' unit) becomes all 0.5: it holds no pattern, and mid-gray is
+/// equally far from both extremes, so a flat patch looks neither like a dark nor like a bright one.
 LocalView normalised_local_view(const std::array<float, LocalView::kSize>& raw_samples);
 
 /// The landmark memory's match measure: 1 - mean |x - w| over the 256 values. 1 for identical views, 0 for

@@ -1,3 +1,5 @@
 # unit tests, one folder per module
 add_subdirectory(common)
 add_subdirectory(model)
+add_subdirectory(vision)
+add_subdirectory(hal)

@@ -1,0 +1,2 @@
+# Linux programs and host-side libraries
+add_subdirectory(memory_file)

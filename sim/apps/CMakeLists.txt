@@ -1,0 +1,2 @@
+add_executable(leash_scripted_teach scripted_teach_main.cpp)
+target_link_libraries(leash_scripted_teach PRIVATE leash_sim_scripted leash_warnings)

@@ -1,0 +1,1 @@
+leash_add_test(test_scripted_teaching LABEL unit SOURCES test_scripted_teaching.cpp LIBRARIES leash_sim_scripted)

@@ -1,0 +1,1 @@
+leash_add_test(test_hal LABEL unit SOURCES test_robot_io.cpp test_camera_frame_latch.cpp LIBRARIES leash_hal)
