@@ -24,6 +24,7 @@ set(LEASH_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(firmware)
 add_subdirectory(hal)
 add_subdirectory(sim)
+add_subdirectory(host)
 
 if(LEASH_BUILD_TESTS)
   enable_testing()

@@ -16,7 +16,8 @@ static_assert(std::numeric_limits<float>::is_iec559 && sizeof(float) == 4, "the 
 
 /// The unsigned widths the format uses.
 template <class T>
-concept WireUnsigned = std::same_as<T, std::uint8_t> || std::same_as<T, std::uint16_t> || std::same_as<T, std::uint32_t>;
+concept WireUnsigned =
+    std::same_as<T, std::uint8_t> || std::same_as<T, std::uint16_t> || std::same_as<T, std::uint32_t>;
 
 /// Precondition: offset + sizeof(T) <= bytes.size().
 template <WireUnsigned T>

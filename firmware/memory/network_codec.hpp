@@ -104,8 +104,8 @@ DecodeStatus walk_place_cell(ByteReader& reader, std::size_t cell, std::uint32_t
     if (target != nullptr) target->place_cells.mutable_cell(cell)[l] = stored;
   }
   float orientation_rad = 0.0F;
-  const DecodeStatus status =
-      walk_floats(reader, 1, 1, is_finite_value, [&orientation_rad](std::size_t, std::size_t) { return &orientation_rad; });
+  const DecodeStatus status = walk_floats(reader, 1, 1, is_finite_value,
+                                          [&orientation_rad](std::size_t, std::size_t) { return &orientation_rad; });
   if (status == DecodeStatus::ok && target != nullptr) target->couples.restore(cell, orientation_rad);
   return status;
 }
@@ -121,10 +121,10 @@ DecodeStatus walk_payload(std::span<const std::uint8_t> payload, const NetworkCo
     target->place_cells.restore(counts.place_cells);
     target->contexts.restore(counts.contexts);
   }
-  DecodeStatus status = walk_floats(reader, counts.prototypes, LocalView::kSize, is_unit_value,
-                                    [target](std::size_t p, std::size_t k) {
-                                      return target != nullptr ? &target->landmarks.mutable_prototype(p).values[k] : nullptr;
-                                    });
+  DecodeStatus status =
+      walk_floats(reader, counts.prototypes, LocalView::kSize, is_unit_value, [target](std::size_t p, std::size_t k) {
+        return target != nullptr ? &target->landmarks.mutable_prototype(p).values[k] : nullptr;
+      });
   if (status != DecodeStatus::ok) return status;
   for (std::size_t i = 0; i < counts.place_cells; ++i) {
     status = walk_place_cell(reader, i, counts.prototypes, target);
@@ -189,7 +189,7 @@ void write_payload(const Network<Capacity>& network, ByteWriter& writer) {
 }  // namespace memory_detail
 
 template <class Capacity>
-std::size_t encoded_size(const Network<Capacity>& network) {
+[[nodiscard]] std::size_t encoded_size(const Network<Capacity>& network) {
   using namespace network_format;
   std::size_t size = kHeaderBytes + network.landmarks.size() * kPrototypeBytes;
   for (std::size_t i = 0; i < network.place_cells.size(); ++i) {
@@ -201,13 +201,13 @@ std::size_t encoded_size(const Network<Capacity>& network) {
 }
 
 template <class Capacity>
-DecodeStatus validate(std::span<const std::uint8_t> bytes) {
+[[nodiscard]] DecodeStatus validate(std::span<const std::uint8_t> bytes) {
   NetworkHeader header;
   return memory_detail::check<Capacity>(bytes, header);
 }
 
 template <class Capacity>
-EncodeResult encode(const Network<Capacity>& network, std::span<std::uint8_t> out) {
+[[nodiscard]] EncodeResult encode(const Network<Capacity>& network, std::span<std::uint8_t> out) {
   memory_detail::check_capacity_fits_format<Capacity>();
   const std::size_t size = encoded_size(network);
   if (out.size() < size) return {EncodeStatus::buffer_too_small, size};
@@ -223,7 +223,7 @@ EncodeResult encode(const Network<Capacity>& network, std::span<std::uint8_t> ou
 }
 
 template <class Capacity>
-DecodeStatus decode(std::span<const std::uint8_t> bytes, Network<Capacity>& network) {
+[[nodiscard]] DecodeStatus decode(std::span<const std::uint8_t> bytes, Network<Capacity>& network) {
   NetworkHeader header;
   const DecodeStatus status = memory_detail::check<Capacity>(bytes, header);
   if (status != DecodeStatus::ok) return status;

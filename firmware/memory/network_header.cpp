@@ -29,11 +29,16 @@ void for_each_field(Header& header, Visit visit) {
 
 NetworkHeader load_header(std::span<const std::uint8_t> bytes) {
   NetworkHeader header;
-  for_each_field(header, [bytes](std::size_t offset, std::uint32_t& field) { field = load_le<std::uint32_t>(bytes, offset); });
+  for_each_field(header, [bytes](std::size_t offset, std::uint32_t& field) {
+    field = load_le<std::uint32_t>(bytes, offset);
+  });
   return header;
 }
 
-std::uint32_t crc_of_contents(std::span<const std::uint8_t> bytes) { return crc32(bytes.first(bytes.size() - kCrcBytes)); }
+/// The CRC of everything before the CRC slot at the end.
+std::uint32_t crc_of_contents(std::span<const std::uint8_t> bytes) {
+  return crc32(bytes.first(bytes.size() - kCrcBytes));
+}
 
 bool counts_fit(const NetworkCounts& counts, const FormatCapacities& capacities) {
   return counts.prototypes <= capacities.landmark_prototypes && counts.place_cells <= capacities.place_cells &&

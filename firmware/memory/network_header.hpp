@@ -109,8 +109,8 @@ void store_header(const NetworkHeader& header, std::span<std::uint8_t> out);
 ///   bad_crc                 anything else corrupted, including the capacity and count fields
 ///   capacity_mismatch       an intact file from a build with other capacities than `build`
 ///   count_exceeds_capacity  a count in use over its capacity
-DecodeStatus check_header_and_crc(std::span<const std::uint8_t> bytes, const FormatCapacities& build,
-                                  NetworkHeader& header);
+[[nodiscard]] DecodeStatus check_header_and_crc(std::span<const std::uint8_t> bytes, const FormatCapacities& build,
+                                                NetworkHeader& header);
 
 /// Writes into the last kCrcBytes of `bytes` the CRC-32 of all the bytes before them
 /// (precondition: bytes.size() >= kCrcBytes).

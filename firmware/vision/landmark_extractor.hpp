@@ -1,6 +1,6 @@
 #pragma once
-// Landmarks from one camera image: salient points of the gradient image (difference of Gaussians, non-maximum
-// suppression, the strongest few), each with its log-polar local view and its compass-frame azimuth.
+// Landmarks from one camera image: salient points of the gradient image (difference of Gaussians, corner test,
+// non-maximum suppression, the strongest few), each with its log-polar local view and its compass-frame azimuth.
 
 #include <cstddef>
 

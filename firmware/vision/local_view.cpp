@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Core>
+
 namespace leash {
 
 namespace {
@@ -24,8 +26,10 @@ LocalView normalised_local_view(const std::array<float, LocalView::kSize>& raw_s
 }
 
 float local_view_similarity(const LocalView& x, const LocalView& w) {
-  float sum_abs_difference = 0.0F;
-  for (std::size_t i = 0; i < x.values.size(); ++i) sum_abs_difference += std::fabs(x.values[i] - w.values[i]);
+  // Eigen vectorises the reduction (a plain loop may not be reordered without -ffast-math): the place-cell update
+  // runs this N_L x prototypes times per panorama.
+  using View = Eigen::Map<const Eigen::Array<float, LocalView::kSize, 1>>;
+  const float sum_abs_difference = (View(x.values.data()) - View(w.values.data())).abs().sum();
   return 1.0F - sum_abs_difference / static_cast<float>(LocalView::kSize);
 }
 

@@ -30,10 +30,10 @@ struct VisionParameters {
   /// How many of the strongest points one image contributes; clamped to kMaxSalientPointsPerImage (32).
   std::size_t max_points_per_image = 16;
   /// Radius of the innermost log-polar ring. The disc inside it, mostly the bright or dark spot the point sits
-  /// on, carries little pattern and is left out.
+  /// on, carries little pattern and is left out. Must be > 0.
   float log_polar_inner_radius_px = 5.0F;
   /// Radius of the outermost ring. Points closer than this to the image border are not candidates, so every
-  /// local view is sampled from real pixels.
+  /// local view is sampled from real pixels. Must be larger than the inner radius.
   float log_polar_outer_radius_px = 21.0F;
 };
 

@@ -3,7 +3,6 @@
 // missing memory means "first boot" and a corrupt one means "alarm".
 
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -26,7 +25,8 @@ struct FileStatus {
 };
 
 /// A failed system call: the kind follows errno (ENOENT is not_found) and the message reads
-/// "<operation> <path>: <strerror(errno_value)>".
-FileStatus errno_status(std::string_view operation, const std::filesystem::path& path, int errno_value);
+/// "<operation> <path>: <strerror(errno_value)>". The views make the arguments allocation-free, so that passing
+/// `errno` directly reads it before anything else can change it.
+FileStatus errno_status(std::string_view operation, std::string_view path, int errno_value);
 
 }  // namespace leash

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "firmware/vision/gradient.hpp"
-#include "tests/unit/vision/synthetic_images.hpp"
+#include "tests/support/synthetic_images.hpp"
 
 namespace leash {
 namespace {

@@ -8,7 +8,7 @@
 #include "firmware/common/angles.hpp"
 #include "firmware/vision/landmark_extractor.hpp"
 #include "firmware/vision/log_polar.hpp"
-#include "tests/unit/vision/synthetic_images.hpp"
+#include "tests/support/synthetic_images.hpp"
 
 namespace leash {
 namespace {

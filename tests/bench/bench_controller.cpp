@@ -1,0 +1,129 @@
+// Benchmark (prints numbers; asserts nothing about time): the control step at full capacity without vision,
+// the place-cell update of one panorama at full capacity, and the vision of one K-image panorama.
+// Goals on the development machine (docs/benchmarks.md): step < 50 us, one panorama's vision < 5 ms.
+//
+//   bench_controller [--iterations N]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "firmware/control/controller.hpp"
+#include "tests/support/synthetic_network.hpp"
+#include "tests/support/synthetic_images.hpp"
+
+namespace {
+
+using namespace leash;
+using Clock = std::chrono::steady_clock;
+
+struct Summary {
+  double median_us = 0.0;
+  double p99_us = 0.0;
+  double max_us = 0.0;
+};
+
+Summary summarise(std::vector<double>& samples_us) {
+  std::sort(samples_us.begin(), samples_us.end());
+  const auto at = [&](double q) { return samples_us[static_cast<std::size_t>(q * static_cast<double>(samples_us.size() - 1))]; };
+  return {at(0.5), at(0.99), samples_us.back()};
+}
+
+void report(const char* what, std::vector<double>& samples_us, double goal_us) {
+  const Summary s = summarise(samples_us);
+  std::printf("%-46s n=%6zu  median %9.2f us  p99 %9.2f us  max %9.2f us  goal %7.0f us  median/goal %.3f\n", what,
+              samples_us.size(), s.median_us, s.p99_us, s.max_us, goal_us, s.median_us / goal_us);
+}
+
+template <typename F>
+double time_us(F&& work) {
+  const auto start = Clock::now();
+  work();
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int iterations = 20000;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--iterations") == 0 && i + 1 < argc) {
+      iterations = std::max(100, std::atoi(argv[++i]));
+    } else {
+      std::fprintf(stderr, "usage: %s [--iterations N]\n", argv[0]);
+      return 2;
+    }
+  }
+
+  using Full = DefaultCapacity;
+  auto navigator = std::make_unique<Navigator<Full>>();
+  leash::test::NetworkRecipe recipe;
+  recipe.place_cells = Full::place_cells;
+  recipe.distinct_views = Full::landmark_prototypes;
+  recipe.contexts = Full::contexts;
+  if (!leash::test::learn_synthetic(navigator->mutable_network(), recipe)) {
+    std::fprintf(stderr, "could not fill the network to capacity\n");
+    return 1;
+  }
+  const auto& network = navigator->network();
+  std::printf("network at capacity: %zu place cells, %zu prototypes, %zu contexts (N_L = %zu)\n",
+              network.place_cells.size(), network.landmarks.size(), network.contexts.size(),
+              Full::landmarks_per_panorama);
+  std::printf("footprint: Controller<DefaultCapacity> %zu bytes, of which Network %zu bytes\n",
+              sizeof(Controller<Full>), sizeof(Network<Full>));
+
+  // A panorama the full network recognises, so place cells, contexts and inhibition all carry real activity.
+  const Panorama<Full> panorama = leash::test::synthetic_panorama<Full>(3, recipe);
+  NavigatorInput input;
+  input.range_m = 1.0F;
+  navigator->step(input, &panorama);
+
+  std::vector<double> step_us;
+  std::vector<double> panorama_us;
+  step_us.reserve(static_cast<std::size_t>(iterations));
+  for (int i = 0; i < iterations; ++i) {
+    input.time_s = 0.05 * (i + 1);
+    // The teacher corrects 2 s out of every 10 s, so detection, contexts, inhibition and vigilance all work.
+    const bool teaching = (i % 200) < 40;
+    input.teacher = teaching ? TeacherTurn{true, 0.8F} : TeacherTurn{};
+    input.heading_rad = wrap_to_two_pi(input.heading_rad + (teaching ? 0.04F : -0.01F));
+    input.gripper = static_cast<GripperWidthClass>((i / 500) % 3);
+    if (i % 20 == 19) {
+      panorama_us.push_back(time_us([&] { navigator->step(input, &panorama); }));
+    } else {
+      step_us.push_back(time_us([&] { navigator->step(input, nullptr); }));
+    }
+  }
+  report("control step, full capacity, no panorama", step_us, 50.0);
+  report("control step with a place-cell update", panorama_us, 5000.0);
+  std::printf("  (place cells grew to %zu, contexts to %zu during the run)\n", network.place_cells.size(),
+              network.contexts.size());
+
+  // Vision: K = 6 textured images, the whole extraction of one panorama.
+  LandmarkExtractor extractor;
+  PanoramaBuilder<Full::landmarks_per_panorama> builder;
+  BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks;
+  std::vector<std::unique_ptr<GrayImage>> images;
+  const PanSweepParameters sweep;
+  for (std::size_t k = 0; k < sweep.angle_count; ++k) {
+    images.push_back(leash::test::random_rectangles_image(static_cast<std::uint32_t>(11 + k), 14));
+  }
+  std::vector<double> vision_us;
+  const int vision_runs = std::max(50, iterations / 100);
+  for (int run = 0; run < vision_runs; ++run) {
+    vision_us.push_back(time_us([&] {
+      builder.begin();
+      for (std::size_t k = 0; k < sweep.angle_count; ++k) {
+        extractor.extract(*images[k], 0.3F, sweep.angles_rad[k], image_landmarks);
+        for (const Landmark& landmark : image_landmarks) builder.add(landmark);
+      }
+    }));
+  }
+  report("vision of one 6-image panorama", vision_us, 5000.0);
+  std::printf("  (%zu landmarks in the panorama)\n", builder.landmarks().size());
+  return 0;
+}

@@ -1,0 +1,11 @@
+leash_add_test(test_control LABEL unit
+  SOURCES test_controller.cpp
+  LIBRARIES leash_firmware)
+
+# Its own binary: it interposes the allocator, and compiles Eigen with run-time malloc checks armed
+# (EIGEN_RUNTIME_NO_MALLOC, assertions on even in release builds).
+leash_add_test(test_fixed_memory LABEL unit
+  SOURCES test_fixed_memory.cpp ${LEASH_SOURCE_ROOT}/tests/support/allocation_counter.cpp
+  LIBRARIES leash_firmware)
+target_compile_definitions(test_fixed_memory PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(test_fixed_memory PRIVATE -UNDEBUG)

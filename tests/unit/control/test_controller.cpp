@@ -1,0 +1,189 @@
+// The control step: safety, pan sweep, teacher primacy, gripper buttons, obstacle slowing, couple orientation.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "firmware/control/controller.hpp"
+#include "firmware/control/pan_sweep.hpp"
+#include "tests/support/controller_rig.hpp"
+#include "tests/support/small_capacity.hpp"
+
+using namespace leash;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+struct RigCapacity {
+  static constexpr std::size_t place_cells = 16;
+  static constexpr std::size_t landmark_prototypes = 256;
+  static constexpr std::size_t contexts = 16;
+  static constexpr std::size_t landmarks_per_panorama = 32;
+};
+using RigController = Controller<RigCapacity>;
+
+bool wheels_stopped(const ControllerCommand& command) {
+  return command.wheels.left_radps == 0.0F && command.wheels.right_radps == 0.0F;
+}
+}  // namespace
+
+TEST_CASE("heading control: omega = K sin(theta_d - theta), clipped; speed falls to zero near obstacles") {
+  const HeadingControlParameters parameters;  // gain 1.5, clip 1.0, cruise 0.15, slow 0.6, stop 0.2
+  CHECK_THAT(heading_turn_rate(0.5F, 0.0F, parameters), WithinAbs(1.5 * std::sin(0.5), 1e-6));
+  CHECK_THAT(heading_turn_rate(2.0F, 0.0F, parameters), WithinAbs(1.0, 1e-6));
+  CHECK_THAT(heading_turn_rate(0.1F, kTwoPi - 0.1F, parameters), WithinAbs(1.5 * std::sin(0.2), 1e-5));
+  CHECK_THAT(obstacle_limited_speed(2.0F, parameters), WithinAbs(0.15, 1e-6));
+  CHECK_THAT(obstacle_limited_speed(0.4F, parameters), WithinAbs(0.075, 1e-6));
+  CHECK(obstacle_limited_speed(0.1F, parameters) == 0.0F);
+}
+
+TEST_CASE("drive kinematics: body motion to wheel speeds, scaled together at the wheel limit") {
+  const DriveGeometry geometry;  // r = 0.035 m, track 0.2 m, max 12 rad/s
+  const WheelCommand straight = wheel_command({0.14F, 0.0F}, geometry);
+  CHECK_THAT(straight.left_radps, WithinAbs(4.0, 1e-5));
+  CHECK_THAT(straight.right_radps, WithinAbs(4.0, 1e-5));
+  const WheelCommand turning = wheel_command({0.0F, 0.7F}, geometry);
+  CHECK_THAT(turning.left_radps, WithinAbs(-2.0, 1e-5));
+  CHECK_THAT(turning.right_radps, WithinAbs(2.0, 1e-5));
+  const WheelCommand saturated = wheel_command({0.7F, 0.7F}, geometry);  // 18 and 22 rad/s wanted
+  CHECK_THAT(saturated.right_radps, WithinAbs(12.0, 1e-4));
+  CHECK_THAT(saturated.left_radps, WithinAbs(12.0 * 18.0 / 22.0, 1e-4));
+}
+
+TEST_CASE("the pan sweep goes back and forth and completes a panorama every K shots") {
+  PanSweepParameters parameters;
+  parameters.angle_count = 3;
+  parameters.angles_rad = {-1.0F, 0.0F, 1.0F};
+  PanSweep sweep(parameters);
+  const float expected[] = {-1.0F, 0.0F, 1.0F, 0.0F, -1.0F, 0.0F, 1.0F};
+  int panoramas = 0;
+  for (float angle : expected) {
+    CHECK(sweep.target_rad() == angle);
+    CHECK_FALSE(sweep.wants({nullptr, angle + 0.1F}, {angle + 0.1F, false}));  // not there yet
+    CHECK_FALSE(sweep.wants({nullptr, angle}, {angle, true}));                 // still moving
+    CHECK(sweep.wants({nullptr, angle}, {angle, false}));
+    if (sweep.advance()) ++panoramas;
+  }
+  CHECK(panoramas == 2);
+}
+
+TEST_CASE("a required sensor stale, faulted, old or not finite stops the wheels and says which and why") {
+  auto controller = std::make_unique<RigController>();
+  leash::test::ControllerRig rig;
+  ControllerCommand command;
+  for (int i = 0; i < 10; ++i) command = controller->step(rig.respond(command, 0, 0.0F));
+  REQUIRE(command.safety_stop == SafetyStop::none);
+  REQUIRE_FALSE(wheels_stopped(command));
+
+  SensorSnapshot snapshot = rig.respond(command, 0, 0.0F);
+  SECTION("compass stale") {
+    snapshot.compass_heading_rad.status = SampleStatus::stale;
+    command = controller->step(snapshot);
+    CHECK(command.safety_stop == SafetyStop::compass);
+    CHECK(command.safety_stop_status == static_cast<std::uint8_t>(SampleStatus::stale));
+  }
+  SECTION("ultrasonic NaN") {
+    snapshot.ultrasonic_range_m.value = std::numeric_limits<float>::quiet_NaN();
+    command = controller->step(snapshot);
+    CHECK(command.safety_stop == SafetyStop::ultrasonic);
+    CHECK(command.safety_stop_status == static_cast<std::uint8_t>(SampleStatus::out_of_range));
+  }
+  SECTION("wheels faulted") {
+    snapshot.wheels.status = SampleStatus::fault;
+    command = controller->step(snapshot);
+    CHECK(command.safety_stop == SafetyStop::wheels);
+    CHECK(command.safety_stop_status == static_cast<std::uint8_t>(SampleStatus::fault));
+  }
+  SECTION("pan servo sample too old") {
+    snapshot.pan_servo.stamp_s = snapshot.time_s - 1.0;
+    command = controller->step(snapshot);
+    CHECK(command.safety_stop == SafetyStop::pan_servo);
+    CHECK(command.safety_stop_status == static_cast<std::uint8_t>(SampleStatus::stale));
+  }
+  SECTION("camera silent for longer than its timeout") {
+    for (int i = 0; i < 30; ++i) {
+      snapshot = rig.respond(command, 0, 0.0F);
+      snapshot.camera.status = SampleStatus::stale;
+      command = controller->step(snapshot);
+    }
+    CHECK(command.safety_stop == SafetyStop::camera);
+  }
+  CHECK(wheels_stopped(command));
+  // The sensor comes back: the robot drives again.
+  for (int i = 0; i < 3; ++i) command = controller->step(rig.respond(command, 0, 0.0F));
+  CHECK(command.safety_stop == SafetyStop::none);
+  CHECK_FALSE(wheels_stopped(command));
+}
+
+TEST_CASE("the teacher is primary: a deflected joystick sets the turn rate") {
+  auto controller = std::make_unique<RigController>();
+  leash::test::ControllerRig rig;
+  ControllerCommand command;
+  for (int i = 0; i < 12; ++i) command = controller->step(rig.respond(command, 0, 0.0F));
+  command = controller->step(rig.respond(command, 0, 0.5F));
+  const ControllerParameters parameters;
+  const float turn_radps = (command.wheels.right_radps - command.wheels.left_radps) * parameters.drive.wheel_radius_m /
+                           parameters.drive.track_width_m;
+  CHECK_THAT(turn_radps, WithinAbs(0.5 * parameters.teaching.max_turn_rate_radps, 1e-4));
+  CHECK(controller->navigator().state().interaction);
+  // Inside the dead zone, not an interaction.
+  command = controller->step(rig.respond(command, 0, 0.1F));
+  CHECK_FALSE(controller->navigator().state().interaction);
+}
+
+TEST_CASE("an obstacle ahead slows the robot to a stop") {
+  auto controller = std::make_unique<RigController>();
+  leash::test::ControllerRig rig;
+  ControllerCommand command;
+  rig.range_m = 0.15F;
+  for (int i = 0; i < 5; ++i) command = controller->step(rig.respond(command, 0, 0.0F));
+  CHECK(command.wheels.left_radps + command.wheels.right_radps == 0.0F);
+}
+
+TEST_CASE("gripper buttons act once per press") {
+  auto controller = std::make_unique<RigController>();
+  leash::test::ControllerRig rig;
+  ControllerCommand command;
+  const ControllerParameters parameters;
+  rig.buttons = 1U << parameters.teaching.close_big_button;
+  command = controller->step(rig.respond(command, 0, 0.0F));
+  CHECK(command.gripper.action == GripperAction::close_big);
+  CHECK(command.gripper.width_m == parameters.gripper.big_object_width_m);
+  command = controller->step(rig.respond(command, 0, 0.0F));  // still held
+  CHECK(command.gripper.action == GripperAction::hold_current);
+  rig.buttons = 0;
+  command = controller->step(rig.respond(command, 0, 0.0F));
+  rig.buttons = 1U << parameters.teaching.open_button;
+  command = controller->step(rig.respond(command, 0, 0.0F));
+  CHECK(command.gripper.action == GripperAction::open);
+}
+
+TEST_CASE("images become a panorama, and a couple recruited while teaching keeps the heading the phase ends on") {
+  auto controller = std::make_unique<RigController>();
+  leash::test::ControllerRig rig;
+  ControllerCommand command;
+  command = controller->step(rig.respond(command, 0, 0.0F));  // the servo receives its first target
+  int panoramas = 0;
+  for (int i = 0; i < 12; ++i) {  // 6 pan angles, every frame accepted: 2 panoramas
+    command = controller->step(rig.respond(command, 0, 0.0F));
+    if (controller->navigator().state().panorama_updated) ++panoramas;
+  }
+  CHECK(panoramas == 2);
+  CHECK(controller->navigator().network().place_cells.size() == 0);
+
+  // The teacher turns the robot: with no place cell yet, the correction recruits one, pending (and, as the turn
+  // moves the azimuths, maybe more).
+  for (int i = 0; i < 10; ++i) command = controller->step(rig.respond(command, 0, 0.8F));
+  const auto& network = controller->navigator().network();
+  REQUIRE(network.place_cells.size() >= 1);
+  for (std::size_t i = 0; i < network.place_cells.size(); ++i) CHECK(network.couples.pending(i));
+  CHECK(network.landmarks.size() >= PlaceCellParameters{}.min_landmarks_per_place);
+  command = controller->step(rig.respond(command, 0, 0.0F));  // released
+  for (std::size_t i = 0; i < network.place_cells.size(); ++i) {
+    CHECK_FALSE(network.couples.pending(i));
+    CHECK_THAT(network.couples.orientation_rad(i), WithinAbs(rig.heading_rad(), 1e-5));
+  }
+  // And one of them now leads the robot.
+  command = controller->step(rig.respond(command, 0, 0.0F));
+  CHECK(controller->navigator().state().competition.winner != kNone);
+}
