@@ -7,6 +7,11 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev
   catch2
+  libbullet-dev
+  libyaml-cpp-dev
+  nlohmann-json3-dev
+  libcli11-dev
+  python3 python3-matplotlib python3-numpy
 )
 
 missing=()

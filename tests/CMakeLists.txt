@@ -16,4 +16,5 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(scenario)
+add_subdirectory(sil)
 add_subdirectory(bench)

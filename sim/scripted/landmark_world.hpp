@@ -9,7 +9,7 @@
 
 #include "firmware/common/capacity.hpp"
 #include "firmware/model/place_cells.hpp"
-#include "sim/scripted/pose.hpp"
+#include "sim/geometry/pose.hpp"
 
 namespace leash::sim {
 

@@ -1,6 +1,6 @@
 #pragma once
 // A scripted-signal teaching scenario: the learning navigator on a kinematic robot in a LandmarkWorld, taught by
-// a ScriptedTeacher to drive the CircuitTask, lap after lap. No physics and no images: panoramas come straight
+// a HeadingTeacher to drive the CircuitTask, lap after lap. No physics and no images: panoramas come straight
 // from the world, one per second as the pan sweep would deliver them. Deterministic for a given seed.
 
 #include <cstdint>
@@ -8,17 +8,17 @@
 #include "firmware/common/angles.hpp"
 #include "firmware/control/navigator.hpp"
 #include "firmware/control/teaching.hpp"
-#include "sim/scripted/circuit_task.hpp"
+#include "sim/teacher/circuit_task.hpp"
 #include "sim/scripted/landmark_world.hpp"
-#include "sim/scripted/pose.hpp"
-#include "sim/scripted/scripted_teacher.hpp"
+#include "sim/geometry/pose.hpp"
+#include "sim/teacher/heading_teacher.hpp"
 
 namespace leash::sim {
 
 struct ScriptedScenarioParameters {
   LandmarkWorldParameters world;
   CircuitTaskParameters task;
-  ScriptedTeacherParameters teacher;
+  HeadingTeacherParameters teacher;
   TeachingParameters teaching;
   Pose2D start{4.5F, 3.0F, kPi / 2.0F};  ///< on the default circle, heading counter-clockwise
   float dt_s = 0.05F;                    ///< the controller's 20 Hz
@@ -77,18 +77,16 @@ class ScriptedScenario {
     result.lap = ++laps_;
     result.gripper = gripper;
     const std::uint32_t corrections_before = teacher_.corrections();
-    const float sign = task_.direction(gripper) == LoopDirection::counter_clockwise ? 1.0F : -1.0F;
     const double end_s = time_s_ + parameters_.max_lap_time_s;
-    float travelled_rad = 0.0F;
-    float polar_rad = task_.polar_angle_rad(pose_);
-    while (travelled_rad < kTwoPi && time_s_ < end_s) {
+    task_.restart_round();
+    task_.update(pose_, gripper);
+    bool completed = false;
+    while (!completed && time_s_ < end_s) {
       step(gripper);
       on_step(navigator_);
-      const float next_polar_rad = task_.polar_angle_rad(pose_);
-      travelled_rad += sign * wrap_to_pi(next_polar_rad - polar_rad);
-      polar_rad = next_polar_rad;
+      completed = task_.update(pose_, gripper).round_completed;
     }
-    result.completed = travelled_rad >= kTwoPi;
+    result.completed = completed;
     result.corrections = teacher_.corrections() - corrections_before;
     result.place_cells = navigator_.network().place_cells.size();
     result.contexts = navigator_.network().contexts.size();
@@ -101,14 +99,14 @@ class ScriptedScenario {
   const Pose2D& pose() const { return pose_; }
   const LandmarkWorld& world() const { return world_; }
   const CircuitTask& task() const { return task_; }
-  const ScriptedTeacher& teacher() const { return teacher_; }
+  const HeadingTeacher& teacher() const { return teacher_; }
   double time_s() const { return time_s_; }
 
  private:
   ScriptedScenarioParameters parameters_;
   LandmarkWorld world_;
   CircuitTask task_;
-  ScriptedTeacher teacher_;
+  HeadingTeacher teacher_;
   Navigator<Capacity> navigator_;
   Panorama<Capacity> panorama_;
   Pose2D pose_;

@@ -1,4 +1,4 @@
-#include "sim/scripted/circuit_task.hpp"
+#include "sim/teacher/circuit_task.hpp"
 
 #include <cmath>
 
@@ -17,6 +17,25 @@ float CircuitTask::desired_heading_rad(const Pose2D& pose, GripperWidthClass gri
   // Counter-clockwise, the tangent is polar + pi/2 and the centre lies further counter-clockwise; clockwise mirrors.
   if (direction(gripper) == LoopDirection::counter_clockwise) return wrap_to_two_pi(polar_rad + kPi / 2.0F + lean_rad);
   return wrap_to_two_pi(polar_rad - kPi / 2.0F - lean_rad);
+}
+
+Guidance CircuitTask::update(const Pose2D& pose, GripperWidthClass gripper) {
+  Guidance guidance;
+  guidance.desired_heading_rad = desired_heading_rad(pose, gripper);
+  const float polar_rad = polar_angle_rad(pose);
+  if (!started_) {
+    started_ = true;
+    travelled_rad_ = 0.0F;
+  } else {
+    const float sign = direction(gripper) == LoopDirection::counter_clockwise ? 1.0F : -1.0F;
+    travelled_rad_ += sign * wrap_to_pi(polar_rad - polar_rad_);
+  }
+  polar_rad_ = polar_rad;
+  if (travelled_rad_ >= kTwoPi) {
+    travelled_rad_ -= kTwoPi;
+    guidance.round_completed = true;
+  }
+  return guidance;
 }
 
 }  // namespace leash::sim

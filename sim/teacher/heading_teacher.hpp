@@ -1,5 +1,5 @@
 #pragma once
-// A scripted teacher on the leash: it knows the right heading (from the task and the true pose). When the robot
+// A teacher on the leash, as a program: it knows the right heading (from the task and the true pose). When the robot
 // heads wrong by more than a threshold for longer than a reaction time, it deflects the joystick toward the right
 // heading and holds it until the robot is aligned again. Each deflection is one correction. Like a patient human
 // teacher, it does not count the time the robot spends already turning toward the right heading, and a robot
@@ -9,7 +9,7 @@
 
 namespace leash::sim {
 
-struct ScriptedTeacherParameters {
+struct HeadingTeacherParameters {
   float correct_above_rad = 0.45F;   ///< start correcting beyond this heading error (about 26 degrees)...
   float reaction_time_s = 0.5F;      ///< ...once it has lasted this long
   float release_below_rad = 0.08F;   ///< release the joystick once aligned within this
@@ -18,9 +18,9 @@ struct ScriptedTeacherParameters {
   float u_turn_above_rad = 2.5F;     ///< beyond this error (about 145 degrees) turning either way is progress
 };
 
-class ScriptedTeacher {
+class HeadingTeacher {
  public:
-  explicit ScriptedTeacher(const ScriptedTeacherParameters& parameters = {}) : parameters_(parameters) {}
+  explicit HeadingTeacher(const HeadingTeacherParameters& parameters = {}) : parameters_(parameters) {}
 
   /// The joystick turn axis for this step: 0 when not correcting.
   float turn_axis(float heading_rad, float desired_rad, double time_s);
@@ -29,7 +29,7 @@ class ScriptedTeacher {
   bool correcting() const { return correcting_; }
 
  private:
-  ScriptedTeacherParameters parameters_;
+  HeadingTeacherParameters parameters_;
   bool correcting_ = false;
   bool wrong_ = false;
   double wrong_since_s_ = 0.0;

@@ -6,7 +6,8 @@
 #include <array>
 
 #include "firmware/model/contexts.hpp"
-#include "sim/scripted/pose.hpp"
+#include "sim/geometry/pose.hpp"
+#include "sim/teacher/guidance.hpp"
 
 namespace leash::sim {
 
@@ -28,6 +29,10 @@ class CircuitTask {
   explicit CircuitTask(const CircuitTaskParameters& parameters = {}) : parameters_(parameters) {}
 
   float desired_heading_rad(const Pose2D& pose, GripperWidthClass gripper) const;
+  /// The heading to hold, and round_completed once the robot has gone around the centre once more in the
+  /// direction of `gripper` since the last completed round (or since restart_round()).
+  Guidance update(const Pose2D& pose, GripperWidthClass gripper);
+  void restart_round() { started_ = false; }
   /// Angle of the pose around the circle's centre, compass frame.
   float polar_angle_rad(const Pose2D& pose) const;
   LoopDirection direction(GripperWidthClass gripper) const {
@@ -37,6 +42,9 @@ class CircuitTask {
 
  private:
   CircuitTaskParameters parameters_;
+  bool started_ = false;
+  float polar_rad_ = 0.0F;
+  float travelled_rad_ = 0.0F;
 };
 
 }  // namespace leash::sim

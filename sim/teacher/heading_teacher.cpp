@@ -1,10 +1,10 @@
-#include "sim/scripted/scripted_teacher.hpp"
+#include "sim/teacher/heading_teacher.hpp"
 
 #include "firmware/common/angles.hpp"
 
 namespace leash::sim {
 
-float ScriptedTeacher::turn_axis(float heading_rad, float desired_rad, double time_s) {
+float HeadingTeacher::turn_axis(float heading_rad, float desired_rad, double time_s) {
   const float error_rad = wrap_to_pi(desired_rad - heading_rad);
   const float magnitude_rad = error_rad < 0.0F ? -error_rad : error_rad;
   const float dt_s = static_cast<float>(time_s - previous_time_s_);

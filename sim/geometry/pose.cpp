@@ -1,4 +1,4 @@
-#include "sim/scripted/pose.hpp"
+#include "sim/geometry/pose.hpp"
 
 #include <cmath>
 

@@ -1,0 +1,189 @@
+// leash_sil: runs a software-in-the-loop scenario on the Bullet virtual platform and writes its results.
+//
+//   leash_sil --scenario pick-and-place --world sim/worlds/fig4.yaml --seed 1 --out out/sil
+//
+// Teaches the scenario until every object size has gone two rounds without a correction (or --max-rounds),
+// reproduces it for --reproduce rounds, then writes out/result.json and out/run-data.json (plot it with
+// host/plots/leash_plot.py), with the attraction basins (--basins) and a place-field measurement (--place-field).
+// Exit code: 0 learned and reproduced without a correction, 1 not, 2 bad arguments or world file.
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "sim/runner/probes.hpp"
+#include "sim/runner/run_report.hpp"
+#include "sim/runner/sil_scenario.hpp"
+#include "sim/world/world_file.hpp"
+
+namespace {
+
+using namespace leash::sim;
+
+struct Options {
+  std::string scenario = "pick-and-place";
+  std::string world = "sim/worlds/fig4.yaml";
+  std::uint64_t seed = 1;
+  std::string out = "out/sil";
+  int max_rounds = 80;
+  int clean_rounds = 2;
+  int reproduce = 10;
+  bool realtime = false;
+  bool basins = false;
+  bool place_field = false;
+};
+
+/// Learning ends when the last `clean` rounds of every object kind seen needed no correction.
+bool learned(const std::vector<RoundReport>& rounds, int clean) {
+  std::map<std::string, int> clean_tail;
+  for (const RoundReport& round : rounds) {
+    int& tail = clean_tail[round.object];
+    tail = (round.completed && round.corrections == 0) ? tail + 1 : 0;
+  }
+  if (clean_tail.empty()) return false;
+  for (const auto& [object, tail] : clean_tail) {
+    if (tail < clean) return false;
+  }
+  return true;
+}
+
+void print_round(const char* phase, const RoundReport& round) {
+  std::printf("%-12s round %3d  object %-5s  corrections %3u  %-9s  place cells %3zu  contexts %3zu  sim time %8.1f s\n",
+              phase, round.round, round.object.c_str(), round.corrections, round.completed ? "" : "TIMEOUT",
+              round.place_cells, round.contexts, round.sim_time_s);
+  std::fflush(stdout);
+}
+
+/// The place cell recruited farthest from walls and blocks: its field is not cut by the room.
+int open_space_cell(const SilScenario& scenario) {
+  const WorldDescription& world = scenario.simulation().world();
+  int best = leash::kNone;
+  float best_clearance_m = 0.0F;
+  for (std::size_t i = 0; i < scenario.place_cells().size(); ++i) {
+    const Pose2D& at = scenario.place_cells()[i].recruited_at;
+    float clearance_m = std::min({at.x_m, at.y_m, world.room_width_m - at.x_m, world.room_depth_m - at.y_m});
+    for (const Block& block : world.blocks) clearance_m = std::min(clearance_m, std::hypot(block.x_m - at.x_m, block.y_m - at.y_m));
+    if (clearance_m > best_clearance_m) {
+      best_clearance_m = clearance_m;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{"leash software-in-the-loop: teach a scenario on the Bullet virtual platform"};
+  app.add_option("--scenario", options.scenario, "circuit or pick-and-place")
+      ->check(CLI::IsMember({"circuit", "pick-and-place"}));
+  app.add_option("--world", options.world, "world file (YAML, docs/world-format.md)");
+  app.add_option("--seed", options.seed, "seed of every random stream");
+  app.add_option("--out", options.out, "folder for result.json and run-data.json");
+  app.add_option("--max-rounds", options.max_rounds, "give up teaching after this many rounds")->check(CLI::PositiveNumber);
+  app.add_option("--clean-rounds", options.clean_rounds, "rounds without correction, per object size, that end the teaching")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--reproduce", options.reproduce, "rounds to reproduce after teaching")->check(CLI::NonNegativeNumber);
+  app.add_flag("--realtime", options.realtime, "run at real time instead of as fast as possible");
+  app.add_flag("--basins", options.basins, "trace the attraction basins (Fig. 7) after teaching");
+  app.add_flag("--place-field", options.place_field, "measure one place cell's field after teaching");
+  CLI11_PARSE(app, argc, argv);
+
+  const WorldLoad world = load_world_file(options.world);
+  if (!world.ok()) {
+    std::fprintf(stderr, "leash_sil: %s\n", world.describe().c_str());
+    return 2;
+  }
+  std::error_code error;
+  std::filesystem::create_directories(options.out, error);
+  if (error) {
+    std::fprintf(stderr, "leash_sil: cannot create %s: %s\n", options.out.c_str(), error.message().c_str());
+    return 2;
+  }
+
+  SimulationParameters simulation;
+  simulation.seed = options.seed;
+  SilScenarioParameters parameters;
+  parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
+  std::unique_ptr<SilScenario> scenario;
+  try {
+    scenario = std::make_unique<SilScenario>(world.world(), simulation, parameters);
+  } catch (const std::exception& failure) {
+    std::fprintf(stderr, "leash_sil: %s\n", failure.what());
+    return 2;
+  }
+
+  std::printf("leash_sil: %s in %s, seed %llu\n", options.scenario.c_str(), options.world.c_str(),
+              static_cast<unsigned long long>(options.seed));
+  RunSummary summary;
+  summary.kind = parameters.kind;
+  summary.seed = options.seed;
+  summary.world_file = options.world;
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto pace = [&] {
+    if (!options.realtime) return;
+    std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(scenario->simulation().time_s()));
+  };
+
+  while (static_cast<int>(summary.learning.size()) < options.max_rounds && !learned(summary.learning, options.clean_rounds)) {
+    summary.learning.push_back(scenario->run_round());
+    print_round("teaching", summary.learning.back());
+    pace();
+  }
+  const bool taught = learned(summary.learning, options.clean_rounds);
+  scenario->start_reproduction();
+  for (int round = 0; round < options.reproduce; ++round) {
+    summary.reproduction.push_back(scenario->run_round());
+    print_round("reproducing", summary.reproduction.back());
+    pace();
+  }
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  const auto& learned_network = scenario->simulation().controller().navigator().network();
+  std::unique_ptr<BasinMaps> basins;
+  if (options.basins) {
+    std::printf("tracing attraction basins...\n");
+    basins = std::make_unique<BasinMaps>(trace_attraction_basins(world.world(), simulation, learned_network));
+  }
+  std::unique_ptr<PlaceField> field;
+  if (options.place_field) {
+    const int cell = open_space_cell(*scenario);
+    if (cell != leash::kNone) {
+      std::printf("measuring the place field of cell %d...\n", cell);
+      field = std::make_unique<PlaceField>(measure_place_field(world.world(), simulation, learned_network, cell,
+                                                               scenario->place_cells()[static_cast<std::size_t>(cell)].recruited_at));
+      std::printf("place field of cell %d: half-maximum radius %.2f m\n", cell, field->half_max_radius_m);
+      for (std::size_t k = 0; k < field->distance_m.size(); ++k) {
+        std::printf("  %.2f m  %.3f\n", field->distance_m[k], field->activity[k]);
+      }
+    }
+  }
+
+  const nlohmann::json result = result_json(summary, *scenario);
+  std::string failure;
+  const std::string result_path = options.out + "/result.json";
+  const std::string data_path = options.out + "/run-data.json";
+  if (!write_json(result_path, result, failure) ||
+      !write_json(data_path, run_data_json(*scenario, summary, basins.get(), field.get()), failure)) {
+    std::fprintf(stderr, "leash_sil: %s\n", failure.c_str());
+    return 2;
+  }
+  std::uint32_t reproduction_corrections = 0;
+  for (const RoundReport& round : summary.reproduction) reproduction_corrections += round.corrections;
+  std::printf("\n%s after %zu teaching rounds; %zu reproduction rounds with %u corrections\n",
+              taught ? "LEARNED" : "NOT LEARNED", summary.learning.size(), summary.reproduction.size(),
+              reproduction_corrections);
+  std::printf("correction-free after rounds: %s\n", result["correction_free_after_rounds"].dump().c_str());
+  std::printf("sim %.1f s in %.1f s wall: %.1fx real time\n", result["sim_time_s"].get<double>(), summary.wall_time_s,
+              result["real_time_factor"].get<double>());
+  std::printf("wrote %s and %s\n", result_path.c_str(), data_path.c_str());
+  return taught && reproduction_corrections == 0 ? 0 : 1;
+}

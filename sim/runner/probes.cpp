@@ -1,0 +1,115 @@
+#include "sim/runner/probes.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "firmware/common/angles.hpp"
+
+namespace leash::sim {
+
+namespace {
+
+/// A simulation at `start` driven by `learned`, with nothing of the run that taught it but the network.
+std::unique_ptr<Simulation> probe_simulation(const WorldDescription& world, const SimulationParameters& simulation,
+                                             const Network<DefaultCapacity>& learned, const Pose2D& start) {
+  WorldDescription moved = world;
+  moved.start = {start.x_m, start.y_m, start.heading_rad};
+  auto probe = std::make_unique<Simulation>(moved, simulation);
+  auto& navigator = probe->mutable_controller().mutable_navigator();
+  navigator.mutable_network() = learned;
+  navigator.reset_short_term();
+  return probe;
+}
+
+/// Room for the robot's body at (x, y): inside the walls and clear of every block.
+bool free_spot(const WorldDescription& world, float x_m, float y_m, float wall_clearance_m, float block_clearance_m) {
+  if (x_m < wall_clearance_m || y_m < wall_clearance_m || x_m > world.room_width_m - wall_clearance_m ||
+      y_m > world.room_depth_m - wall_clearance_m) {
+    return false;
+  }
+  for (const Block& block : world.blocks) {
+    if (std::hypot(block.x_m - x_m, block.y_m - y_m) < block_clearance_m) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+BasinMaps trace_attraction_basins(const WorldDescription& world, const SimulationParameters& simulation,
+                                  const Network<DefaultCapacity>& learned, const BasinParameters& parameters) {
+  BasinMaps maps;
+  constexpr std::array<GripperAction, 3> kGrip{GripperAction::open, GripperAction::close_small, GripperAction::close_big};
+  for (std::size_t state = 0; state < kGrip.size(); ++state) {
+    for (int row = 0; row < parameters.rows; ++row) {
+      for (int column = 0; column < parameters.columns; ++column) {
+        const float fx = parameters.columns > 1 ? static_cast<float>(column) / static_cast<float>(parameters.columns - 1) : 0.5F;
+        const float fy = parameters.rows > 1 ? static_cast<float>(row) / static_cast<float>(parameters.rows - 1) : 0.5F;
+        const float x_m = parameters.margin_m + fx * (world.room_width_m - 2.0F * parameters.margin_m);
+        const float y_m = parameters.margin_m + fy * (world.room_depth_m - 2.0F * parameters.margin_m);
+        if (!free_spot(world, x_m, y_m, parameters.margin_m * 0.5F, parameters.block_clearance_m)) continue;
+        // Facing the room's centre, so every start sees the same kind of view.
+        const float heading_rad =
+            wrap_to_two_pi(std::atan2(world.room_depth_m / 2.0F - y_m, world.room_width_m / 2.0F - x_m));
+        auto probe = probe_simulation(world, simulation, learned, {x_m, y_m, heading_rad});
+        std::vector<Point2D> trajectory;
+        double next_sample_s = 0.0;
+        bool first = true;
+        while (probe->time_s() < parameters.duration_s) {
+          probe->set_joystick(0.0F, first ? kGrip[state] : GripperAction::hold_current);
+          first = false;
+          probe->step();
+          if (probe->time_s() >= next_sample_s) {
+            next_sample_s += parameters.sample_period_s;
+            trajectory.push_back({probe->pose().x_m, probe->pose().y_m});
+          }
+        }
+        maps[state].push_back(std::move(trajectory));
+      }
+    }
+  }
+  return maps;
+}
+
+PlaceField measure_place_field(const WorldDescription& world, const SimulationParameters& simulation,
+                               const Network<DefaultCapacity>& learned, int cell, const Pose2D& spot,
+                               const PlaceFieldParameters& parameters) {
+  PlaceField field;
+  field.cell = cell;
+  const float robot_clearance_m = simulation.robot.body_radius_m + 0.05F;
+  for (float distance_m = 0.0F; distance_m <= parameters.max_distance_m + 1e-4F; distance_m += parameters.step_m) {
+    float sum = 0.0F;
+    int samples = 0;
+    const int directions = distance_m == 0.0F ? 1 : parameters.directions;
+    for (int direction = 0; direction < directions; ++direction) {
+      const float bearing_rad = kTwoPi * static_cast<float>(direction) / static_cast<float>(directions);
+      const float x_m = spot.x_m + distance_m * std::cos(bearing_rad);
+      const float y_m = spot.y_m + distance_m * std::sin(bearing_rad);
+      if (!free_spot(world, x_m, y_m, robot_clearance_m, 0.35F)) continue;
+      auto probe = probe_simulation(world, simulation, learned, {x_m, y_m, spot.heading_rad});
+      probe->hold_wheels(true);
+      while (probe->time_s() < parameters.settle_s) probe->step();
+      sum += probe->controller().navigator().raw_activities()[static_cast<std::size_t>(cell)];
+      ++samples;
+    }
+    if (samples == 0) continue;
+    field.distance_m.push_back(distance_m);
+    field.activity.push_back(sum / static_cast<float>(samples));
+  }
+  if (!field.activity.empty()) {
+    const float half = field.activity.front() / 2.0F;
+    field.half_max_radius_m = field.distance_m.back();
+    for (std::size_t k = 1; k < field.activity.size(); ++k) {
+      if (field.activity[k] < half) {
+        // Linear interpolation between the last sample above half and the first below.
+        const float a = field.activity[k - 1];
+        const float b = field.activity[k];
+        const float t = a > b ? (a - half) / (a - b) : 0.0F;
+        field.half_max_radius_m = field.distance_m[k - 1] + t * (field.distance_m[k] - field.distance_m[k - 1]);
+        break;
+      }
+    }
+  }
+  return field;
+}
+
+}  // namespace leash::sim

@@ -1,0 +1,47 @@
+#pragma once
+// Measurements on a taught network, each in fresh simulations that start from a chosen pose with the learned
+// network loaded and no teacher: the paper's Fig. 7 (attraction basins: where the robot goes from a grid of start
+// positions, per gripper state) and the place field of one place cell (its raw activity against the distance from
+// the spot where it was learned).
+
+#include <array>
+#include <vector>
+
+#include "sim/runner/sil_scenario.hpp"
+
+namespace leash::sim {
+
+struct BasinParameters {
+  int columns = 4;            ///< start positions on a columns x rows grid over the room
+  int rows = 4;
+  float margin_m = 0.7F;      ///< grid inset from the walls
+  float block_clearance_m = 0.45F;  ///< starts closer than this to a block's centre are skipped
+  double duration_s = 60.0;   ///< how long each trajectory runs
+  double sample_period_s = 0.5;
+};
+
+/// One set of trajectories per gripper state, indexed by GripperWidthClass (open, small, big).
+using BasinMaps = std::array<std::vector<std::vector<Point2D>>, 3>;
+
+BasinMaps trace_attraction_basins(const WorldDescription& world, const SimulationParameters& simulation,
+                                  const Network<DefaultCapacity>& learned, const BasinParameters& parameters = {});
+
+struct PlaceFieldParameters {
+  float max_distance_m = 2.0F;
+  float step_m = 0.1F;
+  int directions = 8;          ///< averaged around the learned spot
+  double settle_s = 4.0;       ///< standing still this long gives at least one full pan sweep
+};
+
+struct PlaceField {
+  int cell = kNone;
+  std::vector<float> distance_m;
+  std::vector<float> activity;    ///< mean raw activity PC^R over the directions that fit in the room
+  float half_max_radius_m = 0.0F; ///< where the mean activity first falls below half its value at the spot
+};
+
+PlaceField measure_place_field(const WorldDescription& world, const SimulationParameters& simulation,
+                               const Network<DefaultCapacity>& learned, int cell, const Pose2D& spot,
+                               const PlaceFieldParameters& parameters = {});
+
+}  // namespace leash::sim

@@ -1,0 +1,160 @@
+#include "sim/runner/run_report.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+namespace leash::sim {
+
+namespace {
+
+nlohmann::json round_json(const RoundReport& round) {
+  return {{"round", round.round},           {"object", round.object},   {"corrections", round.corrections},
+          {"completed", round.completed},   {"place_cells", round.place_cells}, {"contexts", round.contexts},
+          {"sim_time_s", round.sim_time_s}};
+}
+
+std::vector<RoundReport> all_rounds(const RunSummary& summary) {
+  std::vector<RoundReport> rounds = summary.learning;
+  rounds.insert(rounds.end(), summary.reproduction.begin(), summary.reproduction.end());
+  return rounds;
+}
+
+nlohmann::json optional_json(const std::optional<int>& value) { return value ? nlohmann::json(*value) : nlohmann::json(); }
+
+std::size_t contexts_changing_winner(const SilScenario& scenario) {
+  std::size_t count = 0;
+  for (const ContextRecord& context : scenario.contexts()) count += context.changed_winner_steps > 0 ? 1U : 0U;
+  return count;
+}
+
+nlohmann::json points_json(const std::vector<Point2D>& points) {
+  nlohmann::json array = nlohmann::json::array();
+  for (const Point2D& point : points) array.push_back({point.x_m, point.y_m});
+  return array;
+}
+
+}  // namespace
+
+std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds, const std::string& object) {
+  int seen = 0;
+  int last_corrected = 0;
+  bool last_needed_correction = false;
+  for (const RoundReport& round : rounds) {
+    if (round.object != object) continue;
+    ++seen;
+    last_needed_correction = round.corrections > 0 || !round.completed;
+    if (last_needed_correction) last_corrected = seen;
+  }
+  if (seen == 0 || last_needed_correction) return std::nullopt;
+  return last_corrected;
+}
+
+nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenario) {
+  const std::vector<RoundReport> rounds = all_rounds(summary);
+  const std::vector<std::string> objects =
+      summary.kind == ScenarioKind::circuit ? std::vector<std::string>{"none"} : std::vector<std::string>{"small", "big"};
+  nlohmann::json curve = nlohmann::json::object();
+  nlohmann::json free_after = nlohmann::json::object();
+  for (const std::string& object : objects) {
+    nlohmann::json corrections = nlohmann::json::array();
+    for (const RoundReport& round : rounds) {
+      if (round.object == object) corrections.push_back(round.corrections);
+    }
+    curve[object] = corrections;
+    free_after[object] = optional_json(correction_free_after(rounds, object));
+  }
+  std::uint32_t reproduction_corrections = 0;
+  for (const RoundReport& round : summary.reproduction) reproduction_corrections += round.corrections;
+  const auto& network = scenario.simulation().controller().navigator().network();
+  const double sim_time_s = scenario.simulation().time_s();
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(scenario.trajectory_hash()));
+  nlohmann::json rounds_json = nlohmann::json::array();
+  for (const RoundReport& round : rounds) rounds_json.push_back(round_json(round));
+  return {{"scenario", to_string(summary.kind)},
+          {"seed", summary.seed},
+          {"world", summary.world_file},
+          {"learning_rounds", summary.learning.size()},
+          {"learning_curve", curve},
+          {"correction_free_after_rounds", free_after},
+          {"reproduction", {{"rounds", summary.reproduction.size()}, {"corrections", reproduction_corrections}}},
+          {"place_cells", network.place_cells.size()},
+          {"contexts", network.contexts.size()},
+          {"landmark_prototypes", network.landmarks.size()},
+          {"contexts_changing_winner", contexts_changing_winner(scenario)},
+          {"corrections_total", scenario.teacher().corrections()},
+          {"sim_time_s", sim_time_s},
+          {"wall_time_s", summary.wall_time_s},
+          {"real_time_factor", summary.wall_time_s > 0.0 ? sim_time_s / summary.wall_time_s : 0.0},
+          {"trajectory_hash", hash},
+          {"rounds", rounds_json}};
+}
+
+nlohmann::json run_data_json(const SilScenario& scenario, const RunSummary& summary, const BasinMaps* basins,
+                             const PlaceField* place_field) {
+  const WorldDescription& world = scenario.simulation().world();
+  nlohmann::json blocks = nlohmann::json::array();
+  for (const Block& block : world.blocks) {
+    blocks.push_back({{"name", block.name}, {"x_m", block.x_m}, {"y_m", block.y_m}, {"size_x_m", block.size_x_m},
+                      {"size_y_m", block.size_y_m}, {"yaw_rad", block.yaw_rad},
+                      {"colour", {block.colour.red, block.colour.green, block.colour.blue}}});
+  }
+  const auto& network = scenario.simulation().controller().navigator().network();
+  nlohmann::json place_cells = nlohmann::json::array();
+  for (std::size_t i = 0; i < scenario.place_cells().size() && i < network.place_cells.size(); ++i) {
+    const Pose2D& at = scenario.place_cells()[i].recruited_at;
+    place_cells.push_back({{"index", i}, {"x_m", at.x_m}, {"y_m", at.y_m},
+                           {"orientation_rad", network.couples.orientation_rad(i)}});
+  }
+  nlohmann::json contexts = nlohmann::json::array();
+  for (std::size_t j = 0; j < scenario.contexts().size(); ++j) {
+    const ContextRecord& context = scenario.contexts()[j];
+    const bool known_cell = context.place_cell != kNone && static_cast<std::size_t>(context.place_cell) < place_cells.size();
+    contexts.push_back({{"index", j}, {"x_m", context.recruited_at.x_m}, {"y_m", context.recruited_at.y_m},
+                        {"place_cell", known_cell ? context.place_cell : -1},
+                        {"inhibits", network.inhibition.inhibited_count(j)},
+                        {"changed_winner_steps", context.changed_winner_steps}});
+  }
+  nlohmann::json data = {
+      {"scenario", to_string(summary.kind)},
+      {"seed", summary.seed},
+      {"world", {{"room_width_m", world.room_width_m}, {"room_depth_m", world.room_depth_m}, {"blocks", blocks}}},
+      {"place_cells", place_cells},
+      {"contexts", contexts},
+      {"trajectories",
+       {{"learning", points_json(scenario.learning_trajectory())},
+        {"reproduction", points_json(scenario.reproduction_trajectory())}}}};
+  if (basins != nullptr) {
+    constexpr std::array<const char*, 3> kNames{"open", "small", "big"};
+    nlohmann::json maps = nlohmann::json::object();
+    for (std::size_t state = 0; state < kNames.size(); ++state) {
+      nlohmann::json trajectories = nlohmann::json::array();
+      for (const auto& trajectory : (*basins)[state]) trajectories.push_back(points_json(trajectory));
+      maps[kNames[state]] = trajectories;
+    }
+    data["basins"] = maps;
+  }
+  if (place_field != nullptr && place_field->cell != kNone) {
+    data["place_field"] = {{"cell", place_field->cell},
+                           {"distance_m", place_field->distance_m},
+                           {"activity", place_field->activity},
+                           {"half_max_radius_m", place_field->half_max_radius_m}};
+  }
+  return data;
+}
+
+bool write_json(const std::string& path, const nlohmann::json& document, std::string& error) {
+  std::ofstream file(path);
+  if (!file) {
+    error = "cannot open " + path + " for writing";
+    return false;
+  }
+  file << document.dump(2) << '\n';
+  if (!file) {
+    error = "cannot write " + path;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace leash::sim

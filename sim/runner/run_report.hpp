@@ -1,0 +1,39 @@
+#pragma once
+// The two files a SIL run writes (docs/sil.md): result.json, the numbers (learning curve per object size, the
+// round after which no correction was needed, counts, speed), and run-data.json, what host/plots/leash_plot.py
+// draws the paper's figures from (docs/figures.md).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/runner/probes.hpp"
+#include "sim/runner/sil_scenario.hpp"
+
+namespace leash::sim {
+
+struct RunSummary {
+  ScenarioKind kind = ScenarioKind::pick_and_place;
+  std::uint64_t seed = 1;
+  std::string world_file;
+  std::vector<RoundReport> learning;
+  std::vector<RoundReport> reproduction;
+  double wall_time_s = 0.0;
+};
+
+/// Rounds of one object kind ("none", "small", "big") after which none needed a correction: the count of that
+/// kind's rounds up to and including its last corrected one (0: never corrected). nullopt when the kind's last
+/// round still needed a correction, or when there is no round of that kind.
+std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds, const std::string& object);
+
+nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenario);
+
+nlohmann::json run_data_json(const SilScenario& scenario, const RunSummary& summary, const BasinMaps* basins,
+                             const PlaceField* place_field);
+
+/// Writes `document` to `path` (pretty-printed); false with `error` set when the file cannot be written.
+bool write_json(const std::string& path, const nlohmann::json& document, std::string& error);
+
+}  // namespace leash::sim

@@ -1,0 +1,87 @@
+#include "sim/runner/sil_scenario.hpp"
+
+#include <bit>
+#include <stdexcept>
+
+namespace leash::sim {
+
+const char* to_string(ScenarioKind kind) {
+  return kind == ScenarioKind::circuit ? "circuit" : "pick-and-place";
+}
+
+SilScenario::SilScenario(const WorldDescription& world, const SimulationParameters& simulation,
+                         const SilScenarioParameters& parameters)
+    : parameters_(parameters),
+      simulation_(world, simulation),
+      teacher_(parameters.teacher),
+      circuit_(parameters.circuit),
+      pick_and_place_(world, parameters.pick_and_place) {
+  if (parameters.kind == ScenarioKind::pick_and_place && !pick_and_place_.valid()) {
+    throw std::runtime_error("pick-and-place needs blocks named " + parameters.pick_and_place.pick_block + ", " +
+                             parameters.pick_and_place.small_drop_block + " and " +
+                             parameters.pick_and_place.big_drop_block + " in the world");
+  }
+}
+
+Guidance SilScenario::guide() {
+  const Pose2D pose = simulation_.pose();
+  if (parameters_.kind == ScenarioKind::circuit) return circuit_.update(pose, GripperWidthClass::open);
+  // Objects alternate: the rounds started so far decide the next one (small first).
+  const ObjectSize next = pick_and_place_.rounds_completed() % 2 == 0 ? ObjectSize::small : ObjectSize::big;
+  return pick_and_place_.update(pose, simulation_.time_s(), next);
+}
+
+void SilScenario::step() {
+  const Guidance guidance = guide();
+  round_completed_ = round_completed_ || guidance.round_completed;
+  const float axis = teacher_.turn_axis(simulation_.pose().heading_rad, guidance.desired_heading_rad, simulation_.time_s());
+  simulation_.set_joystick(axis, guidance.press);
+  simulation_.step();
+  record();
+}
+
+void SilScenario::record() {
+  const Pose2D pose = simulation_.pose();
+  for (float value : {pose.x_m, pose.y_m, pose.heading_rad}) {
+    const auto bits = std::bit_cast<std::uint32_t>(value);
+    for (int byte = 0; byte < 4; ++byte) {
+      trajectory_hash_ = (trajectory_hash_ ^ ((bits >> (8 * byte)) & 0xFFU)) * 1099511628211ULL;
+    }
+  }
+  if (simulation_.time_s() >= next_sample_s_) {
+    next_sample_s_ = simulation_.time_s() + parameters_.trajectory_sample_period_s;
+    (reproducing_ ? reproduction_trajectory_ : learning_trajectory_).push_back({pose.x_m, pose.y_m});
+  }
+  const NavigatorState& state = simulation_.controller().navigator().state();
+  if (state.recruited_place_cell != kNone) place_cells_.push_back({pose});
+  if (state.evaluation.context.recruited) {
+    contexts_.push_back({{pose.x_m, pose.y_m}, state.raw_winner, 0});
+  }
+  const int active = state.evaluation.context.active;
+  if (reproducing_ && active != kNone && !state.interaction && state.competition.winner != state.raw_winner &&
+      static_cast<std::size_t>(active) < contexts_.size()) {
+    ++contexts_[static_cast<std::size_t>(active)].changed_winner_steps;
+  }
+}
+
+RoundReport SilScenario::run_round() {
+  RoundReport report;
+  report.round = ++rounds_;
+  const std::uint32_t corrections_before = teacher_.corrections();
+  const double end_s = simulation_.time_s() + parameters_.max_round_time_s;
+  if (parameters_.kind == ScenarioKind::circuit && rounds_ == 1) circuit_.restart_round();
+  // For pick-and-place, the first round starts with the approach to P and its first pick.
+  round_completed_ = false;
+  while (!round_completed_ && simulation_.time_s() < end_s) step();
+  report.completed = round_completed_;
+  if (parameters_.kind == ScenarioKind::pick_and_place) {
+    report.object = pick_and_place_.object() == ObjectSize::small ? "small" : "big";
+  }
+  report.corrections = teacher_.corrections() - corrections_before;
+  report.place_cells = simulation_.controller().navigator().network().place_cells.size();
+  report.contexts = simulation_.controller().navigator().network().contexts.size();
+  report.sim_time_s = simulation_.time_s();
+  return report;
+}
+
+}  // namespace leash::sim

@@ -1,0 +1,98 @@
+#pragma once
+// A software-in-the-loop scenario: the Simulation, a task, and the teacher who knows the task and the true pose.
+// Rounds are laps for `circuit` (the paper's first experiment) and pick-and-place rounds for `pick-and-place`
+// (the second: fetch at P, drop a small object at A and a big one at B, back to P; objects alternate small, big).
+// While it runs it records what the figures need: the trajectory, where each place cell and context was recruited,
+// and, in reproduction, how often each context changed the winning place cell.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/runner/simulation.hpp"
+#include "sim/teacher/circuit_task.hpp"
+#include "sim/teacher/heading_teacher.hpp"
+#include "sim/teacher/pick_and_place_task.hpp"
+
+namespace leash::sim {
+
+enum class ScenarioKind : std::uint8_t { circuit, pick_and_place };
+
+struct SilScenarioParameters {
+  ScenarioKind kind = ScenarioKind::pick_and_place;
+  HeadingTeacherParameters teacher;
+  /// The circuit: a counter-clockwise loop of 1.2 m around the room's centre, clear of the Fig. 4 blocks.
+  CircuitTaskParameters circuit{3.0F, 3.0F, 1.2F};
+  PickAndPlaceParameters pick_and_place;
+  double max_round_time_s = 300.0;       ///< a round not done by then is reported as not completed
+  double trajectory_sample_period_s = 0.25;
+};
+
+struct RoundReport {
+  int round = 0;
+  std::string object = "none";  ///< "none" (circuit), "small", "big"
+  std::uint32_t corrections = 0;
+  bool completed = false;
+  std::size_t place_cells = 0;
+  std::size_t contexts = 0;
+  double sim_time_s = 0.0;      ///< at the end of the round
+};
+
+struct Point2D {
+  float x_m = 0.0F;
+  float y_m = 0.0F;
+};
+
+struct PlaceCellRecord {
+  Pose2D recruited_at;  ///< ground truth where (and heading when) the cell was recruited
+};
+
+struct ContextRecord {
+  Point2D recruited_at;
+  int place_cell = kNone;                  ///< the raw winner it encodes
+  std::uint64_t changed_winner_steps = 0;  ///< reproduction steps where its inhibition changed the winner
+};
+
+class SilScenario {
+ public:
+  SilScenario(const WorldDescription& world, const SimulationParameters& simulation,
+              const SilScenarioParameters& parameters);
+
+  /// Runs one round (for pick-and-place the first call also drives the approach to P).
+  RoundReport run_round();
+  /// From now on, the trajectory goes to the reproduction record and winner changes are counted.
+  void start_reproduction() { reproducing_ = true; }
+
+  const Simulation& simulation() const { return simulation_; }
+  const HeadingTeacher& teacher() const { return teacher_; }
+  const std::vector<Point2D>& learning_trajectory() const { return learning_trajectory_; }
+  const std::vector<Point2D>& reproduction_trajectory() const { return reproduction_trajectory_; }
+  const std::vector<PlaceCellRecord>& place_cells() const { return place_cells_; }
+  const std::vector<ContextRecord>& contexts() const { return contexts_; }
+  /// FNV-1a over every control step's true pose: equal for equal runs, bit for bit.
+  std::uint64_t trajectory_hash() const { return trajectory_hash_; }
+
+ private:
+  Guidance guide();
+  void step();
+  void record();
+
+  SilScenarioParameters parameters_;
+  Simulation simulation_;
+  HeadingTeacher teacher_;
+  CircuitTask circuit_;
+  PickAndPlaceTask pick_and_place_;
+  int rounds_ = 0;
+  bool reproducing_ = false;
+  bool round_completed_ = false;
+  double next_sample_s_ = 0.0;
+  std::vector<Point2D> learning_trajectory_;
+  std::vector<Point2D> reproduction_trajectory_;
+  std::vector<PlaceCellRecord> place_cells_;
+  std::vector<ContextRecord> contexts_;
+  std::uint64_t trajectory_hash_ = 14695981039346656037ULL;
+};
+
+const char* to_string(ScenarioKind kind);
+
+}  // namespace leash::sim

@@ -1,0 +1,83 @@
+#pragma once
+// The lockstep runner: the simulator owns the clock and steps physics and the controller in turn, so a run is a
+// pure function of the world, the parameters and the seed, bit for bit, and goes as fast as the CPU allows.
+//
+// One control period (step()):
+//   snapshot = devices read at t  ->  command = controller.step(snapshot)  ->  devices commanded
+//   -> N physics ticks to t + 1/control_rate (each: body, clock, pan servo, gripper, then the camera's exposure)
+// The teacher (sim/runner/sil_scenario.hpp) sets the joystick before step(). Ground truth (pose()) is for the
+// teacher, the figures and the tests; the controller sees only its snapshot.
+
+#include <cstdint>
+#include <memory>
+
+#include "firmware/control/controller.hpp"
+#include "hal/robot_io.hpp"
+#include "sim/devices/sim_camera.hpp"
+#include "sim/devices/sim_clock.hpp"
+#include "sim/devices/sim_compass.hpp"
+#include "sim/devices/sim_gripper.hpp"
+#include "sim/devices/sim_joystick.hpp"
+#include "sim/devices/sim_pan_servo.hpp"
+#include "sim/devices/sim_ultrasonic.hpp"
+#include "sim/devices/sim_wheel_motors.hpp"
+#include "sim/physics/sim_physics.hpp"
+
+namespace leash::sim {
+
+struct SimulationParameters {
+  std::uint64_t seed = 1;          ///< every random stream (compass noise, camera noise) derives from it
+  int physics_ticks_per_control = 10;  ///< 200 Hz physics under the 20 Hz controller
+  double control_period_s = 0.05;
+  RobotBodyParameters robot;
+  SimCompassParameters compass;
+  SimUltrasonicParameters ultrasonic;
+  SimPanServoParameters pan_servo;
+  SimGripperParameters gripper;
+  SimCameraParameters camera;
+  ControllerParameters controller;
+};
+
+class Simulation {
+ public:
+  using RobotController = Controller<DefaultCapacity>;
+
+  /// Throws std::runtime_error when a wall picture's image cannot be read.
+  Simulation(const WorldDescription& world, const SimulationParameters& parameters);
+
+  /// One control period.
+  void step();
+
+  /// The teacher's hand on the joystick for the next step: turn axis, and a button held for that step only.
+  void set_joystick(float turn_axis, GripperAction press);
+  /// Ignore the wheel commands (measurements that need the robot to stand still while the controller runs).
+  void hold_wheels(bool hold) { hold_wheels_ = hold; }
+
+  double time_s() const { return clock_.now_s(); }
+  Pose2D pose() const { return physics_.robot().pose(); }
+  const ControllerCommand& command() const { return command_; }
+  const RobotController& controller() const { return *controller_; }
+  RobotController& mutable_controller() { return *controller_; }
+  const SimGripper& gripper() const { return gripper_; }
+  const SimCamera& camera() const { return camera_; }
+  const WorldDescription& world() const { return physics_.scene().world(); }
+  const SimulationParameters& parameters() const { return parameters_; }
+
+ private:
+  SimulationParameters parameters_;
+  SimPhysics physics_;
+  SimClock clock_;
+  SimWheelMotors wheels_;
+  SimCompass compass_;
+  SimUltrasonic ultrasonic_;
+  SimPanServo pan_servo_;
+  SimGripper gripper_;
+  SimJoystick joystick_;
+  SimCamera camera_;
+  hal::RobotIo io_;
+  std::unique_ptr<RobotController> controller_;
+  ControllerCommand command_;
+  bool hold_wheels_ = false;
+};
+
+}  // namespace leash::sim

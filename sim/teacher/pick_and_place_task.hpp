@@ -1,0 +1,64 @@
+#pragma once
+// The paper's second experiment (Sec. III, Fig. 1 and 4): fetch an object at the white block P, drop a small one
+// at the red block A and a big one at the blue block B, come back to P. The objects are simulated by the gripper
+// state, as in the paper. The teacher heads for the current block; once the robot has stayed at it for a dwell
+// time it presses the gripper button (close small / close big at P, open at A or B) and heads for the next.
+// A round runs from one pick at P to the arrival back at P; the first approach to P is not a round.
+
+#include <cstdint>
+#include <string>
+
+#include "sim/geometry/pose.hpp"
+#include "sim/teacher/guidance.hpp"
+#include "sim/world/world_description.hpp"
+
+namespace leash::sim {
+
+enum class ObjectSize : std::uint8_t { small, big };
+
+struct PickAndPlaceParameters {
+  std::string pick_block = "P";
+  std::string small_drop_block = "A";
+  std::string big_drop_block = "B";
+  /// At a block when the robot's centre is this close to the block's centre (block half-size 0.15 m, robot radius
+  /// 0.12 m and the controller's stop range 0.2 m put a robot stopped in front of it at about 0.47 m).
+  float arrival_distance_m = 0.60F;
+  float dwell_s = 1.0F;  ///< stay this long at a block before the gripper button is pressed
+};
+
+enum class PickAndPlacePhase : std::uint8_t { to_pick, to_drop, to_return };
+
+class PickAndPlaceTask {
+ public:
+  /// Fails (valid() false) when the world lacks one of the three blocks.
+  PickAndPlaceTask(const WorldDescription& world, const PickAndPlaceParameters& parameters = {});
+
+  bool valid() const { return valid_; }
+  /// What the teacher should do now. `next_object` is the size to pick at the next visit to P.
+  Guidance update(const Pose2D& pose, double time_s, ObjectSize next_object);
+
+  PickAndPlacePhase phase() const { return phase_; }
+  /// The object held (or to be dropped) in the current round.
+  ObjectSize object() const { return object_; }
+  int rounds_completed() const { return rounds_completed_; }
+
+ private:
+  struct Place {
+    float x_m = 0.0F;
+    float y_m = 0.0F;
+  };
+  const Place& target() const;
+
+  PickAndPlaceParameters parameters_;
+  bool valid_ = false;
+  Place pick_;
+  Place small_drop_;
+  Place big_drop_;
+  PickAndPlacePhase phase_ = PickAndPlacePhase::to_pick;
+  ObjectSize object_ = ObjectSize::small;
+  bool arrived_ = false;
+  double arrived_since_s_ = 0.0;
+  int rounds_completed_ = 0;
+};
+
+}  // namespace leash::sim

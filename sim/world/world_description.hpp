@@ -1,0 +1,70 @@
+#pragma once
+// What a world file describes: a rectangular room whose walls carry pictures, coloured blocks standing in it, and
+// where the robot starts. Plain data: sim/world/world_file.hpp reads it from YAML, the physics and the camera
+// build on it. Frame: x east, y north, z up, metres; angles counter-clockwise from +x (the compass frame).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace leash::sim {
+
+struct RgbColour {
+  std::uint8_t red = 255;
+  std::uint8_t green = 255;
+  std::uint8_t blue = 255;
+};
+
+/// The four walls, seen from inside the room. A position "along" a wall runs from its left end to its right end
+/// as seen by someone facing it from inside.
+enum class Wall : std::uint8_t { south = 0, east = 1, north = 2, west = 3 };
+
+/// A gray picture hung on a wall: generated from `seed` (abstract shapes), or read from a binary PGM file.
+struct WallPicture {
+  Wall wall = Wall::north;
+  float along_m = 0.0F;     ///< left edge, from the wall's left end
+  float width_m = 1.0F;
+  float bottom_m = 0.2F;    ///< lower edge above the floor
+  float height_m = 0.8F;
+  std::uint64_t seed = 1;   ///< used when image_file is empty
+  std::string image_file;   ///< a binary PGM (P5), relative to the world file's folder
+};
+
+struct Block {
+  std::string name;          ///< "P", "A", "B": the places a task refers to
+  RgbColour colour;
+  float x_m = 0.0F;          ///< centre
+  float y_m = 0.0F;
+  float size_x_m = 0.3F;     ///< extent along x before yaw
+  float size_y_m = 0.3F;
+  float height_m = 0.4F;
+  float yaw_rad = 0.0F;
+};
+
+struct RobotStart {
+  float x_m = 0.0F;
+  float y_m = 0.0F;
+  float heading_rad = 0.0F;
+};
+
+struct WorldDescription {
+  float room_width_m = 6.0F;    ///< x from 0 to width
+  float room_depth_m = 6.0F;    ///< y from 0 to depth
+  float wall_height_m = 1.5F;
+  std::uint8_t wall_gray = 150;   ///< bare wall between pictures
+  std::uint8_t floor_gray = 90;
+  std::uint8_t ceiling_gray = 200;
+  std::vector<WallPicture> pictures;
+  std::vector<Block> blocks;
+  RobotStart start;
+
+  /// The block called `name`, or nullptr.
+  const Block* block(const std::string& name) const {
+    for (const Block& candidate : blocks) {
+      if (candidate.name == name) return &candidate;
+    }
+    return nullptr;
+  }
+};
+
+}  // namespace leash::sim

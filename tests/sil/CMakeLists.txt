@@ -1,0 +1,3 @@
+# Software-in-the-loop tests on the Bullet virtual platform (ctest label sil).
+add_subdirectory(physics)
+add_subdirectory(render)
