@@ -35,7 +35,7 @@ target_link_libraries(leash_sim_devices PUBLIC leash_sim_physics leash_hal PRIVA
 
 # The camera: the ray-cast renderer (render/) and the hal::Camera on it (devices/sim_camera), which needs the
 # renderer and nothing of the other devices; its noise table is drawn with devices/gaussian_noise.
-add_library(leash_sim_render STATIC render/camera_renderer.cpp render/wall_coordinates.cpp render/pixel_noise.cpp
+add_library(leash_sim_render STATIC render/camera_renderer.cpp render/mipmapped_texture.cpp render/wall_coordinates.cpp render/pixel_noise.cpp
   devices/sim_camera.cpp)
 target_include_directories(leash_sim_render PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_sim_render PUBLIC leash_sim_physics leash_sim_world leash_sim_devices leash_hal

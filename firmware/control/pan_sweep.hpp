@@ -38,15 +38,16 @@ class PanSweep {
   }
 
   /// Moves to the next angle; returns true when that shot completed a panorama (K shots since the last one).
+  /// A panorama is one pass across the K angles; the next pass starts where this one ended, shooting the end
+  /// angle again without moving, so every panorama covers every angle once.
   bool advance() {
     const std::size_t count = parameters_.angle_count;
-    if (count > 1) {
-      if (forward_ && position_ + 1 == count) forward_ = false;
-      else if (!forward_ && position_ == 0) forward_ = true;
+    if (++shots_ < count) {
       position_ = forward_ ? position_ + 1 : position_ - 1;
+      return false;
     }
-    if (++shots_ < count) return false;
     shots_ = 0;
+    forward_ = !forward_;
     return true;
   }
 

@@ -11,7 +11,7 @@
 //   header           52 bytes, network_header.hpp
 //   prototypes       prototype_count x 256 f32 in [0, 1]                       LandmarkMemory
 //   place cells      place_cell_count x {                                      PlaceCells, Couples
-//                      u16 n <= landmarks_per_panorama
+//                      u16 n <= landmarks_per_place
 //                      n x { u16 prototype < prototype_count, u8 azimuth neuron < 72 }
 //                      f32 orientation_rad, finite }
 //   context weights  context_count x context_inputs f32, finite: w^C_jk with k fastest
@@ -47,7 +47,7 @@ template <class Capacity>
 inline constexpr std::size_t max_encoded_size =
     network_format::kHeaderBytes + Capacity::landmark_prototypes * network_format::kPrototypeBytes +
     Capacity::place_cells * (network_format::kLandmarkCountBytes +
-                             Capacity::landmarks_per_panorama * network_format::kStoredLandmarkBytes +
+                             Capacity::landmarks_per_place * network_format::kStoredLandmarkBytes +
                              network_format::kFloatBytes) +
     Capacity::contexts * (context_input_size<Capacity> + Capacity::place_cells + 1) * network_format::kFloatBytes +
     network_format::kCrcBytes;
@@ -58,7 +58,7 @@ template <class Capacity>
 constexpr void check_capacity_fits_format() {
   static_assert(Capacity::landmark_prototypes <= std::numeric_limits<std::uint16_t>::max() + 1U,
                 "prototype indices are stored as u16");
-  static_assert(Capacity::landmarks_per_panorama <= std::numeric_limits<std::uint16_t>::max(),
+  static_assert(Capacity::landmarks_per_place <= std::numeric_limits<std::uint16_t>::max(),
                 "a place cell's landmark count is stored as u16");
   static_assert(max_encoded_size<Capacity> <= std::numeric_limits<std::uint32_t>::max(),
                 "the file size is stored as u32");
@@ -93,7 +93,7 @@ DecodeStatus walk_place_cell(ByteReader& reader, std::size_t cell, std::uint32_t
                              Network<Capacity>* target) {
   std::uint16_t landmark_count = 0;
   if (!reader.read(landmark_count)) return DecodeStatus::size_mismatch;
-  if (landmark_count > Capacity::landmarks_per_panorama) return DecodeStatus::count_exceeds_capacity;
+  if (landmark_count > Capacity::landmarks_per_place) return DecodeStatus::count_exceeds_capacity;
   if (target != nullptr) target->place_cells.mutable_cell(cell).resize(landmark_count);
   for (std::size_t l = 0; l < landmark_count; ++l) {
     typename PlaceCells<Capacity>::StoredLandmark stored;

@@ -19,7 +19,7 @@ void for_each_field(Header& header, Visit visit) {
   visit(kPlaceCellCapacityOffset, header.capacities.place_cells);
   visit(kPrototypeCapacityOffset, header.capacities.landmark_prototypes);
   visit(kContextCapacityOffset, header.capacities.contexts);
-  visit(kLandmarksPerPanoramaOffset, header.capacities.landmarks_per_panorama);
+  visit(kLandmarksPerPlaceOffset, header.capacities.landmarks_per_place);
   visit(kLocalViewSizeOffset, header.capacities.local_view_size);
   visit(kContextInputsOffset, header.capacities.context_inputs);
   visit(kPrototypeCountOffset, header.counts.prototypes);

@@ -9,7 +9,7 @@
 //       16     4  capacity: place cells
 //       20     4  capacity: landmark prototypes
 //       24     4  capacity: contexts
-//       28     4  capacity: landmarks per panorama
+//       28     4  capacity: landmarks per place  
 //       32     4  LocalView::kSize (values per prototype)
 //       36     4  context input size (place cells + 2 obstacle + 3 gripper neurons)
 //       40     4  count in use: landmark prototypes
@@ -37,7 +37,7 @@ struct FormatCapacities {
   std::uint32_t place_cells = 0;
   std::uint32_t landmark_prototypes = 0;
   std::uint32_t contexts = 0;
-  std::uint32_t landmarks_per_panorama = 0;
+  std::uint32_t landmarks_per_place = 0;
   std::uint32_t local_view_size = 0;
   std::uint32_t context_inputs = 0;
 
@@ -49,7 +49,7 @@ inline constexpr FormatCapacities format_capacities = {
     static_cast<std::uint32_t>(Capacity::place_cells),
     static_cast<std::uint32_t>(Capacity::landmark_prototypes),
     static_cast<std::uint32_t>(Capacity::contexts),
-    static_cast<std::uint32_t>(Capacity::landmarks_per_panorama),
+    static_cast<std::uint32_t>(Capacity::landmarks_per_place),
     static_cast<std::uint32_t>(LocalView::kSize),
     static_cast<std::uint32_t>(context_input_size<Capacity>),
 };
@@ -78,7 +78,7 @@ inline constexpr std::size_t kSizeOffset = 12;
 inline constexpr std::size_t kPlaceCellCapacityOffset = 16;
 inline constexpr std::size_t kPrototypeCapacityOffset = 20;
 inline constexpr std::size_t kContextCapacityOffset = 24;
-inline constexpr std::size_t kLandmarksPerPanoramaOffset = 28;
+inline constexpr std::size_t kLandmarksPerPlaceOffset = 28;
 inline constexpr std::size_t kLocalViewSizeOffset = 32;
 inline constexpr std::size_t kContextInputsOffset = 36;
 inline constexpr std::size_t kPrototypeCountOffset = 40;

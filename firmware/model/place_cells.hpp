@@ -39,7 +39,7 @@ template <class Capacity>
 class PlaceCells {
  public:
   static constexpr std::size_t kCapacity = Capacity::place_cells;
-  static constexpr std::size_t kLandmarksPerPlace = Capacity::landmarks_per_panorama;
+  static constexpr std::size_t kLandmarksPerPlace = Capacity::landmarks_per_place;
 
   struct StoredLandmark {
     std::uint16_t prototype = 0;
@@ -55,13 +55,15 @@ class PlaceCells {
   bool full() const { return cells_.full(); }
   const Cell& cell(std::size_t index) const { return cells_[index]; }
 
-  /// Recruits a place cell on `panorama`, learning a prototype for each landmark. Landmarks that find no room
-  /// in a full prototype memory are left out of the cell. On success `index` is the new cell.
+  /// Recruits a place cell on the N_L most salient landmarks of `panorama` (which lists the strongest first),
+  /// learning a prototype for each. Landmarks that find no room in a full prototype memory are left out of the
+  /// cell. On success `index` is the new cell.
   PlaceRecruitment recruit(const Panorama<Capacity>& panorama, LandmarkMemory<Capacity>& landmarks, int& index) {
     index = kNone;
     if (cells_.full()) return PlaceRecruitment::place_cells_full;
     Cell cell;
     for (const Landmark& landmark : panorama) {
+      if (cell.full()) break;
       const int prototype = landmarks.learn(landmark.view);
       if (prototype == kNone) continue;
       cell.push_back({static_cast<std::uint16_t>(prototype), azimuth_neuron(landmark.azimuth_rad)});
@@ -119,8 +121,8 @@ class PlaceCells {
   AzimuthTuning tuning_;
   BoundedVector<Cell, kCapacity> cells_;
   /// recognition_[m][p]: soft recognition of prototype p by the current panorama's landmark m.
-  std::array<std::array<float, Capacity::landmark_prototypes>, kLandmarksPerPlace> recognition_{};
-  std::array<std::uint8_t, kLandmarksPerPlace> current_neurons_{};
+  std::array<std::array<float, Capacity::landmark_prototypes>, Capacity::landmarks_per_panorama> recognition_{};
+  std::array<std::uint8_t, Capacity::landmarks_per_panorama> current_neurons_{};
 };
 
 }  // namespace leash

@@ -32,6 +32,9 @@ class SimGripper final : public hal::Gripper {
   /// Moves the jaws on by dt_s; the lockstep runner calls it with every physics step.
   void step(float dt_s) noexcept;
 
+  /// Ground truth: the opening of the jaws now.
+  float width_m() const noexcept { return width_m_; }
+
  private:
   const hal::Clock& clock_;
   SimGripperParameters parameters_;

@@ -22,6 +22,9 @@ std::uint8_t to_gray_level(float value) {
   return static_cast<std::uint8_t>(std::clamp(value, 0.0F, 255.0F) + 0.5F);
 }
 
+/// Below this cosine between a column's ray and a wall's normal the footprint stops growing: grazing views.
+constexpr float kMinIncidence = 0.2F;
+
 }  // namespace
 
 CameraRenderer::CameraRenderer(const BulletScene& scene, const CameraRendererParameters& parameters)
@@ -41,10 +44,11 @@ CameraRenderer::CameraRenderer(const BulletScene& scene, const CameraRendererPar
   // Reserved first: the placed pictures point into this vector.
   textures_.reserve(world.pictures.size());
   for (const WallPicture& picture : world.pictures) {
-    textures_.push_back(picture_texture(picture));
+    textures_.emplace_back(picture_texture(picture));
+    const MipmappedTexture& texture = textures_.back();
     pictures_[static_cast<std::size_t>(picture.wall)].push_back(
         {picture.along_m, picture.along_m + picture.width_m, picture.bottom_m, picture.bottom_m + picture.height_m,
-         &textures_.back()});
+         &texture, static_cast<float>(texture.base().width_px) / picture.width_m});
   }
 
   for (const Block& block : world.blocks) {
@@ -144,6 +148,10 @@ void CameraRenderer::collect_surfaces(const CameraPose& pose, float direction_x,
       surface.along_m =
           along_wall_m(world, wall, pose.x_m + distance_m * direction_x, pose.y_m + distance_m * direction_y);
       surface.pictures = &pictures_[index];
+      // A pixel spans depth / f of wall facing it, more where the wall is seen at a slant.
+      const bool faces_y = wall == Wall::south || wall == Wall::north;
+      const float incidence = std::max(std::fabs(faces_y ? direction_y : direction_x), kMinIncidence);
+      surface.metres_per_pixel = distance_m * depth_per_distance / (GrayImage::focal_length_px() * incidence);
     } else {
       const BlockLook& block = blocks_[index];
       const FootprintCrossing crossing = cross_footprint(block, pose.x_m, pose.y_m, direction_x, direction_y);
@@ -173,7 +181,7 @@ float CameraRenderer::wall_gray(const ColumnSurface& wall, float z_m) {
         z_m < picture.top_m) {
       const float u = (wall.along_m - picture.left_m) / (picture.right_m - picture.left_m);
       const float v = (z_m - picture.bottom_m) / (picture.top_m - picture.bottom_m);
-      return static_cast<float>(picture.texture->sample(u, v));
+      return picture.texture->sample(u, v, wall.metres_per_pixel * picture.texels_per_m);
     }
   }
   return wall.gray;

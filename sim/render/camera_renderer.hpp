@@ -21,6 +21,7 @@
 #include "firmware/io/gray_image.hpp"
 #include "sim/physics/bullet_scene.hpp"
 #include "sim/render/pixel_noise.hpp"
+#include "sim/render/mipmapped_texture.hpp"
 #include "sim/world/textures.hpp"
 #include "sim/world/world_description.hpp"
 
@@ -75,7 +76,8 @@ class CameraRenderer {
     float right_m = 0.0F;
     float bottom_m = 0.0F;
     float top_m = 0.0F;
-    const GrayTexture* texture = nullptr;
+    const MipmappedTexture* texture = nullptr;
+    float texels_per_m = 0.0F;  ///< along the wall, at the texture's finest level
   };
 
   /// What the renderer needs of a block: its footprint (where a ray enters it, through which face, and where it
@@ -100,6 +102,7 @@ class CameraRenderer {
     float gray = 0.0F;          ///< a block's shaded face, a wall's bare gray
     float top_gray = 0.0F;      ///< a block's top face
     float along_m = 0.0F;       ///< walls: where the ray meets it, along the wall
+    float metres_per_pixel = 0.0F;  ///< walls: the width of wall one pixel sees there (for texture filtering)
     const std::vector<PlacedPicture>* pictures = nullptr;  ///< walls: the pictures on that wall; blocks: nullptr
   };
 
@@ -125,7 +128,7 @@ class CameraRenderer {
   PixelNoise noise_;
   btVector3 light_direction_{0, 0, 1};  ///< unit vector toward the light
   float ray_height_m_ = 0.0F;  ///< where the column rays run: low enough to cross every wall and block
-  std::vector<GrayTexture> textures_;                    ///< one per WorldDescription::pictures, same order
+  std::vector<MipmappedTexture> textures_;                    ///< one per WorldDescription::pictures, same order
   std::array<std::vector<PlacedPicture>, 4> pictures_;   ///< indexed by Wall
   std::vector<BlockLook> blocks_;                        ///< one per WorldDescription::blocks, same order
   std::array<float, GrayImage::kWidth_px> column_cos_{}; ///< cos and sin of each column's angle off the axis

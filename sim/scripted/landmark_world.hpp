@@ -4,6 +4,7 @@
 // nearest landmarks, their signature and their azimuth seen from the robot's position: exactly what the vision
 // would deliver, without the vision, so the model can be tested on its own.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct LandmarkWorldParameters {
   std::uint64_t seed = 1;       ///< signatures are drawn from this
   /// Azimuth noise of each rendered landmark, standard deviation (compass and pixel noise).
   float azimuth_noise_rad = 0.01F;
+  /// A panorama holds at most this many landmarks, the nearest: what a camera picks out of a room.
+  std::size_t visible_landmarks = 32;
 };
 
 struct WorldLandmark {
@@ -32,13 +35,14 @@ class LandmarkWorld {
  public:
   explicit LandmarkWorld(const LandmarkWorldParameters& parameters = {});
 
-  /// The kMax nearest landmarks (nearest = most salient), signature and azimuth from `pose`. `noise_seed` makes
-  /// the azimuth noise reproducible per call.
+  /// The nearest landmarks (nearest = most salient; at most visible_landmarks and kMax), signature and azimuth
+  /// from `pose`. `noise_seed` makes the azimuth noise reproducible per call.
   template <std::size_t kMax>
   void render(const Pose2D& pose, std::uint64_t noise_seed, BoundedVector<Landmark, kMax>& panorama) const {
     panorama.clear();
     order_by_distance(pose);
-    for (std::size_t n = 0; n < order_.size() && !panorama.full(); ++n) panorama.push_back(rendered(pose, order_[n], noise_seed));
+    const std::size_t visible = order_.size() < parameters_.visible_landmarks ? order_.size() : parameters_.visible_landmarks;
+    for (std::size_t n = 0; n < visible && !panorama.full(); ++n) panorama.push_back(rendered(pose, order_[n], noise_seed));
   }
 
   /// Distance from the pose to the room's wall straight ahead: what the ultrasonic sensor would measure.

@@ -271,13 +271,7 @@ std::string WorldFileError::describe() const {
 
 WorldLoad parse_world(const std::string& yaml_text, const std::string& source_name, const std::string& base_directory) {
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
-    if (documents.empty()) return failure(source_name, 0, "", "the file holds no YAML document (is it empty?)");
-    if (documents.size() > 1) {
-      return failure(source_name, line_of(documents[1], 0), "",
-                     "expected one YAML document, found " + std::to_string(documents.size()));
-    }
-    return WorldLoad(read_world(documents.front(), base_directory));
+    return WorldLoad(read_world(load_single_document(yaml_text), base_directory));
   } catch (const FieldError& error) {
     return failure(source_name, error.line, error.field, error.message);
   } catch (const YAML::Exception& error) {

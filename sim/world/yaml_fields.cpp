@@ -1,10 +1,13 @@
 #include "sim/world/yaml_fields.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <sstream>
 #include <system_error>
 
 namespace leash::sim {
@@ -46,7 +49,44 @@ std::string joined(std::initializer_list<std::string_view> words) {
   return text;
 }
 
+/// Notes where each document starts and ignores the rest: enough to count documents without building them.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 }  // namespace
+
+YAML::Node load_single_document(const std::string& text) {
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentStarts starts;
+  // Two documents are enough to know there are too many; stopping there also bounds yaml-cpp's endless loop.
+  while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+  }
+  if (starts.marks.empty()) throw FieldError{0, "", "the file holds no YAML document (is it empty?)"};
+  if (starts.marks.size() > 1) {
+    const YAML::Mark& second = starts.marks[1];
+    // A second document starting where the first did is yaml-cpp stuck on a character it cannot place.
+    if (second.pos == starts.marks[0].pos) {
+      const std::size_t position = static_cast<std::size_t>(second.pos);
+      const std::string character = position < text.size() ? text.substr(position, 1) : std::string();
+      throw FieldError{second.line + 1, "", "unexpected '" + character + "' where a value should start"};
+    }
+    throw FieldError{second.line + 1, "", "expected one YAML document, found a second one here"};
+  }
+  return YAML::Load(text);
+}
 
 int line_of(const YAML::Node& node, int fallback) {
   const YAML::Mark mark = node.Mark();

@@ -29,6 +29,11 @@ struct Field {
   int line = 0;      ///< 1-based: the line of its key, or of the value itself in a sequence
 };
 
+/// The single YAML document of `text`. Throws FieldError (without a field) when the text holds no document or
+/// more than one, and YAML::Exception on a syntax error. Use it instead of YAML::LoadAll, which in yaml-cpp 0.7
+/// never returns on some malformed input (a stray ',', jbeder/yaml-cpp#1040) and allocates until memory runs out.
+YAML::Node load_single_document(const std::string& text);
+
 /// The 1-based line of a node, or `fallback` when yaml-cpp has no position for it (an empty value).
 int line_of(const YAML::Node& node, int fallback);
 

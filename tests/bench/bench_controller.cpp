@@ -70,14 +70,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   const auto& network = navigator->network();
-  std::printf("network at capacity: %zu place cells, %zu prototypes, %zu contexts (N_L = %zu)\n",
-              network.place_cells.size(), network.landmarks.size(), network.contexts.size(),
+  std::printf("network at capacity: %zu place cells, %zu prototypes, %zu contexts (N_L = %zu per place, %zu per "
+              "panorama)\n",
+              network.place_cells.size(), network.landmarks.size(), network.contexts.size(), Full::landmarks_per_place,
               Full::landmarks_per_panorama);
   std::printf("footprint: Controller<DefaultCapacity> %zu bytes, of which Network %zu bytes\n",
               sizeof(Controller<Full>), sizeof(Network<Full>));
 
-  // A panorama the full network recognises, so place cells, contexts and inhibition all carry real activity.
-  const Panorama<Full> panorama = leash::test::synthetic_panorama<Full>(3, recipe);
+  // A full panorama the network recognises, so place cells, contexts and inhibition all carry real activity.
+  const Panorama<Full> panorama = leash::test::synthetic_panorama<Full>(3, recipe, Full::landmarks_per_panorama);
   NavigatorInput input;
   input.range_m = 1.0F;
   navigator->step(input, &panorama);

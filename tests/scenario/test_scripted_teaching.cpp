@@ -20,7 +20,8 @@ struct ScenarioCapacity {
   static constexpr std::size_t place_cells = 128;
   static constexpr std::size_t landmark_prototypes = 64;
   static constexpr std::size_t contexts = 256;
-  static constexpr std::size_t landmarks_per_panorama = 32;
+  static constexpr std::size_t landmarks_per_panorama = 96;
+  static constexpr std::size_t landmarks_per_place = 32;
 };
 using Scenario = ScriptedScenario<ScenarioCapacity>;
 using TestNavigator = Navigator<ScenarioCapacity>;

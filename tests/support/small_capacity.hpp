@@ -10,6 +10,7 @@ struct SmallCapacity {
   static constexpr std::size_t landmark_prototypes = 16;
   static constexpr std::size_t contexts = 4;
   static constexpr std::size_t landmarks_per_panorama = 4;
+  static constexpr std::size_t landmarks_per_place = 4;
 };
 
 }  // namespace leash::test

@@ -14,7 +14,7 @@ namespace leash::test {
 /// What to learn; different seeds give networks that differ in every field.
 struct NetworkRecipe {
   std::size_t place_cells = 0;
-  /// Views a panorama's landmarks are drawn from: fewer than place_cells x landmarks_per_panorama makes cells
+  /// Views a panorama's landmarks are drawn from: fewer than place_cells x landmarks_per_place makes cells
   /// share prototypes, as on a robot that sees one landmark from several places.
   std::size_t distinct_views = 0;
   std::size_t contexts = 0;
@@ -33,11 +33,13 @@ inline LocalView synthetic_view(std::uint32_t seed) {
   return view;
 }
 
+/// The panorama cell `cell` is recruited on: `landmarks` of them (as many as a place cell stores, by default).
 template <class Capacity>
-Panorama<Capacity> synthetic_panorama(std::size_t cell, const NetworkRecipe& recipe) {
+Panorama<Capacity> synthetic_panorama(std::size_t cell, const NetworkRecipe& recipe,
+                                      std::size_t landmarks = Capacity::landmarks_per_place) {
   Panorama<Capacity> panorama;
-  for (std::size_t m = 0; m < Capacity::landmarks_per_panorama; ++m) {
-    const std::size_t view = (cell * Capacity::landmarks_per_panorama + m) % recipe.distinct_views;
+  for (std::size_t m = 0; m < landmarks; ++m) {
+    const std::size_t view = (cell * Capacity::landmarks_per_place + m) % recipe.distinct_views;
     const auto azimuth_step = static_cast<float>((cell * 37 + m * 53 + recipe.seed) % 72);
     panorama.push_back({synthetic_view(recipe.seed * 100003U + static_cast<std::uint32_t>(view)),
                         azimuth_step * kAzimuthNeuronWidth_rad, 1.0F});

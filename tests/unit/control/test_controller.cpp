@@ -18,7 +18,8 @@ struct RigCapacity {
   static constexpr std::size_t place_cells = 16;
   static constexpr std::size_t landmark_prototypes = 256;
   static constexpr std::size_t contexts = 16;
-  static constexpr std::size_t landmarks_per_panorama = 32;
+  static constexpr std::size_t landmarks_per_panorama = 96;
+  static constexpr std::size_t landmarks_per_place = 32;
 };
 using RigController = Controller<RigCapacity>;
 
@@ -55,7 +56,8 @@ TEST_CASE("the pan sweep goes back and forth and completes a panorama every K sh
   parameters.angle_count = 3;
   parameters.angles_rad = {-1.0F, 0.0F, 1.0F};
   PanSweep sweep(parameters);
-  const float expected[] = {-1.0F, 0.0F, 1.0F, 0.0F, -1.0F, 0.0F, 1.0F};
+  // Each panorama is one pass over the three angles; the next pass starts on the angle the last one ended on.
+  const float expected[] = {-1.0F, 0.0F, 1.0F, 1.0F, 0.0F, -1.0F, -1.0F};
   int panoramas = 0;
   for (float angle : expected) {
     CHECK(sweep.target_rad() == angle);

@@ -129,7 +129,7 @@ TEST_CASE("Another file format is refused by its magic or its version") {
 TEST_CASE("A file written with other capacities is refused, even with a correct CRC") {
   RunningNetwork running;
   for (const std::size_t offset : {kPlaceCellCapacityOffset, kPrototypeCapacityOffset, kContextCapacityOffset,
-                                   kLandmarksPerPanoramaOffset, kLocalViewSizeOffset, kContextInputsOffset}) {
+                                   kLandmarksPerPlaceOffset, kLocalViewSizeOffset, kContextInputsOffset}) {
     FileUnderTest file;
     INFO("capacity field at " << offset);
     overwrite(file.bytes, offset, load_le<std::uint32_t>(std::span<const std::uint8_t>(file.bytes), offset) + 1U);
@@ -157,7 +157,7 @@ TEST_CASE("Counts over capacity are refused, even with a correct CRC") {
   }
   SECTION("a place cell with more landmarks than a panorama holds") {
     FileUnderTest file;
-    const auto too_many = static_cast<std::uint16_t>(SmallCapacity::landmarks_per_panorama + 1);
+    const auto too_many = static_cast<std::uint16_t>(SmallCapacity::landmarks_per_place + 1);
     overwrite(file.bytes, file.first_cell_offset(), too_many);
     reseal(file.bytes);
     running.expect_rejected(file.bytes, DecodeStatus::count_exceeds_capacity);

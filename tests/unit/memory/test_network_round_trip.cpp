@@ -87,7 +87,7 @@ TEST_CASE("The header holds its fields at the documented offsets") {
   CHECK(u32_at(kPlaceCellCapacityOffset) == SmallCapacity::place_cells);
   CHECK(u32_at(kPrototypeCapacityOffset) == SmallCapacity::landmark_prototypes);
   CHECK(u32_at(kContextCapacityOffset) == SmallCapacity::contexts);
-  CHECK(u32_at(kLandmarksPerPanoramaOffset) == SmallCapacity::landmarks_per_panorama);
+  CHECK(u32_at(kLandmarksPerPlaceOffset) == SmallCapacity::landmarks_per_place);
   CHECK(u32_at(kLocalViewSizeOffset) == LocalView::kSize);
   CHECK(u32_at(kContextInputsOffset) == context_input_size<SmallCapacity>);
   CHECK(u32_at(kPrototypeCountOffset) == kRecipeA.distinct_views);
@@ -96,7 +96,7 @@ TEST_CASE("The header holds its fields at the documented offsets") {
   CHECK(u32_at(bytes.size() - kCrcBytes) == crc32(view.first(bytes.size() - kCrcBytes)));
   // The first place cell follows the prototypes: its landmark count, then its first (prototype, azimuth) pair.
   const std::size_t first_cell = kHeaderBytes + kRecipeA.distinct_views * kPrototypeBytes;
-  CHECK(load_le<std::uint16_t>(view, first_cell) == SmallCapacity::landmarks_per_panorama);
+  CHECK(load_le<std::uint16_t>(view, first_cell) == SmallCapacity::landmarks_per_place);
   CHECK(load_le<std::uint16_t>(view, first_cell + kLandmarkCountBytes) == network.place_cells.cell(0)[0].prototype);
   CHECK(view[first_cell + kLandmarkCountBytes + 2] == network.place_cells.cell(0)[0].azimuth_neuron);
 }

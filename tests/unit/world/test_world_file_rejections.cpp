@@ -202,6 +202,7 @@ TEST_CASE("broken YAML gives an error with a line, not a crash") {
       "version: 1\nroom:\n  width_m: 6\n    depth_m: 5\n",
       "version: 1\nblocks: [[[\n",
       "version: 1\nroom: \"unterminated\n",
+      "# a stray comma, which sends yaml-cpp 0.7's LoadAll into an endless loop\n, version: 1\n",
   };
   for (const std::string& text : texts) {
     INFO(text);
@@ -224,6 +225,6 @@ TEST_CASE("an empty file and a file of several documents are rejected") {
   CHECK_THAT(empty.error().message, Contains("no YAML document"));
   const WorldLoad two = parse_world(kSmallRoomHead + "---\n" + kSmallRoomHead, "two.yaml", "");
   REQUIRE_FALSE(two.ok());
-  CHECK_THAT(two.error().message, Contains("expected one YAML document, found 2"));
-  CHECK(two.error().line == 5);
+  CHECK_THAT(two.error().message, Contains("expected one YAML document, found a second one here"));
+  CHECK(two.error().line == 4);
 }

@@ -1,0 +1,8 @@
+leash_add_test(test_sil_scenarios LABEL sil SOURCES test_sil_scenarios.cpp LIBRARIES leash_sim_runner leash_sim_world)
+target_compile_definitions(test_sil_scenarios PRIVATE LEASH_WORLDS_DIR="${LEASH_SOURCE_ROOT}/sim/worlds")
+
+# The command line names the field and the line of a bad world file, and refuses to run.
+add_test(NAME leash_sil_rejects_a_bad_world
+  COMMAND leash_sil --world ${CMAKE_CURRENT_SOURCE_DIR}/bad_world.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-world-run)
+set_tests_properties(leash_sil_rejects_a_bad_world PROPERTIES LABELS sil
+  PASS_REGULAR_EXPRESSION "bad_world.yaml:[0-9]+: blocks\\[1\\]")

@@ -1,0 +1,72 @@
+// The SIL scenarios on the Bullet virtual platform, for real: Bullet physics, ray-cast camera images, the
+// firmware's own vision and model, the simulated teacher.
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <string>
+
+#include "sim/runner/sil_scenario.hpp"
+#include "sim/world/world_file.hpp"
+
+using namespace leash::sim;
+
+namespace {
+
+WorldDescription fig4_world() {
+  const WorldLoad world = load_world_file(std::string(LEASH_WORLDS_DIR) + "/fig4.yaml");
+  REQUIRE(world.ok());
+  return world.world();
+}
+
+std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed) {
+  SimulationParameters simulation;
+  simulation.seed = seed;
+  SilScenarioParameters parameters;
+  parameters.kind = kind;
+  return std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
+}
+
+}  // namespace
+
+TEST_CASE("a SIL run with the same seed gives the same trajectory, bit for bit; two seeds differ") {
+  auto hash_after_two_rounds = [](std::uint64_t seed) {
+    auto run = scenario(ScenarioKind::circuit, seed);
+    run->run_round();
+    run->run_round();
+    return run->trajectory_hash();
+  };
+  const std::uint64_t first = hash_after_two_rounds(7);
+  CHECK(hash_after_two_rounds(7) == first);
+  CHECK(hash_after_two_rounds(8) != first);
+}
+
+TEST_CASE("the circuit is learned: two rounds in a row without correction within 20 rounds (measured 10-12)") {
+  auto run = scenario(ScenarioKind::circuit, 1);
+  int clean = 0;
+  int rounds = 0;
+  std::uint32_t first_round_corrections = 0;
+  while (clean < 2 && rounds < 20) {
+    const RoundReport round = run->run_round();
+    if (rounds == 0) first_round_corrections = round.corrections;
+    ++rounds;
+    CHECK(round.completed);
+    clean = round.corrections == 0 ? clean + 1 : 0;
+  }
+  CHECK(clean == 2);
+  CHECK(first_round_corrections > 3);  // there was something to learn
+  const auto& network = run->simulation().controller().navigator().network();
+  CHECK(network.place_cells.size() > 10);
+  CHECK(run->place_cells().size() == network.place_cells.size());
+}
+
+TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and comes back to P") {
+  auto run = scenario(ScenarioKind::pick_and_place, 1);
+  const RoundReport first = run->run_round();
+  CHECK(first.completed);
+  CHECK(first.object == "small");
+  CHECK(run->simulation().gripper().width_m() > 0.09F);  // opened again at A
+  const RoundReport second = run->run_round();
+  CHECK(second.completed);
+  CHECK(second.object == "big");
+  CHECK(run->simulation().controller().navigator().network().place_cells.size() > 0);
+}
