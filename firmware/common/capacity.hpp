@@ -13,11 +13,11 @@ struct DefaultCapacity {
   static constexpr std::size_t contexts = 512;
   /// Landmarks of one pan sweep the place cells are recognised on: every image's strongest points
   /// (K = 6 images x VisionParameters::max_points_per_image = 16).
-  static constexpr std::size_t landmarks_per_panorama = 96;
+  static constexpr std::size_t landmarks_per_panorama = 144;
   /// N_L: the most salient landmarks of its panorama a place cell stores. Recognising on more landmarks than are
   /// stored keeps a place recognised when image noise or a slight turn reorders the saliencies and a stored
   /// landmark drops out of the panorama's N_L strongest.
-  static constexpr std::size_t landmarks_per_place = 32;
+  static constexpr std::size_t landmarks_per_place = 48;
 };
 
 /// The context input X = [PC^R; US; GS] (Eq. 4): one neuron per place cell, two obstacle neurons, three gripper

@@ -28,7 +28,7 @@ struct VisionParameters {
   /// Must be >= 1.
   float max_curvature_ratio = 6.0F;
   /// How many of the strongest points one image contributes; clamped to kMaxSalientPointsPerImage (32).
-  std::size_t max_points_per_image = 16;
+  std::size_t max_points_per_image = 24;
   /// Radius of the innermost log-polar ring. The disc inside it, mostly the bright or dark spot the point sits
   /// on, carries little pattern and is left out. Must be > 0.
   float log_polar_inner_radius_px = 5.0F;

@@ -14,6 +14,7 @@
 
 #include "firmware/control/controller.hpp"
 #include "tests/support/synthetic_network.hpp"
+#include "tests/support/percentiles.hpp"
 #include "tests/support/synthetic_images.hpp"
 
 namespace {
@@ -21,22 +22,10 @@ namespace {
 using namespace leash;
 using Clock = std::chrono::steady_clock;
 
-struct Summary {
-  double median_us = 0.0;
-  double p99_us = 0.0;
-  double max_us = 0.0;
-};
-
-Summary summarise(std::vector<double>& samples_us) {
-  std::sort(samples_us.begin(), samples_us.end());
-  const auto at = [&](double q) { return samples_us[static_cast<std::size_t>(q * static_cast<double>(samples_us.size() - 1))]; };
-  return {at(0.5), at(0.99), samples_us.back()};
-}
-
 void report(const char* what, std::vector<double>& samples_us, double goal_us) {
-  const Summary s = summarise(samples_us);
+  const leash::test::Percentiles s = leash::test::percentiles(samples_us);
   std::printf("%-46s n=%6zu  median %9.2f us  p99 %9.2f us  max %9.2f us  goal %7.0f us  median/goal %.3f\n", what,
-              samples_us.size(), s.median_us, s.p99_us, s.max_us, goal_us, s.median_us / goal_us);
+              samples_us.size(), s.median, s.p99, s.max, goal_us, s.median / goal_us);
 }
 
 template <typename F>

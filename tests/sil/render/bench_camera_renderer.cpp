@@ -17,6 +17,7 @@
 #include "sim/physics/bullet_scene.hpp"
 #include "sim/render/camera_renderer.hpp"
 #include "tests/sil/render/render_worlds.hpp"
+#include "tests/support/percentiles.hpp"
 
 namespace {
 
@@ -49,9 +50,9 @@ void run(const char* what, sim::CameraRenderer& renderer, int renders) {
     samples_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
     checksum += image.pixels[static_cast<std::size_t>(i) % image.pixels.size()];
   }
-  std::sort(samples_us.begin(), samples_us.end());
-  const double median_us = samples_us[samples_us.size() / 2];
-  const double p99_us = samples_us[static_cast<std::size_t>(0.99 * static_cast<double>(samples_us.size() - 1))];
+  const test::Percentiles timing = test::percentiles(samples_us);
+  const double median_us = timing.median;
+  const double p99_us = timing.p99;
   std::printf("%-22s n=%5d  median %7.1f us  p99 %7.1f us  %7.0f renders/s  camera share of the 100x budget %5.1f %%"
               "  (checksum %u)\n",
               what, renders, median_us, p99_us, 1e6 / median_us,

@@ -130,17 +130,18 @@ TEST_CASE("encode refuses a network that decode would reject") {
   CHECK(encode(network, std::span<std::uint8_t>(bytes)).status == EncodeStatus::invalid_content);
 }
 
-TEST_CASE("DefaultCapacity: 300 prototypes, 100 place cells of 32 landmarks, 200 contexts") {
+TEST_CASE("DefaultCapacity: 300 prototypes, 100 place cells of N_L = 48 landmarks, 200 contexts") {
   // Heap-allocated: a DefaultCapacity network is a few megabytes.
   const auto original = std::make_unique<Network<DefaultCapacity>>();
   learn(*original, NetworkRecipe{100, 300, 200, 3});
   REQUIRE(original->landmarks.size() == 300);
   const std::vector<std::uint8_t> bytes = encode_to_bytes(*original);
-  // 52 header + 300 x 1024 prototypes + 100 x (2 + 32 x 3 + 4) place cells
+  // 52 header + 300 x 1024 prototypes + 100 x (2 + 48 x 3 + 4) place cells
   // + 200 x (261 + 100 + 1) x 4 weights + 4 CRC
-  CHECK(bytes.size() == 52 + 300 * 1024 + 100 * 102 + 200 * 362 * 4 + 4);
-  CHECK(bytes.size() == 607'056);
-  CHECK(max_encoded_size<DefaultCapacity> == 2'135'608);
+  CHECK(bytes.size() == 52 + 300 * 1024 + 100 * 150 + 200 * 362 * 4 + 4);
+  CHECK(bytes.size() == 611'856);
+  // 52 + 1024 x 1024 + 256 x 150 + 512 x (261 + 256 + 1) x 4 + 4
+  CHECK(max_encoded_size<DefaultCapacity> == 2'147'896);
 
   const auto loaded = std::make_unique<Network<DefaultCapacity>>();
   REQUIRE(decode(std::span<const std::uint8_t>(bytes), *loaded) == DecodeStatus::ok);

@@ -46,7 +46,7 @@ TEST_CASE("a busy image fills max_points_per_image with well-formed landmarks") 
   auto extractor = std::make_unique<LandmarkExtractor>();
   Landmarks landmarks;
   extractor->extract(*test::random_rectangles_image(2024U, 150), 0.3F, -0.2F, landmarks);
-  CHECK(landmarks.size() == 16);
+  CHECK(landmarks.size() == extractor->parameters().max_points_per_image);
   CHECK(extractor->salient_points().size() == landmarks.size());
   check_well_formed(landmarks, extractor->parameters());
   for (std::size_t i = 0; i < landmarks.size(); ++i) {
