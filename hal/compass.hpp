@@ -5,7 +5,8 @@
 
 namespace leash::hal {
 
-/// Robot heading in the compass frame: radians in [0, 2 pi), counter-clockwise positive, "north" = 0.
+/// Robot heading in the compass frame: radians in [0, 2 pi), counter-clockwise positive, 0 along the compass's
+/// reference ("north"; in the simulator, the world's +x axis).
 ///
 /// Status of a sample:
 ///   stale         no heading within the driver's timeout, or none yet since start-up

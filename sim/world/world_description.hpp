@@ -1,7 +1,8 @@
 #pragma once
 // What a world file describes: a rectangular room whose walls carry pictures, coloured blocks standing in it, and
 // where the robot starts. Plain data: sim/world/world_file.hpp reads it from YAML, the physics and the camera
-// build on it. Frame: x east, y north, z up, metres; angles counter-clockwise from +x (the compass frame).
+// build on it. Frame: x east, y north, z up, metres; angles counter-clockwise from +x, which is also the simulated
+// compass's reference: a heading of 0 faces +x.
 
 #include <cstdint>
 #include <string>
@@ -27,7 +28,7 @@ struct WallPicture {
   float bottom_m = 0.2F;    ///< lower edge above the floor
   float height_m = 0.8F;
   std::uint64_t seed = 1;   ///< used when image_file is empty
-  std::string image_file;   ///< a binary PGM (P5), relative to the world file's folder
+  std::string image_file;   ///< a binary PGM (P5); in the file relative to its folder, once loaded a usable path
 };
 
 struct Block {
