@@ -1,0 +1,56 @@
+"""host/tools/sil_seeds.py against a stand-in leash_sil that writes known results."""
+
+import os
+import subprocess
+import sys
+import tempfile
+import textwrap
+import unittest
+from pathlib import Path
+
+TOOL = Path(os.environ.get("LEASH_SIL_SEEDS", Path(__file__).resolve().parents[3] / "host/tools/sil_seeds.py"))
+
+# Seed n teaches in 10 + n rounds, needs n corrections in reproduction and runs at 100 + n times real time.
+FAKE_LEASH_SIL = textwrap.dedent("""\
+    #!/usr/bin/env python3
+    import json, sys
+    from pathlib import Path
+    arguments = dict(zip(sys.argv[1::2], sys.argv[2::2]))
+    seed = int(arguments["--seed"])
+    out = Path(arguments["--out"])
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "result.json").write_text(json.dumps({
+        "learning_rounds": 10 + seed, "reproduction": {"rounds": 10, "corrections": seed},
+        "correction_free_after_rounds": {"none": seed}, "place_cells": 40, "contexts": 2,
+        "real_time_factor": 100.0 + seed}))
+""")
+
+
+class SilSeedsTest(unittest.TestCase):
+    def setUp(self):
+        self.folder = Path(tempfile.mkdtemp())
+        self.fake = self.folder / "leash_sil"
+        self.fake.write_text(FAKE_LEASH_SIL)
+        self.fake.chmod(0o755)
+
+    def run_tool(self, seeds):
+        return subprocess.run([sys.executable, str(TOOL), "--seeds", str(seeds), "--leash-sil", str(self.fake),
+                               "--out", str(self.folder / "out")], capture_output=True, text=True, check=False)
+
+    def test_median_and_worst_over_the_seeds(self):
+        completed = self.run_tool(4)
+        self.assertEqual(completed.returncode, 0, completed.stderr)
+        self.assertIn("teaching rounds: median 12.5, worst 14", completed.stdout)
+        self.assertIn("reproduction corrections: median 2.5, worst 4", completed.stdout)
+        self.assertIn("real time factor: median 102x, slowest 101x", completed.stdout)
+        self.assertTrue((self.folder / "out/seed-4/result.json").exists())
+
+    def test_a_missing_program_is_a_clear_error(self):
+        completed = subprocess.run([sys.executable, str(TOOL), "--leash-sil", str(self.folder / "nothing")],
+                                   capture_output=True, text=True, check=False)
+        self.assertEqual(completed.returncode, 2)
+        self.assertIn("not found", completed.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
