@@ -11,7 +11,8 @@ function(leash_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE leash_catch_main leash_warnings ${ARG_LIBRARIES})
   target_include_directories(${name} PRIVATE ${LEASH_SOURCE_ROOT})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS ${ARG_LABEL})
+  # --warn NoTests: a test whose name ctest mangles (a ';' or '[' in it) must fail, not pass having run nothing.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
 add_subdirectory(unit)

@@ -28,7 +28,7 @@ std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("a SIL run with the same seed gives the same trajectory, bit for bit; two seeds differ") {
+TEST_CASE("a SIL run with the same seed gives the same trajectory, bit for bit, and two seeds differ") {
   auto hash_after_two_rounds = [](std::uint64_t seed) {
     auto run = scenario(ScenarioKind::circuit, seed);
     run->run_round();

@@ -7,7 +7,7 @@
 using namespace leash;
 using Catch::Matchers::WithinAbs;
 
-TEST_CASE("angles wrap into [0, 2 pi) and [-pi, pi)") {
+TEST_CASE("angles wrap into 0 .. 2 pi and -pi .. pi") {
   CHECK_THAT(wrap_to_two_pi(-0.5F), WithinAbs(kTwoPi - 0.5F, 1e-6));
   CHECK_THAT(wrap_to_two_pi(7.0F), WithinAbs(7.0F - kTwoPi, 1e-6));
   CHECK(wrap_to_two_pi(kTwoPi) == 0.0F);
@@ -23,7 +23,7 @@ TEST_CASE("circular distance is the paper's E_r with the wrap-around at 0 / 2 pi
   CHECK_THAT(circular_distance(-0.3F, 0.3F), WithinAbs(0.6F, 1e-5));
 }
 
-TEST_CASE("H0(0) = 0 and [x]+ clamps into [0, 1]") {
+TEST_CASE("H0(0) = 0 and the clamp (x)+ keeps 0 .. 1") {
   CHECK(heaviside0(0.0F) == 0.0F);
   CHECK(heaviside0(1e-7F) == 1.0F);
   CHECK(heaviside0(-2.0F) == 0.0F);

@@ -28,7 +28,7 @@ bool wheels_stopped(const ControllerCommand& command) {
 }
 }  // namespace
 
-TEST_CASE("heading control: omega = K sin(theta_d - theta), clipped; speed falls to zero near obstacles") {
+TEST_CASE("heading control: omega = K sin(theta_d - theta), clipped, and speed falls to zero near obstacles") {
   const HeadingControlParameters parameters;  // gain 1.5, clip 1.0, cruise 0.15, slow 0.6, stop 0.2
   CHECK_THAT(heading_turn_rate(0.5F, 0.0F, parameters), WithinAbs(1.5 * std::sin(0.5), 1e-6));
   CHECK_THAT(heading_turn_rate(2.0F, 0.0F, parameters), WithinAbs(1.0, 1e-6));

@@ -11,7 +11,7 @@ using leash::test::SmallCapacity;
 using Catch::Matchers::WithinAbs;
 using Layer = ContextLayer<SmallCapacity>;
 
-TEST_CASE("Eq. 4: X = [one-hot PC^R winner; US; GS] is L2-normalised") {
+TEST_CASE("Eq. 4: X = (one-hot PC^R winner, US, GS) is L2-normalised") {
   Layer::Input x;
   Layer::encode(5, true, GripperWidthClass::big_object, x);
   const float third = 1.0F / std::sqrt(3.0F);
@@ -37,7 +37,7 @@ TEST_CASE("Eq. 5: no context is recruited without a wrong action (lambda^C = 0)"
   CHECK(layer.size() == 0);
 }
 
-TEST_CASE("Eq. 5-6: a wrong action recruits a context that copies X; the same X activates it at 1") {
+TEST_CASE("Eq. 5-6: a wrong action recruits a context that copies X, and the same X activates it at 1") {
   Layer layer;
   Layer::Input x;
   Layer::encode(1, false, GripperWidthClass::open, x);

@@ -74,7 +74,7 @@ TEST_CASE("the default world fig4.yaml is the paper's Fig. 4 room") {
   }
 }
 
-TEST_CASE("optional keys take their documented defaults; degrees become radians") {
+TEST_CASE("optional keys take their documented defaults, and degrees become radians") {
   const WorldLoad load = parse_world(kSmallRoomHead +
                                          "blocks:\n"
                                          "  - {name: P, colour: [1, 2, 3], x_m: 1, y_m: 1, height_m: 0.25}\n"
