@@ -83,18 +83,18 @@ class Controller {
   const ControllerParameters& parameters() const { return parameters_; }
 
  private:
-  /// Runs the vision on the frame the sweep waits for; returns the panorama when that frame completed one.
+  /// Runs the vision on the frame the sweep waits for; returns the panorama when that frame completed one. The
+  /// panorama stays in the builder until the next frame starts a new one, so nothing is copied.
   const Panorama<Capacity>* take_camera_frame(const SensorSnapshot& snapshot, float heading_rad) {
     const CameraFrame& frame = snapshot.camera.value;
     if (!snapshot.camera.ok() || frame.image == nullptr || !sweep_.wants(frame, snapshot.pan_servo.value)) {
       return nullptr;
     }
+    if (panorama_complete_) panorama_builder_.begin();
     extractor_.extract(*frame.image, heading_rad, frame.pan_angle_rad, image_landmarks_);
     for (const Landmark& landmark : image_landmarks_) panorama_builder_.add(landmark);
-    if (!sweep_.advance()) return nullptr;
-    completed_panorama_ = panorama_builder_.landmarks();
-    panorama_builder_.begin();
-    return &completed_panorama_;
+    panorama_complete_ = sweep_.advance();
+    return panorama_complete_ ? &panorama_builder_.landmarks() : nullptr;
   }
 
   ControllerParameters parameters_;
@@ -106,7 +106,7 @@ class Controller {
   GripperWidthClass gripper_class_ = GripperWidthClass::open;
   BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks_;
   PanoramaBuilder<Capacity::landmarks_per_panorama> panorama_builder_;
-  Panorama<Capacity> completed_panorama_;
+  bool panorama_complete_ = false;
 };
 
 }  // namespace leash
