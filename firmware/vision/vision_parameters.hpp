@@ -7,12 +7,14 @@
 namespace leash {
 
 struct VisionParameters {
-  /// Sigma of the narrow Gaussian of the difference of Gaussians on the gradient image. About the width of an
-  /// edge's gradient band, so the narrow blur keeps corners sharp.
-  float dog_narrow_sigma_px = 1.0F;
+  /// Sigma of the narrow Gaussian of the difference of Gaussians on the gradient image. Coarse enough that fine
+  /// texture (stripes, noise) does not make a crowd of near-equal maxima whose order a 1 px shift reshuffles:
+  /// measured on rendered rooms, the share of points found again after a 1 degree turn of the camera is 0.73 with
+  /// sigmas 1.0 / 2.5 px and 0.89 with 2.0 / 4.0 px (0.96 against 0.89 with no turn, only new pixel noise).
+  float dog_narrow_sigma_px = 2.0F;
   /// Sigma of the wide Gaussian, subtracted from the narrow one. Must be larger than the narrow sigma; the ratio
   /// sets how much a corner or a blob stands out from a straight edge. At most kMaxBlurSigma_px (gaussian_blur.hpp).
-  float dog_wide_sigma_px = 2.5F;
+  float dog_wide_sigma_px = 4.0F;
   /// Half-width of the square non-maximum-suppression window: a salient point is strictly larger than every
   /// other value within this Chebyshev distance, so two points are always further apart than this.
   int nms_radius_px = 4;

@@ -40,7 +40,7 @@ TEST_CASE("a SIL run with the same seed gives the same trajectory, bit for bit, 
   CHECK(hash_after_two_rounds(8) != first);
 }
 
-TEST_CASE("the circuit is learned: two rounds in a row without correction within 20 rounds (measured 10-12)") {
+TEST_CASE("the circuit is learned: two rounds in a row without correction within 20 rounds (measured 7-16)") {
   auto run = scenario(ScenarioKind::circuit, 1);
   int clean = 0;
   int rounds = 0;

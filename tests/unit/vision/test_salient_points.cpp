@@ -12,6 +12,15 @@
 namespace leash {
 namespace {
 
+/// The pinned positions and saliencies below were measured at the fine DoG scale (sigmas 1.0 / 2.5 px); the
+/// defaults use a coarser one for repeatability on textured scenes (vision_parameters.hpp), checked at the end.
+VisionParameters fine_scale() {
+  VisionParameters parameters;
+  parameters.dog_narrow_sigma_px = 1.0F;
+  parameters.dog_wide_sigma_px = 2.5F;
+  return parameters;
+}
+
 struct Corner {
   float x_px;
   float y_px;
@@ -48,7 +57,7 @@ void check_points_match_corners(const LandmarkExtractor& extractor, const std::v
 }
 
 TEST_CASE("a bright rectangle gives one salient point at each corner and none elsewhere") {
-  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
   auto image = test::uniform_image(0);
   test::fill_rectangle(*image, 40, 30, 120, 90, 200);
   BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
@@ -63,7 +72,7 @@ TEST_CASE("a bright rectangle gives one salient point at each corner and none el
 }
 
 TEST_CASE("a dark rectangle on a bright background gives the same corners") {
-  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
   auto image = test::uniform_image(255);
   test::fill_rectangle(*image, 40, 30, 120, 90, 0);
   BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
@@ -76,7 +85,7 @@ TEST_CASE("a dark rectangle on a bright background gives the same corners") {
 }
 
 TEST_CASE("three squares of different contrast give their twelve corners brightest first") {
-  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
   auto image = test::uniform_image(0);
   test::fill_rectangle(*image, 30, 30, 46, 46, 220);
   test::fill_rectangle(*image, 70, 50, 86, 66, 160);
@@ -97,7 +106,7 @@ TEST_CASE("three squares of different contrast give their twelve corners brighte
 }
 
 TEST_CASE("flat images give no salient point") {
-  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
   BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
   for (const std::uint8_t level : {0, 128, 255}) {
     extractor->extract(*test::uniform_image(level), 0.0F, 0.0F, landmarks);
@@ -107,7 +116,7 @@ TEST_CASE("flat images give no salient point") {
 }
 
 TEST_CASE("sensor noise gives no salient point of its own") {
-  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
   BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
   auto noisy = test::uniform_image(128);
   test::add_uniform_noise(*noisy, 31U, 7);
@@ -137,7 +146,7 @@ TEST_CASE("sensor noise gives no salient point of its own") {
 }
 
 TEST_CASE("slanted straight edges give no salient point") {
-  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
   BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
   // Aliasing makes the DoG ripple along a slanted edge: without the edge test these two slopes give 7 and 8
   // points (measured).
@@ -155,7 +164,7 @@ TEST_CASE("slanted straight edges give no salient point") {
 }
 
 TEST_CASE("corners nearer the border than the outer log-polar radius are not candidates") {
-  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
   auto image = test::uniform_image(0);
   // Top-left corner 10 px from the border, bottom-right one at (99.5, 79.5), well inside.
   test::fill_rectangle(*image, 10, 10, 100, 80, 200);
@@ -177,7 +186,7 @@ TEST_CASE("corners nearer the border than the outer log-polar radius are not can
 }
 
 TEST_CASE("salient points are further apart than the suppression radius") {
-  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
   BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
   extractor->extract(*test::random_rectangles_image(777U, 120), 0.0F, 0.0F, landmarks);
   const auto& points = extractor->salient_points();
@@ -192,7 +201,7 @@ TEST_CASE("salient points are further apart than the suppression radius") {
 }
 
 TEST_CASE("the saliency threshold drops low-contrast corners") {
-  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
   BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
   // Corners respond with about 0.2 of the contrast: 10 gray levels give 0.008 < 0.02, 40 give 0.031 > 0.02.
   auto faint = test::uniform_image(100);
@@ -207,4 +216,20 @@ TEST_CASE("the saliency threshold drops low-contrast corners") {
 }
 
 }  // namespace
+TEST_CASE("at the default, coarser scale the rectangle's corners are still found, within 3 px") {
+  auto extractor = std::make_unique<LandmarkExtractor>();
+  auto image = test::uniform_image(0);
+  test::fill_rectangle(*image, 40, 30, 120, 90, 200);
+  BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
+  extractor->extract(*image, 0.0F, 0.0F, landmarks);
+  std::vector<Corner> corners;
+  add_rectangle_corners(corners, 40, 30, 120, 90);
+  REQUIRE(extractor->salient_points().size() == 4);
+  for (const Corner& corner : corners) {
+    float nearest_px = 1e9F;
+    for (const SalientPoint& point : extractor->salient_points()) nearest_px = std::min(nearest_px, distance_px(point, corner));
+    CHECK(nearest_px <= 3.0F);
+  }
+}
+
 }  // namespace leash
