@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <vector>
@@ -39,32 +40,38 @@ float distance_px(const SalientPoint& point, const Corner& corner) {
   return std::hypot(static_cast<float>(point.x_px) - corner.x_px, static_cast<float>(point.y_px) - corner.y_px);
 }
 
-/// Every corner has a point within 2 px and every point is within 2 px of a corner.
-void check_points_match_corners(const LandmarkExtractor& extractor, const std::vector<Corner>& corners) {
+/// Every corner has a point within `tolerance_px` and every point is within `tolerance_px` of a corner.
+void check_points_match_corners(const LandmarkExtractor& extractor, const std::vector<Corner>& corners,
+                                float tolerance_px = 2.0F) {
   const auto& points = extractor.salient_points();
   for (const Corner& corner : corners) {
     const auto nearest = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
       return distance_px(a, corner) < distance_px(b, corner);
     });
     REQUIRE(nearest != points.end());
-    CHECK(distance_px(*nearest, corner) <= 2.0F);
+    CHECK(distance_px(*nearest, corner) <= tolerance_px);
   }
   for (const SalientPoint& point : points) {
     float nearest_px = 1e9F;
     for (const Corner& corner : corners) nearest_px = std::min(nearest_px, distance_px(point, corner));
-    CHECK(nearest_px <= 2.0F);
+    CHECK(nearest_px <= tolerance_px);
   }
+}
+
+/// Runs `extractor` on the rectangle [40, 120) x [30, 90) at `level` on a `background` image; returns its corners.
+std::vector<Corner> extract_rectangle(LandmarkExtractor& extractor, std::uint8_t background, std::uint8_t level) {
+  auto image = test::uniform_image(background);
+  test::fill_rectangle(*image, 40, 30, 120, 90, level);
+  BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
+  extractor.extract(*image, 0.0F, 0.0F, landmarks);
+  std::vector<Corner> corners;
+  add_rectangle_corners(corners, 40, 30, 120, 90);
+  return corners;
 }
 
 TEST_CASE("a bright rectangle gives one salient point at each corner and none elsewhere") {
   auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
-  auto image = test::uniform_image(0);
-  test::fill_rectangle(*image, 40, 30, 120, 90, 200);
-  BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
-  extractor->extract(*image, 0.0F, 0.0F, landmarks);
-
-  std::vector<Corner> corners;
-  add_rectangle_corners(corners, 40, 30, 120, 90);
+  const std::vector<Corner> corners = extract_rectangle(*extractor, 0, 200);
   CHECK(extractor->salient_points().size() == 4);  // the straight edges are exact plateaus: no points there
   check_points_match_corners(*extractor, corners);
   // Measured: each corner responds with 0.156, about 0.2 of the 200 / 255 contrast.
@@ -73,13 +80,7 @@ TEST_CASE("a bright rectangle gives one salient point at each corner and none el
 
 TEST_CASE("a dark rectangle on a bright background gives the same corners") {
   auto extractor = std::make_unique<LandmarkExtractor>(fine_scale());
-  auto image = test::uniform_image(255);
-  test::fill_rectangle(*image, 40, 30, 120, 90, 0);
-  BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
-  extractor->extract(*image, 0.0F, 0.0F, landmarks);
-
-  std::vector<Corner> corners;
-  add_rectangle_corners(corners, 40, 30, 120, 90);
+  const std::vector<Corner> corners = extract_rectangle(*extractor, 255, 0);
   CHECK(extractor->salient_points().size() == 4);
   check_points_match_corners(*extractor, corners);
 }
@@ -218,18 +219,9 @@ TEST_CASE("the saliency threshold drops low-contrast corners") {
 }  // namespace
 TEST_CASE("at the default, coarser scale the rectangle's corners are still found, within 3 px") {
   auto extractor = std::make_unique<LandmarkExtractor>();
-  auto image = test::uniform_image(0);
-  test::fill_rectangle(*image, 40, 30, 120, 90, 200);
-  BoundedVector<Landmark, kMaxLandmarksPerImage> landmarks;
-  extractor->extract(*image, 0.0F, 0.0F, landmarks);
-  std::vector<Corner> corners;
-  add_rectangle_corners(corners, 40, 30, 120, 90);
-  REQUIRE(extractor->salient_points().size() == 4);
-  for (const Corner& corner : corners) {
-    float nearest_px = 1e9F;
-    for (const SalientPoint& point : extractor->salient_points()) nearest_px = std::min(nearest_px, distance_px(point, corner));
-    CHECK(nearest_px <= 3.0F);
-  }
+  const std::vector<Corner> corners = extract_rectangle(*extractor, 0, 200);
+  CHECK(extractor->salient_points().size() == 4);
+  check_points_match_corners(*extractor, corners, 3.0F);
 }
 
 }  // namespace leash
