@@ -15,7 +15,8 @@ using namespace leash::sim::test;
 
 namespace {
 
-constexpr float kRadius_m = 0.12F;
+/// The robot body's radius, from its documented default.
+const float kRadius_m = RobotBodyParameters{}.body_radius_m;
 constexpr float kAllowedPenetration_m = 0.01F;
 constexpr float kPush_s = 10.0F;
 

@@ -12,7 +12,8 @@ using namespace leash::sim;
 using namespace leash::sim::test;
 
 namespace {
-constexpr float kRadius_m = 0.12F;
+/// The robot body's radius, from its documented default.
+const float kRadius_m = RobotBodyParameters{}.body_radius_m;
 constexpr float kTolerance_m = 0.01F;
 constexpr float kHalfPi = 1.5707964F;
 constexpr float kDegree_rad = 0.017453292F;
