@@ -6,16 +6,27 @@
 
 namespace leash::sim {
 
+const char* to_string(ObjectSize object) { return object == ObjectSize::small ? "small" : "big"; }
+
+const char* to_string(PickAndPlacePhase phase) {
+  switch (phase) {
+    case PickAndPlacePhase::to_pick: return "to_pick";
+    case PickAndPlacePhase::to_drop: return "to_drop";
+    case PickAndPlacePhase::to_return: return "to_return";
+  }
+  return "unknown";
+}
+
 PickAndPlaceTask::PickAndPlaceTask(const WorldDescription& world, const PickAndPlaceParameters& parameters)
-    : parameters_(parameters) {
+    : parameters_(parameters), routes_(world.routes), route_(parameters.route), detour_(world.blocks, parameters.detour) {
   const Block* pick = world.block(parameters.pick_block);
   const Block* small_drop = world.block(parameters.small_drop_block);
   const Block* big_drop = world.block(parameters.big_drop_block);
   valid_ = pick != nullptr && small_drop != nullptr && big_drop != nullptr;
   if (!valid_) return;
-  pick_ = {pick->x_m, pick->y_m};
-  small_drop_ = {small_drop->x_m, small_drop->y_m};
-  big_drop_ = {big_drop->x_m, big_drop->y_m};
+  pick_ = {pick->name, {pick->x_m, pick->y_m}};
+  small_drop_ = {small_drop->name, {small_drop->x_m, small_drop->y_m}};
+  big_drop_ = {big_drop->name, {big_drop->x_m, big_drop->y_m}};
 }
 
 const PickAndPlaceTask::Place& PickAndPlaceTask::target() const {
@@ -23,13 +34,19 @@ const PickAndPlaceTask::Place& PickAndPlaceTask::target() const {
   return object_ == ObjectSize::small ? small_drop_ : big_drop_;
 }
 
+void PickAndPlaceTask::start_leg(const Pose2D& pose) {
+  const Place& place = target();
+  const TeachingRoute* route = find_route(routes_, leg_from_, place.name);
+  route_.start({pose.x_m, pose.y_m}, route != nullptr ? route->via : std::vector<FloorPoint>{}, place.centre);
+  leg_started_ = true;
+}
+
 Guidance PickAndPlaceTask::update(const Pose2D& pose, double time_s, ObjectSize next_object) {
   Guidance guidance;
+  if (!leg_started_) start_leg(pose);
   const Place& place = target();
-  const float dx_m = place.x_m - pose.x_m;
-  const float dy_m = place.y_m - pose.y_m;
-  guidance.desired_heading_rad = wrap_to_two_pi(std::atan2(dy_m, dx_m));
-  if (std::hypot(dx_m, dy_m) > parameters_.arrival_distance_m) {
+  guidance.desired_heading_rad = detour_.heading_rad(pose, route_.desired_heading_rad(pose), place.name);
+  if (std::hypot(place.centre.x_m - pose.x_m, place.centre.y_m - pose.y_m) > parameters_.arrival_distance_m) {
     arrived_ = false;
     return guidance;
   }
@@ -44,7 +61,8 @@ Guidance PickAndPlaceTask::update(const Pose2D& pose, double time_s, ObjectSize 
   }
   if (time_s - arrived_since_s_ < parameters_.dwell_s) return guidance;
 
-  // Act at the place, then head for the next one (the new target takes effect on the next update).
+  // Act at the place, then head for the next one along its route (the new leg starts on the next update).
+  leg_from_ = place.name;
   if (phase_ == PickAndPlacePhase::to_pick) {
     object_ = next_object;
     guidance.press = object_ == ObjectSize::small ? GripperAction::close_small : GripperAction::close_big;
@@ -54,6 +72,7 @@ Guidance PickAndPlaceTask::update(const Pose2D& pose, double time_s, ObjectSize 
     phase_ = PickAndPlacePhase::to_return;
   }
   arrived_ = false;
+  leg_started_ = false;
   return guidance;
 }
 

@@ -3,13 +3,18 @@
 // at the red block A and a big one at the blue block B, come back to P. The objects are simulated by the gripper
 // state, as in the paper. The teacher heads for the current block; once the robot has stayed at it for a dwell
 // time it presses the gripper button (close small / close big at P, open at A or B) and heads for the next.
-// A round runs from one pick at P to the arrival back at P; the first approach to P is not a round.
+// Between blocks it follows the world's teaching route for the leg (sim/world/world_description.hpp), or heads
+// straight for the block when the world has none, and leads the robot around any other block in the way. A round runs from one pick at P to the arrival back at P; the
+// first approach to P is not a round.
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim/geometry/pose.hpp"
+#include "sim/teacher/block_detour.hpp"
 #include "sim/teacher/guidance.hpp"
+#include "sim/teacher/route_follower.hpp"
 #include "sim/world/world_description.hpp"
 
 namespace leash::sim {
@@ -24,6 +29,8 @@ struct PickAndPlaceParameters {
   /// 0.12 m and the controller's stop range 0.2 m put a robot stopped in front of it at about 0.47 m).
   float arrival_distance_m = 0.60F;
   float dwell_s = 1.0F;  ///< stay this long at a block before the gripper button is pressed
+  RouteFollowerParameters route;
+  BlockDetourParameters detour;
 };
 
 enum class PickAndPlacePhase : std::uint8_t { to_pick, to_drop, to_return };
@@ -44,21 +51,31 @@ class PickAndPlaceTask {
 
  private:
   struct Place {
-    float x_m = 0.0F;
-    float y_m = 0.0F;
+    std::string name;
+    FloorPoint centre;
   };
   const Place& target() const;
+  /// Starts the current leg's route from `pose`: from the block just left (none before the first pick) to the target.
+  void start_leg(const Pose2D& pose);
 
   PickAndPlaceParameters parameters_;
   bool valid_ = false;
   Place pick_;
   Place small_drop_;
   Place big_drop_;
+  std::vector<TeachingRoute> routes_;
+  RouteFollower route_;
+  BlockDetour detour_;
+  bool leg_started_ = false;
+  std::string leg_from_;
   PickAndPlacePhase phase_ = PickAndPlacePhase::to_pick;
   ObjectSize object_ = ObjectSize::small;
   bool arrived_ = false;
   double arrived_since_s_ = 0.0;
   int rounds_completed_ = 0;
 };
+
+const char* to_string(ObjectSize object);
+const char* to_string(PickAndPlacePhase phase);
 
 }  // namespace leash::sim

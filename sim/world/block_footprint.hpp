@@ -4,14 +4,10 @@
 
 #include <array>
 
+#include "sim/geometry/floor_point.hpp"
 #include "sim/world/world_description.hpp"
 
 namespace leash::sim {
-
-struct FloorPoint {
-  float x_m = 0.0F;
-  float y_m = 0.0F;
-};
 
 /// Footprints closer than this count as touching, not overlapping: a block placed flush against another, or
 /// against a wall, must not be rejected for float rounding.

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/geometry/floor_point.hpp"
+
 namespace leash::sim {
 
 struct RgbColour {
@@ -48,6 +50,24 @@ struct RobotStart {
   float heading_rad = 0.0F;
 };
 
+/// The way a teacher drives from one block to another: through the via points in order, then to the block. A task
+/// without a route for a leg heads straight for the block. Routes let a teacher keep a way out apart from the way
+/// back, as a human teacher would: a corridor driven both ways asks the robot for a context at every place of it.
+struct TeachingRoute {
+  std::string from;  ///< a block name
+  std::string to;    ///< a block name
+  std::vector<FloorPoint> via;
+};
+
+/// The route from block `from` to block `to` among `routes`, or nullptr.
+inline const TeachingRoute* find_route(const std::vector<TeachingRoute>& routes, const std::string& from,
+                                       const std::string& to) {
+  for (const TeachingRoute& candidate : routes) {
+    if (candidate.from == from && candidate.to == to) return &candidate;
+  }
+  return nullptr;
+}
+
 struct WorldDescription {
   float room_width_m = 6.0F;    ///< x from 0 to width
   float room_depth_m = 6.0F;    ///< y from 0 to depth
@@ -58,6 +78,7 @@ struct WorldDescription {
   std::vector<WallPicture> pictures;
   std::vector<Block> blocks;
   RobotStart start;
+  std::vector<TeachingRoute> routes;
 
   /// The block called `name`, or nullptr.
   const Block* block(const std::string& name) const {
@@ -65,6 +86,11 @@ struct WorldDescription {
       if (candidate.name == name) return &candidate;
     }
     return nullptr;
+  }
+
+  /// The route from block `from` to block `to`, or nullptr.
+  const TeachingRoute* route(const std::string& from, const std::string& to) const {
+    return find_route(routes, from, to);
   }
 };
 

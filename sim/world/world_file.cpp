@@ -98,8 +98,8 @@ void read_room(const Field& field, WorldDescription& world) {
   if (const auto gray = room.optional("ceiling_gray")) world.ceiling_gray = read_gray(*gray);
 }
 
-/// A start coordinate that keeps the robot's clearance disk inside [0, extent_m].
-float read_start_coordinate(const Field& field, float extent_m) {
+/// A coordinate where the robot may stand: its clearance disk inside [0, extent_m].
+float read_robot_coordinate(const Field& field, float extent_m) {
   const float value = read_number(field);
   const float low = kRobotClearanceRadiusM;
   const float high = extent_m - kRobotClearanceRadiusM;
@@ -113,8 +113,8 @@ float read_start_coordinate(const Field& field, float extent_m) {
 RobotStart read_start(const Field& field, const WorldDescription& world) {
   const Mapping start(field, {"x_m", "y_m", "heading_deg"});
   RobotStart result;
-  result.x_m = read_start_coordinate(start.required("x_m"), world.room_width_m);
-  result.y_m = read_start_coordinate(start.required("y_m"), world.room_depth_m);
+  result.x_m = read_robot_coordinate(start.required("x_m"), world.room_width_m);
+  result.y_m = read_robot_coordinate(start.required("y_m"), world.room_depth_m);
   result.heading_rad = read_angle_rad(start.required("heading_deg"));
   return result;
 }
@@ -237,8 +237,44 @@ Block read_block(const Field& field, const WorldDescription& world) {
   return block;
 }
 
+/// The name of a block already read.
+std::string read_block_name(const Field& field, const WorldDescription& world) {
+  std::string name = read_text(field);
+  if (world.block(name) == nullptr) reject(field, "names no block (\"" + name + "\")");
+  return name;
+}
+
+/// A via point: inside the room with the robot's clearance, and not on a block.
+FloorPoint read_via_point(const Field& field, const WorldDescription& world) {
+  const Mapping map(field, {"x_m", "y_m"});
+  FloorPoint point;
+  point.x_m = read_robot_coordinate(map.required("x_m"), world.room_width_m);
+  point.y_m = read_robot_coordinate(map.required("y_m"), world.room_depth_m);
+  for (const Block& block : world.blocks) {
+    if (footprint_meets_disk(block, point, kRobotClearanceRadiusM)) {
+      reject(field, "lies within " + metres(kRobotClearanceRadiusM) + " of block \"" + block.name + "\"");
+    }
+  }
+  return point;
+}
+
+/// A teaching route between two distinct blocks, given at most once for each ordered pair.
+TeachingRoute read_route(const Field& field, const WorldDescription& world) {
+  const Mapping map(field, {"from", "to", "via"});
+  TeachingRoute route;
+  route.from = read_block_name(map.required("from"), world);
+  const Field to = map.required("to");
+  route.to = read_block_name(to, world);
+  if (route.to == route.from) reject(to, "a route must lead to another block than it starts from");
+  if (world.route(route.from, route.to) != nullptr) {
+    reject(field, "a second route from " + route.from + " to " + route.to);
+  }
+  for (const Field& point : read_sequence(map.required("via"))) route.via.push_back(read_via_point(point, world));
+  return route;
+}
+
 WorldDescription read_world(const YAML::Node& root, const std::string& base_directory) {
-  const Mapping top({root, "", line_of(root, 1)}, {"version", "room", "robot_start", "pictures", "blocks"});
+  const Mapping top({root, "", line_of(root, 1)}, {"version", "room", "robot_start", "pictures", "blocks", "routes"});
   const Field version = top.required("version");
   if (plain_integer(version.node) != kFormatVersion) {
     reject(version, "this program reads world format version " + std::to_string(kFormatVersion));
@@ -251,6 +287,9 @@ WorldDescription read_world(const YAML::Node& root, const std::string& base_dire
   }
   if (const auto blocks = top.optional("blocks")) {
     for (const Field& block : read_sequence(*blocks)) world.blocks.push_back(read_block(block, world));
+  }
+  if (const auto routes = top.optional("routes")) {
+    for (const Field& route : read_sequence(*routes)) world.routes.push_back(read_route(route, world));
   }
   return world;
 }

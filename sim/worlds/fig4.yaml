@@ -44,3 +44,13 @@ blocks:
   - {name: P, colour: [255, 255, 255], x_m: 3.0, y_m: 5.0, size_x_m: 0.3, size_y_m: 0.3, height_m: 0.25}
   - {name: A, colour: [220, 40, 40], x_m: 1.0, y_m: 2.5, size_x_m: 0.3, size_y_m: 0.3, height_m: 0.25}
   - {name: B, colour: [40, 70, 220], x_m: 4.8, y_m: 1.0, size_x_m: 0.3, size_y_m: 0.3, height_m: 0.25}
+
+# The teacher's routes for pick-and-place: the way to each drop block is kept apart from the way back, as in the
+# paper's Fig. 1, so that only the blocks are decision points: at P, turn left for A with a small object, right
+# for B with a big one; at A and B, turn back toward P once the object is dropped. Both ways back meet south of
+# P and arrive from the south, where the robot starts.
+routes:
+  - {from: P, to: A, via: [{x_m: 1.3, y_m: 4.2}]}
+  - {from: A, to: P, via: [{x_m: 2.4, y_m: 2.9}, {x_m: 3.0, y_m: 3.6}]}
+  - {from: P, to: B, via: [{x_m: 4.6, y_m: 4.3}]}
+  - {from: B, to: P, via: [{x_m: 3.6, y_m: 2.2}, {x_m: 3.0, y_m: 3.6}]}

@@ -4,9 +4,11 @@
 #include <cmath>
 
 #include "firmware/common/angles.hpp"
+#include "sim/teacher/block_detour.hpp"
 #include "sim/teacher/circuit_task.hpp"
 #include "sim/teacher/heading_teacher.hpp"
 #include "sim/teacher/pick_and_place_task.hpp"
+#include "sim/teacher/route_follower.hpp"
 
 using namespace leash;
 using namespace leash::sim;
@@ -108,4 +110,59 @@ TEST_CASE("pick-and-place: P, then A for a small object or B for a big one, back
   WorldDescription without_b = world;
   without_b.blocks.pop_back();
   CHECK_FALSE(PickAndPlaceTask(without_b, parameters).valid());
+}
+
+TEST_CASE("pick-and-place follows the world's route for a leg, through its via points") {
+  WorldDescription world;
+  world.blocks = {{"P", {}, 3.0F, 5.0F}, {"A", {}, 1.0F, 2.5F}, {"B", {}, 4.8F, 1.0F}};
+  world.routes = {{"P", "A", {{1.0F, 4.5F}}}};
+  PickAndPlaceTask task(world, {});
+  const Pose2D at_p{3.0F, 4.5F, 0.0F};
+  task.update(at_p, 0.0, ObjectSize::small);
+  REQUIRE(task.update(at_p, 1.1, ObjectSize::small).press == GripperAction::close_small);
+  // The route runs due west to (1, 4.5) first, then south to A: the teacher heads west, not south-west.
+  CHECK_THAT(task.update(at_p, 1.2, ObjectSize::small).desired_heading_rad, WithinAbs(kPi, 1e-5));
+  // Past the via point (reached in steps, as a robot drives), the look-ahead point is on the way south.
+  for (const float x_m : {2.5F, 2.0F, 1.5F}) task.update({x_m, 4.5F, kPi}, 10.0, ObjectSize::small);
+  const Pose2D turned{1.05F, 4.45F, kPi};
+  CHECK_THAT(task.update(turned, 20.0, ObjectSize::small).desired_heading_rad, WithinAbs(1.5F * kPi, 0.1));
+}
+
+TEST_CASE("the route follower leads back onto the route at a slant and never goes back along it") {
+  RouteFollowerParameters parameters;  // look ahead 0.6 m, search 1 m beyond the progress
+  RouteFollower route(parameters);
+  route.start({0.0F, 0.0F}, {{2.0F, 0.0F}}, {2.0F, 2.0F});
+  CHECK_THAT(route.length_m(), WithinAbs(4.0, 1e-6));
+  // On the route: straight along it.
+  CHECK_THAT(route.desired_heading_rad({0.5F, 0.0F, 0.0F}), WithinAbs(0.0, 1e-6));
+  CHECK_THAT(route.progress_m(), WithinAbs(0.5, 1e-6));
+  // 0.6 m to the side of it: toward the point 0.6 m ahead of the nearest one, 45 degrees back toward the route.
+  CHECK_THAT(route.desired_heading_rad({1.0F, 0.6F, 0.0F}), WithinAbs(wrap_to_two_pi(-kPi / 4.0F), 1e-5));
+  CHECK_THAT(route.progress_m(), WithinAbs(1.0, 1e-6));
+  // Back near the start: progress stays where it was, so the robot is sent on, not back to the start.
+  route.desired_heading_rad({0.2F, 0.0F, 0.0F});
+  CHECK_THAT(route.progress_m(), WithinAbs(1.0, 1e-6));
+  // Around the corner: the look-ahead point is on the second leg.
+  CHECK_THAT(route.desired_heading_rad({2.0F, 0.5F, 0.0F}), WithinAbs(kPi / 2.0F, 1e-5));
+  // Up the second leg in steps, then at the goal's doorstep: head for the goal itself.
+  for (const float y_m : {1.0F, 1.5F}) route.desired_heading_rad({2.0F, y_m, 0.0F});
+  CHECK_THAT(route.desired_heading_rad({2.1F, 1.8F, 0.0F}), WithinAbs(wrap_to_two_pi(std::atan2(0.2F, -0.1F)), 1e-5));
+}
+
+TEST_CASE("the teacher leads the robot around a block in the way, but not around the block it heads for") {
+  // A 0.3 m block at (2, 0): bounding radius 0.212 m, plus 0.2 m of clearance.
+  const std::vector<Block> blocks = {{"Q", {}, 2.0F, 0.0F, 0.3F, 0.3F}};
+  const BlockDetour detour(blocks, {});
+  const float radius_m = 0.5F * std::hypot(0.3F, 0.3F) + 0.2F;
+  // Straight at it from 1 m away: swung to the tangent, on the side the wanted heading leans to.
+  const float left_rad = detour.heading_rad({1.0F, 0.0F, 0.0F}, 0.01F, "P");
+  CHECK_THAT(left_rad, WithinAbs(std::asin(radius_m / 1.0F), 1e-5));
+  CHECK_THAT(detour.heading_rad({1.0F, 0.0F, 0.0F}, -0.01F, "P"), WithinAbs(wrap_to_two_pi(-std::asin(radius_m)), 1e-5));
+  // A heading that clears it, or one toward the block it heads for, is left alone.
+  CHECK_THAT(detour.heading_rad({1.0F, 0.0F, 0.0F}, 0.6F, "P"), WithinAbs(0.6, 1e-6));
+  CHECK_THAT(detour.heading_rad({1.0F, 0.0F, 0.0F}, 0.0F, "Q"), WithinAbs(0.0, 1e-6));
+  // Pressed against its west face, wanting to go east past it: led along it, a quarter turn off the bearing.
+  CHECK_THAT(detour.heading_rad({1.75F, 0.0F, 0.0F}, 0.2F, "P"), WithinAbs(kPi / 2.0F, 1e-5));
+  // Beyond the look-ahead (1.2 m plus its radius), it is not in the way yet.
+  CHECK_THAT(detour.heading_rad({-0.5F, 0.0F, 0.0F}, 0.0F, "P"), WithinAbs(0.0, 1e-6));
 }

@@ -55,6 +55,16 @@ TEST_CASE("the default world fig4.yaml is the paper's Fig. 4 room") {
   check_block(world, "A", {220, 40, 40}, 1.0F, 2.5F);
   check_block(world, "B", {40, 70, 220}, 4.8F, 1.0F);
 
+  // A teaching route for each of the four legs of pick-and-place.
+  REQUIRE(world.routes.size() == 4);
+  for (const auto& [from, to] : {std::pair{"P", "A"}, {"A", "P"}, {"P", "B"}, {"B", "P"}}) {
+    const TeachingRoute* route = world.route(from, to);
+    REQUIRE(route != nullptr);
+    CHECK_FALSE(route->via.empty());
+  }
+  CHECK(world.route("A", "B") == nullptr);
+  CHECK(world.route("P", "A")->via[0].x_m == 1.3F);
+
   // Three or four generated pictures per wall, each with its own seed, leaving bare wall on every wall.
   std::map<Wall, float> covered_m;
   std::map<Wall, int> count;

@@ -189,6 +189,27 @@ TEST_CASE("blocks must stand inside the room, apart from each other and from the
   });
 }
 
+TEST_CASE("a teaching route must join two blocks of the world through free floor, once per direction") {
+  const std::string world = kSmallRoomHead + "blocks:\n" + kBlockP +
+                            "  - {name: A, colour: [1, 2, 3], x_m: 5, y_m: 4, height_m: 0.25}\nroutes:\n";
+  const std::string good = "  - {from: P, to: A, via: [{x_m: 3, y_m: 4}]}\n";
+  const WorldLoad load = parse_world(world + good, "case.yaml", "");
+  INFO(load.describe());
+  REQUIRE(load.ok());
+  REQUIRE(load.world().route("P", "A") != nullptr);
+  CHECK(load.world().route("P", "A")->via.size() == 1);
+  check_rejections({
+      {"an unknown block", world + "  - {from: P, to: Z, via: []}\n", 8, "routes[0].to", "names no block (\"Z\")"},
+      {"back to itself", world + "  - {from: A, to: A, via: []}\n", 8, "routes[0].to", "another block"},
+      {"twice", world + good + good, 9, "routes[1]", "a second route from P to A"},
+      {"a via point on a block", world + "  - {from: P, to: A, via: [{x_m: 1.1, y_m: 1.2}]}\n", 8, "routes[0].via[0]",
+       "lies within 0.2 m of block \"P\""},
+      {"a via point in the wall", world + "  - {from: P, to: A, via: [{x_m: 3, y_m: 4.9}]}\n", 8,
+       "routes[0].via[0].y_m", "must be within 0.2..4.8 m"},
+      {"no via list", world + "  - {from: P, to: A}\n", 8, "routes[0].via", "missing required key"},
+  });
+}
+
 TEST_CASE("broken YAML gives an error with a line, not a crash") {
   const std::optional<std::string> file = read_file_bytes(std::string(LEASH_WORLDS_DIR) + "/fig4.yaml");
   REQUIRE(file.has_value());
