@@ -12,7 +12,8 @@ find_package(yaml-cpp REQUIRED)
 
 # Ground-truth geometry, tasks and the teacher that knows them: shared by the scripted and the Bullet platforms.
 add_library(leash_sim_teacher STATIC
-  geometry/pose.cpp teacher/circuit_task.cpp teacher/heading_teacher.cpp teacher/pick_and_place_task.cpp)
+  geometry/pose.cpp teacher/circuit_task.cpp teacher/heading_teacher.cpp teacher/pick_and_place_task.cpp
+  teacher/route_follower.cpp teacher/block_detour.cpp)
 target_include_directories(leash_sim_teacher PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_sim_teacher PUBLIC leash_firmware leash_sim_world PRIVATE leash_warnings)
 
@@ -42,7 +43,7 @@ target_link_libraries(leash_sim_render PUBLIC leash_sim_physics leash_sim_world 
   PRIVATE leash_warnings)
 
 # The lockstep runner: physics, devices and the controller stepped in turn, and the SIL scenarios on it.
-add_library(leash_sim_runner STATIC runner/simulation.cpp runner/sil_scenario.cpp)
+add_library(leash_sim_runner STATIC runner/simulation.cpp runner/sil_scenario.cpp runner/step_trace.cpp)
 target_include_directories(leash_sim_runner PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_sim_runner PUBLIC leash_sim_render leash_sim_devices leash_sim_teacher PRIVATE leash_warnings)
 

@@ -59,6 +59,7 @@ class Controller {
     }
 
     const float heading_rad = snapshot.compass_heading_rad.value;
+    sweep_.align(heading_rad);
     const Panorama<Capacity>* panorama = take_camera_frame(snapshot, heading_rad);
     command.pan_servo = sweep_.command();
 
@@ -69,7 +70,8 @@ class Controller {
     NavigatorInput input;
     input.time_s = snapshot.time_s;
     input.heading_rad = heading_rad;
-    input.range_m = snapshot.ultrasonic_range_m.value;
+    command.blocked_ahead = verdict.blocked_ahead;
+    input.range_m = verdict.blocked_ahead ? 0.0F : snapshot.ultrasonic_range_m.value;
     input.gripper = gripper_class_;
     input.teacher = joystick_usable
                         ? teacher_turn(snapshot.joystick.value.axes[JoystickState::kTurnAxis], parameters_.teaching)

@@ -61,6 +61,8 @@ struct NavigatorState {
   float raw_winner_activity = 0.0F;
   Competition competition;             ///< i_M, PC^I_{i_M}, theta_d
   bool interaction = false;
+  bool obstacle_ahead = false;         ///< US: the range is below the obstacle range
+  GripperWidthClass gripper = GripperWidthClass::open;  ///< GS
   EvaluationResult evaluation;
   int recruited_place_cell = kNone;    ///< the couple recruited this step
   bool panorama_updated = false;
@@ -106,7 +108,9 @@ class Navigator {
     input.heading_rad = heading_rad;
     input.previous_heading_rad = previous_heading_rad;
     input.interaction = teacher.interaction;
-    input.obstacle_ahead = in.range_m < parameters_.obstacle_range_m;
+    state_.obstacle_ahead = in.range_m < parameters_.obstacle_range_m;
+    state_.gripper = in.gripper;
+    input.obstacle_ahead = state_.obstacle_ahead;
     input.gripper = in.gripper;
     input.raw_winner = state_.raw_winner;
     input.competition = state_.competition;

@@ -1,8 +1,18 @@
 #pragma once
 // Pan sweep scheduling: the camera visits K pan angles to build one panorama (DESIGN.md: K shots covering
-// 360 degrees about once a second). The sweep goes back and forth (0..K-1, then K-1..0) so the servo never makes
-// the long return swing, and a frame is used only when it was exposed with the servo settled on the target.
+// 360 degrees about once a second).
+//
+// The shots are aimed at fixed compass azimuths, not at fixed angles on the body: each pass is aligned with the
+// compass heading just before its first shot, so a robot standing at a place sees the same K images whichever way
+// it faces. With angles fixed on the body, a robot turned by half the spacing (30 degrees) sees every landmark at
+// another place in the image, where the pinhole's stretch (up to 1.5 x at the edge of a 70 degree field of view)
+// and the image border change its local view and whether it is among the image's strongest: measured on the
+// Bullet platform, a place cell at its own spot answered 0.70 at its learned heading and 0.46 at 30 degrees from
+// it. Within a pass the angles stay fixed on the body, so the servo settles for every shot even while the robot
+// turns. Passes go back and forth (ascending pan angle, then descending) so the servo never makes the long return
+// swing, and a frame is used only when it was exposed with the servo settled on the target.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -16,10 +26,13 @@ namespace leash {
 inline constexpr std::size_t kMaxPanAngles = 12;
 
 struct PanSweepParameters {
-  /// The K pan angles relative to the robot's forward axis. The default six, 60 degrees apart, cover the circle
-  /// with the camera's 70 degree field of view and 10 degrees of overlap.
-  std::array<float, kMaxPanAngles> angles_rad{-2.6179939F, -1.5707964F, -0.5235988F, 0.5235988F, 1.5707964F, 2.6179939F};
-  std::size_t angle_count = 6;  ///< K
+  /// The K compass azimuths the camera's optical axis is aimed at (compass frame, radians). The default six,
+  /// 60 degrees apart, cover the circle with the camera's 70 degree field of view and 10 degrees of overlap.
+  std::array<float, kMaxPanAngles> azimuths_rad{0.0F, 1.0471976F, 2.0943951F, 3.1415927F, 4.1887902F, 5.2359878F};
+  std::size_t angle_count = 6;  ///< K, from 1 to kMaxPanAngles (clamped)
+  /// The servo's travel either side of straight ahead: an azimuth behind the robot, beyond it, is shot from the
+  /// end stop (at most 10 degrees off with six azimuths and 170 degrees of travel).
+  float travel_limit_rad = 2.9670597F;
   float servo_speed_radps = 6.0F;
   /// A frame whose pan angle at capture is further than this from the target is not used.
   float arrival_tolerance_rad = 0.03F;
@@ -27,10 +40,22 @@ struct PanSweepParameters {
 
 class PanSweep {
  public:
-  explicit PanSweep(const PanSweepParameters& parameters = {}) : parameters_(parameters) {}
+  explicit PanSweep(const PanSweepParameters& parameters = {}) : parameters_(parameters) { align(0.0F); }
 
   PanServoCommand command() const { return {target_rad(), parameters_.servo_speed_radps}; }
-  float target_rad() const { return parameters_.angles_rad[position_]; }
+  /// The pan angle (on the body) of the shot the sweep waits for.
+  float target_rad() const { return pass_rad_[forward_ ? shots_ : count() - 1 - shots_]; }
+
+  /// Aims the current pass at the configured azimuths for a robot heading `heading_rad`, as long as nothing of
+  /// the pass has been shot; once its first shot is taken, the pass keeps its angles on the body.
+  void align(float heading_rad) {
+    if (shots_ != 0 || !std::isfinite(heading_rad)) return;
+    const float limit_rad = parameters_.travel_limit_rad;
+    for (std::size_t k = 0; k < count(); ++k) {
+      pass_rad_[k] = std::clamp(wrap_to_pi(parameters_.azimuths_rad[k] - heading_rad), -limit_rad, limit_rad);
+    }
+    std::sort(pass_rad_.begin(), pass_rad_.begin() + static_cast<std::ptrdiff_t>(count()));
+  }
 
   /// Whether `frame` is the shot the sweep is waiting for.
   bool wants(const CameraFrame& frame, const PanServoState& servo) const {
@@ -38,23 +63,20 @@ class PanSweep {
   }
 
   /// Moves to the next angle; returns true when that shot completed a panorama (K shots since the last one).
-  /// A panorama is one pass across the K angles; the next pass starts where this one ended, shooting the end
-  /// angle again without moving, so every panorama covers every angle once.
+  /// The next pass runs the other way, starting next to where this one ended.
   bool advance() {
-    const std::size_t count = parameters_.angle_count;
-    if (++shots_ < count) {
-      position_ = forward_ ? position_ + 1 : position_ - 1;
-      return false;
-    }
+    if (++shots_ < count()) return false;
     shots_ = 0;
     forward_ = !forward_;
     return true;
   }
 
  private:
+  std::size_t count() const { return std::clamp<std::size_t>(parameters_.angle_count, 1, kMaxPanAngles); }
+
   PanSweepParameters parameters_;
-  std::size_t position_ = 0;
-  std::size_t shots_ = 0;
+  std::array<float, kMaxPanAngles> pass_rad_{};  ///< this pass's pan angles, ascending
+  std::size_t shots_ = 0;                        ///< shots taken in this pass
   bool forward_ = true;
 };
 

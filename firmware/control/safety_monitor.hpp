@@ -1,6 +1,11 @@
 #pragma once
 // Refuses to move on untrustworthy input: a required sensor that is stale, faulted, out of range, not finite or
 // too old stops the wheels, and the command says which sensor and why. Nothing is learned while stopped.
+//
+// One exception: a range sensor that reads out of range (hal/ultrasonic.hpp: closer than its minimum range, or a
+// value that is negative or not a number) is taken as "blocked ahead", not as a stop. Stopping the wheels there
+// would be a trap: a robot pressed against a block could then never turn away from it, neither by itself nor on
+// the teacher's joystick. Blocked ahead, it does not drive forward but may still turn.
 
 #include <cmath>
 #include <cstdint>
@@ -18,6 +23,7 @@ struct SafetyParameters {
 struct SafetyVerdict {
   SafetyStop stop = SafetyStop::none;
   SampleStatus status = SampleStatus::ok;
+  bool blocked_ahead = false;  ///< the range sensor reads too close to measure: no forward motion
 };
 
 class SafetyMonitor {
@@ -35,7 +41,8 @@ class SafetyMonitor {
     if (compass != SampleStatus::ok) return {SafetyStop::compass, compass};
     const float range_m = snapshot.ultrasonic_range_m.value;
     const SampleStatus ultrasonic = judge(snapshot.ultrasonic_range_m, snapshot.time_s, std::isfinite(range_m) && range_m >= 0.0F);
-    if (ultrasonic != SampleStatus::ok) return {SafetyStop::ultrasonic, ultrasonic};
+    const bool blocked_ahead = ultrasonic == SampleStatus::out_of_range;
+    if (ultrasonic != SampleStatus::ok && !blocked_ahead) return {SafetyStop::ultrasonic, ultrasonic};
     const WheelState& wheels = snapshot.wheels.value;
     const bool wheels_finite = std::isfinite(wheels.position_rad[0]) && std::isfinite(wheels.position_rad[1]) &&
                                std::isfinite(wheels.velocity_radps[0]) && std::isfinite(wheels.velocity_radps[1]);
@@ -44,7 +51,7 @@ class SafetyMonitor {
     const SampleStatus pan = judge(snapshot.pan_servo, snapshot.time_s, std::isfinite(snapshot.pan_servo.value.angle_rad));
     if (pan != SampleStatus::ok) return {SafetyStop::pan_servo, pan};
     if (snapshot.time_s - last_frame_s_ > parameters_.camera_timeout_s) return {SafetyStop::camera, SampleStatus::stale};
-    return {};
+    return {SafetyStop::none, SampleStatus::ok, blocked_ahead};
   }
 
  private:

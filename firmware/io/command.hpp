@@ -40,6 +40,8 @@ struct ControllerCommand {
   GripperCommand gripper;
   SafetyStop safety_stop = SafetyStop::none;  ///< wheels are zero whenever this is not none
   std::uint8_t safety_stop_status = 0;        ///< the SampleStatus of the input that caused the stop
+  /// The range sensor reads too close to measure: no forward motion, turning allowed (safety_monitor.hpp).
+  bool blocked_ahead = false;
 };
 
 }  // namespace leash

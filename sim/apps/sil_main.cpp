@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
@@ -38,6 +39,7 @@ struct Options {
   bool realtime = false;
   bool basins = false;
   bool place_field = false;
+  std::string trace;
 };
 
 /// Learning ends when the last `clean` rounds of every object kind seen needed no correction.
@@ -95,6 +97,7 @@ int main(int argc, char** argv) {
   app.add_flag("--realtime", options.realtime, "run at real time instead of as fast as possible");
   app.add_flag("--basins", options.basins, "trace the attraction basins (Fig. 7) after teaching");
   app.add_flag("--place-field", options.place_field, "measure one place cell's field after teaching");
+  app.add_option("--trace", options.trace, "write every control step's teacher and model state to this CSV file");
   CLI11_PARSE(app, argc, argv);
 
   const WorldLoad world = load_world_file(options.world);
@@ -119,6 +122,18 @@ int main(int argc, char** argv) {
   } catch (const std::exception& failure) {
     std::fprintf(stderr, "leash_sil: %s\n", failure.what());
     return 2;
+  }
+
+  std::ofstream trace_file;
+  std::unique_ptr<StepTrace> trace;
+  if (!options.trace.empty()) {
+    trace_file.open(options.trace);
+    if (!trace_file) {
+      std::fprintf(stderr, "leash_sil: cannot open %s for writing\n", options.trace.c_str());
+      return 2;
+    }
+    trace = std::make_unique<StepTrace>(trace_file);
+    scenario->set_trace(trace.get());
   }
 
   std::printf("leash_sil: %s in %s, seed %llu\n", options.scenario.c_str(), options.world.c_str(),

@@ -51,7 +51,7 @@ BasinMaps trace_attraction_basins(const WorldDescription& world, const Simulatio
         const float heading_rad =
             wrap_to_two_pi(std::atan2(world.room_depth_m / 2.0F - y_m, world.room_width_m / 2.0F - x_m));
         auto probe = probe_simulation(world, simulation, learned, {x_m, y_m, heading_rad});
-        std::vector<Point2D> trajectory;
+        std::vector<FloorPoint> trajectory;
         double next_sample_s = 0.0;
         bool first = true;
         while (probe->time_s() < parameters.duration_s) {

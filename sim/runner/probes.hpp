@@ -21,7 +21,7 @@ struct BasinParameters {
 };
 
 /// One set of trajectories per gripper state, indexed by GripperWidthClass (open, small, big).
-using BasinMaps = std::array<std::vector<std::vector<Point2D>>, 3>;
+using BasinMaps = std::array<std::vector<std::vector<FloorPoint>>, 3>;
 
 BasinMaps trace_attraction_basins(const WorldDescription& world, const SimulationParameters& simulation,
                                   const Network<DefaultCapacity>& learned, const BasinParameters& parameters = {});

@@ -27,9 +27,9 @@ std::size_t contexts_changing_winner(const SilScenario& scenario) {
   return count;
 }
 
-nlohmann::json points_json(const std::vector<Point2D>& points) {
+nlohmann::json points_json(const std::vector<FloorPoint>& points) {
   nlohmann::json array = nlohmann::json::array();
-  for (const Point2D& point : points) array.push_back({point.x_m, point.y_m});
+  for (const FloorPoint& point : points) array.push_back({point.x_m, point.y_m});
   return array;
 }
 
@@ -115,12 +115,25 @@ nlohmann::json run_data_json(const SilScenario& scenario, const RunSummary& summ
                         {"inhibits", network.inhibition.inhibited_count(j)},
                         {"changed_winner_steps", context.changed_winner_steps}});
   }
+  nlohmann::json corrections = nlohmann::json::array();
+  for (const CorrectionRecord& correction : scenario.corrections()) {
+    corrections.push_back({{"round", correction.round},
+                           {"x_m", correction.pose.x_m},
+                           {"y_m", correction.pose.y_m},
+                           {"heading_rad", correction.pose.heading_rad},
+                           {"object", correction.object},
+                           {"phase", correction.phase},
+                           {"raw_winner", correction.raw_winner},
+                           {"winner", correction.winner},
+                           {"active_context", correction.active_context}});
+  }
   nlohmann::json data = {
       {"scenario", to_string(summary.kind)},
       {"seed", summary.seed},
       {"world", {{"room_width_m", world.room_width_m}, {"room_depth_m", world.room_depth_m}, {"blocks", blocks}}},
       {"place_cells", place_cells},
       {"contexts", contexts},
+      {"corrections", corrections},
       {"trajectories",
        {{"learning", points_json(scenario.learning_trajectory())},
         {"reproduction", points_json(scenario.reproduction_trajectory())}}}};

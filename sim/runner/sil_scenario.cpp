@@ -34,10 +34,35 @@ Guidance SilScenario::guide() {
 void SilScenario::step() {
   const Guidance guidance = guide();
   round_completed_ = round_completed_ || guidance.round_completed;
+  const std::uint32_t corrections_before = teacher_.corrections();
   const float axis = teacher_.turn_axis(simulation_.pose().heading_rad, guidance.desired_heading_rad, simulation_.time_s());
+  if (teacher_.corrections() != corrections_before) record_correction();
   simulation_.set_joystick(axis, guidance.press);
   simulation_.step();
   record();
+  if (trace_ != nullptr) {
+    const auto& navigator = simulation_.controller().navigator();
+    const int active = navigator.state().evaluation.context.active;
+    const std::size_t inhibited =
+        active == kNone ? 0U : navigator.network().inhibition.inhibited_count(static_cast<std::size_t>(active));
+    trace_->write(simulation_.pose(), {rounds_, guidance.desired_heading_rad, axis}, simulation_.command(),
+                  navigator.state(), inhibited);
+  }
+}
+
+void SilScenario::record_correction() {
+  const NavigatorState& state = simulation_.controller().navigator().state();
+  CorrectionRecord correction;
+  correction.round = rounds_;
+  correction.pose = simulation_.pose();
+  if (parameters_.kind == ScenarioKind::pick_and_place) {
+    correction.object = to_string(pick_and_place_.object());
+    correction.phase = to_string(pick_and_place_.phase());
+  }
+  correction.raw_winner = state.raw_winner;
+  correction.winner = state.competition.winner;
+  correction.active_context = state.evaluation.context.active;
+  corrections_.push_back(correction);
 }
 
 void SilScenario::record() {
@@ -75,7 +100,7 @@ RoundReport SilScenario::run_round() {
   while (!round_completed_ && simulation_.time_s() < end_s) step();
   report.completed = round_completed_;
   if (parameters_.kind == ScenarioKind::pick_and_place) {
-    report.object = pick_and_place_.object() == ObjectSize::small ? "small" : "big";
+    report.object = to_string(pick_and_place_.object());
   }
   report.corrections = teacher_.corrections() - corrections_before;
   report.place_cells = simulation_.controller().navigator().network().place_cells.size();

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "sim/geometry/floor_point.hpp"
 #include "sim/runner/simulation.hpp"
+#include "sim/runner/step_trace.hpp"
 #include "sim/teacher/circuit_task.hpp"
 #include "sim/teacher/heading_teacher.hpp"
 #include "sim/teacher/pick_and_place_task.hpp"
@@ -38,17 +40,23 @@ struct RoundReport {
   double sim_time_s = 0.0;      ///< at the end of the round
 };
 
-struct Point2D {
-  float x_m = 0.0F;
-  float y_m = 0.0F;
-};
-
 struct PlaceCellRecord {
   Pose2D recruited_at;  ///< ground truth where (and heading when) the cell was recruited
 };
 
+/// One teacher correction, as it started: where, in which part of the task, and what the controller saw.
+struct CorrectionRecord {
+  int round = 0;
+  Pose2D pose;                   ///< ground truth when the joystick was first deflected
+  std::string object = "none";   ///< "none" (circuit), "small", "big"
+  std::string phase = "lap";     ///< "lap" (circuit), "to_pick", "to_drop", "to_return"
+  int raw_winner = kNone;        ///< argmax PC^R
+  int winner = kNone;            ///< i_M, the couple the controller followed
+  int active_context = kNone;    ///< C^a
+};
+
 struct ContextRecord {
-  Point2D recruited_at;
+  FloorPoint recruited_at;
   int place_cell = kNone;                  ///< the raw winner it encodes
   std::uint64_t changed_winner_steps = 0;  ///< reproduction steps where its inhibition changed the winner
 };
@@ -62,13 +70,16 @@ class SilScenario {
   RoundReport run_round();
   /// From now on, the trajectory goes to the reproduction record and winner changes are counted.
   void start_reproduction() { reproducing_ = true; }
+  /// From now on, every control step is written to `trace` (nullptr: stop tracing). The trace must outlive its use.
+  void set_trace(StepTrace* trace) { trace_ = trace; }
 
   const Simulation& simulation() const { return simulation_; }
   const HeadingTeacher& teacher() const { return teacher_; }
-  const std::vector<Point2D>& learning_trajectory() const { return learning_trajectory_; }
-  const std::vector<Point2D>& reproduction_trajectory() const { return reproduction_trajectory_; }
+  const std::vector<FloorPoint>& learning_trajectory() const { return learning_trajectory_; }
+  const std::vector<FloorPoint>& reproduction_trajectory() const { return reproduction_trajectory_; }
   const std::vector<PlaceCellRecord>& place_cells() const { return place_cells_; }
   const std::vector<ContextRecord>& contexts() const { return contexts_; }
+  const std::vector<CorrectionRecord>& corrections() const { return corrections_; }
   /// FNV-1a over every control step's true pose: equal for equal runs, bit for bit.
   std::uint64_t trajectory_hash() const { return trajectory_hash_; }
 
@@ -76,6 +87,7 @@ class SilScenario {
   Guidance guide();
   void step();
   void record();
+  void record_correction();
 
   SilScenarioParameters parameters_;
   Simulation simulation_;
@@ -86,11 +98,13 @@ class SilScenario {
   bool reproducing_ = false;
   bool round_completed_ = false;
   double next_sample_s_ = 0.0;
-  std::vector<Point2D> learning_trajectory_;
-  std::vector<Point2D> reproduction_trajectory_;
+  std::vector<FloorPoint> learning_trajectory_;
+  std::vector<FloorPoint> reproduction_trajectory_;
   std::vector<PlaceCellRecord> place_cells_;
   std::vector<ContextRecord> contexts_;
+  std::vector<CorrectionRecord> corrections_;
   std::uint64_t trajectory_hash_ = 14695981039346656037ULL;
+  StepTrace* trace_ = nullptr;
 };
 
 const char* to_string(ScenarioKind kind);

@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
   BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks;
   std::vector<std::unique_ptr<GrayImage>> images;
   const PanSweepParameters sweep;
+  const float heading_rad = 0.3F;
   for (std::size_t k = 0; k < sweep.angle_count; ++k) {
     images.push_back(leash::test::random_rectangles_image(static_cast<std::uint32_t>(11 + k), 14));
   }
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
     vision_us.push_back(time_us([&] {
       builder.begin();
       for (std::size_t k = 0; k < sweep.angle_count; ++k) {
-        extractor.extract(*images[k], 0.3F, sweep.angles_rad[k], image_landmarks);
+        extractor.extract(*images[k], heading_rad, sweep.azimuths_rad[k] - heading_rad, image_landmarks);
         for (const Landmark& landmark : image_landmarks) builder.add(landmark);
       }
     }));

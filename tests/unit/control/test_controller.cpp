@@ -1,4 +1,5 @@
 // The control step: safety, pan sweep, teacher primacy, gripper buttons, obstacle slowing, couple orientation.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -54,19 +55,77 @@ TEST_CASE("drive kinematics: body motion to wheel speeds, scaled together at the
 TEST_CASE("the pan sweep goes back and forth and completes a panorama every K shots") {
   PanSweepParameters parameters;
   parameters.angle_count = 3;
-  parameters.angles_rad = {-1.0F, 0.0F, 1.0F};
+  parameters.azimuths_rad = {-1.0F, 0.0F, 1.0F};
   PanSweep sweep(parameters);
+  sweep.align(0.0F);
   // Each panorama is one pass over the three angles; the next pass starts on the angle the last one ended on.
   const float expected[] = {-1.0F, 0.0F, 1.0F, 1.0F, 0.0F, -1.0F, -1.0F};
   int panoramas = 0;
   for (float angle : expected) {
-    CHECK(sweep.target_rad() == angle);
+    sweep.align(0.0F);
+    CHECK_THAT(sweep.target_rad(), WithinAbs(angle, 1e-6));
     CHECK_FALSE(sweep.wants({nullptr, angle + 0.1F}, {angle + 0.1F, false}));  // not there yet
     CHECK_FALSE(sweep.wants({nullptr, angle}, {angle, true}));                 // still moving
     CHECK(sweep.wants({nullptr, angle}, {angle, false}));
     if (sweep.advance()) ++panoramas;
   }
   CHECK(panoramas == 2);
+}
+
+TEST_CASE("the pan sweep aims at the same compass azimuths whatever the heading, and keeps a started pass") {
+  const PanSweepParameters parameters;  // six azimuths, 60 degrees apart, from 0
+  for (const float heading_rad : {0.0F, 0.5F, 2.0F, 4.4F}) {
+    PanSweep sweep(parameters);
+    sweep.align(heading_rad);
+    std::array<float, 6> azimuths_rad{};
+    for (float& azimuth_rad : azimuths_rad) {
+      azimuth_rad = leash::wrap_to_two_pi(heading_rad + sweep.target_rad());
+      sweep.advance();
+    }
+    std::sort(azimuths_rad.begin(), azimuths_rad.end());
+    for (std::size_t k = 0; k < azimuths_rad.size(); ++k) {
+      // Behind the robot, beyond the 170 degree travel, a shot comes from the end stop: at most 10 degrees off.
+      const float wanted_rad = parameters.azimuths_rad[k];
+      const float off_rad = std::fabs(leash::wrap_to_pi(azimuths_rad[k] - wanted_rad));
+      CHECK(off_rad <= 0.1746F);
+      if (std::fabs(leash::wrap_to_pi(wanted_rad - heading_rad)) < parameters.travel_limit_rad) CHECK(off_rad < 1e-5F);
+    }
+  }
+  // Heading 0.5 rad: pan angles -0.5 - 2 pi / 3 and so on, ascending; once the first is shot, a turn of the robot
+  // does not move the rest of the pass.
+  PanSweep sweep(parameters);
+  sweep.align(0.5F);
+  CHECK_THAT(sweep.target_rad(), WithinAbs(leash::wrap_to_pi(4.1887902F - 0.5F), 1e-5));
+  sweep.advance();
+  const float second_rad = sweep.target_rad();
+  sweep.align(1.5F);
+  CHECK(sweep.target_rad() == second_rad);
+}
+
+TEST_CASE("a range sensor too close to measure blocks forward motion but lets the teacher turn the robot") {
+  auto controller = std::make_unique<RigController>();
+  leash::test::ControllerRig rig;
+  ControllerCommand command;
+  for (int i = 0; i < 10; ++i) command = controller->step(rig.respond(command, 0, 0.0F));
+  REQUIRE(command.wheels.left_radps + command.wheels.right_radps > 0.1F);  // driving forward
+  SECTION("out of range: closer than the minimum") {
+    for (int i = 0; i < 5; ++i) {
+      SensorSnapshot snapshot = rig.respond(command, 0, 1.0F);
+      snapshot.ultrasonic_range_m.status = SampleStatus::out_of_range;
+      command = controller->step(snapshot);
+    }
+  }
+  SECTION("a value that is not a number") {
+    for (int i = 0; i < 5; ++i) {
+      SensorSnapshot snapshot = rig.respond(command, 0, 1.0F);
+      snapshot.ultrasonic_range_m.value = std::numeric_limits<float>::quiet_NaN();
+      command = controller->step(snapshot);
+    }
+  }
+  CHECK(command.safety_stop == SafetyStop::none);
+  CHECK(command.blocked_ahead);
+  CHECK_THAT(command.wheels.left_radps + command.wheels.right_radps, WithinAbs(0.0, 1e-5));  // no forward speed
+  CHECK(command.wheels.right_radps > 1.0F);  // turning left, as the joystick says
 }
 
 TEST_CASE("a required sensor stale, faulted, old or not finite stops the wheels and says which and why") {
@@ -84,11 +143,11 @@ TEST_CASE("a required sensor stale, faulted, old or not finite stops the wheels 
     CHECK(command.safety_stop == SafetyStop::compass);
     CHECK(command.safety_stop_status == static_cast<std::uint8_t>(SampleStatus::stale));
   }
-  SECTION("ultrasonic NaN") {
-    snapshot.ultrasonic_range_m.value = std::numeric_limits<float>::quiet_NaN();
+  SECTION("ultrasonic faulted") {
+    snapshot.ultrasonic_range_m.status = SampleStatus::fault;
     command = controller->step(snapshot);
     CHECK(command.safety_stop == SafetyStop::ultrasonic);
-    CHECK(command.safety_stop_status == static_cast<std::uint8_t>(SampleStatus::out_of_range));
+    CHECK(command.safety_stop_status == static_cast<std::uint8_t>(SampleStatus::fault));
   }
   SECTION("wheels faulted") {
     snapshot.wheels.status = SampleStatus::fault;

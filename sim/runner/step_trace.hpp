@@ -1,0 +1,33 @@
+#pragma once
+// A CSV line per control step of what the teacher and the controller did: for finding out why a robot turned
+// where it did (`leash_sil --trace FILE`). Ground truth and model state side by side; one header line first.
+
+#include <ostream>
+
+#include "firmware/control/navigator.hpp"
+#include "firmware/io/command.hpp"
+#include "sim/geometry/pose.hpp"
+
+namespace leash::sim {
+
+struct TraceTeacher {
+  int round = 0;
+  float desired_heading_rad = 0.0F;
+  float turn_axis = 0.0F;
+};
+
+class StepTrace {
+ public:
+  /// Writes the header line.
+  explicit StepTrace(std::ostream& out);
+
+  /// `inhibited_in_active` is how many couples the active context inhibits (0 without one).
+  /// A step that ended in a safety stop leaves `state` as the last step that ran the navigator.
+  void write(const Pose2D& pose, const TraceTeacher& teacher, const ControllerCommand& command,
+             const NavigatorState& state, std::size_t inhibited_in_active);
+
+ private:
+  std::ostream& out_;
+};
+
+}  // namespace leash::sim
