@@ -4,8 +4,9 @@ include(Catch)
 add_library(leash_catch_main STATIC support/catch_main.cpp)
 target_link_libraries(leash_catch_main PUBLIC Catch2::Catch2)
 
-# leash_add_test(<name> LABEL <unit|sil|vcan|bench> SOURCES <files...> [LIBRARIES <targets...>])
-# One Catch2 executable; every TEST_CASE becomes a ctest test carrying the label.
+# leash_add_test(<name> LABEL <unit|sil|bench> SOURCES <files...> [LIBRARIES <targets...>])
+# One Catch2 executable; every TEST_CASE becomes a ctest test carrying the label. Tests that need SocketCAN
+# use leash_add_vcan_test (below) instead.
 function(leash_add_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -15,7 +16,37 @@ function(leash_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
+# leash_add_vcan_test(<name> SOURCES <files...> [LIBRARIES <targets...>])
+# leash_add_vcan_test(<name> SCRIPT <file>)
+# A test that needs SocketCAN: a Catch2 executable, or a /bin/sh script, run inside the vcan VM where vcan0 and
+# vcan1 exist (docs/vcan.md). It is not a ctest test of its own: every vcan test joins one VM boot, the single
+# ctest test "vcan" (label vcan) that leash_add_vcan_boot adds once all folders are read.
+function(leash_add_vcan_test name)
+  cmake_parse_arguments(ARG "" "SCRIPT" "SOURCES;LIBRARIES" ${ARGN})
+  if(ARG_SCRIPT)
+    set_property(GLOBAL APPEND PROPERTY LEASH_VCAN_TEST_ARGUMENTS
+      --test ${name}=${CMAKE_CURRENT_SOURCE_DIR}/${ARG_SCRIPT})
+  else()
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE leash_catch_main leash_warnings ${ARG_LIBRARIES})
+    target_include_directories(${name} PRIVATE ${LEASH_SOURCE_ROOT})
+    set_property(GLOBAL APPEND PROPERTY LEASH_VCAN_TEST_ARGUMENTS --catch2-test ${name}=$<TARGET_FILE:${name}>)
+  endif()
+endfunction()
+
+# The one boot that runs every registered vcan test. The kernel package is cached in vcan-cache (downloaded on the
+# first run only); vcan-work holds the last run's initramfs and console.log. The timeout covers a first download
+# (the harness caps it at 600 s) and the boot (capped at 180 s).
+function(leash_add_vcan_boot)
+  get_property(tests GLOBAL PROPERTY LEASH_VCAN_TEST_ARGUMENTS)
+  add_test(NAME vcan COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vcan/vm/run_vcan_vm.py
+    --cache-dir ${CMAKE_BINARY_DIR}/vcan-cache --work-dir ${CMAKE_BINARY_DIR}/vcan-work --can-utils ${tests})
+  set_tests_properties(vcan PROPERTIES LABELS vcan TIMEOUT 900)
+endfunction()
+
 add_subdirectory(unit)
 add_subdirectory(scenario)
 add_subdirectory(sil)
 add_subdirectory(bench)
+add_subdirectory(vcan)
+leash_add_vcan_boot()
