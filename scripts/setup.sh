@@ -12,6 +12,10 @@ packages=(
   nlohmann-json3-dev
   libcli11-dev
   python3 python3-matplotlib python3-numpy
+  # The vcan VM (tests/vcan/vm, docs/vcan.md): the emulator, the guest's userland, can-utils for the guest and
+  # for debugging, cpio to read the initramfs back in the harness's tests. The kernel itself is fetched by the
+  # harness with apt-get download, into the build folder.
+  qemu-system-x86 busybox-static cpio can-utils
 )
 
 missing=()

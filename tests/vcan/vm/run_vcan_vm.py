@@ -109,8 +109,9 @@ def boot(command: list[str], boot_timeout_s: float, console_log: pathlib.Path, d
             log.write(line + "\n")
             tail = (tail + [line])[-CONSOLE_TAIL_LINES:]
             was_ready = state.ready_uptime_s is not None
-            if state.feed(line) or debug:
-                print(line, flush=True)
+            shown = state.feed(line)
+            if debug or shown is not None:
+                print(line if debug else shown, flush=True)
             if not was_ready and state.ready_uptime_s is not None:
                 ready_s = time.monotonic() - start
         qemu.wait()
@@ -159,8 +160,12 @@ def main() -> int:
           f"initramfs {image_s:.1f} s, qemu start to ready {ready_text}, to result {boot_s:.1f} s, "
           f"total {time.monotonic() - total_start:.1f} s")
     if state.result_rc is None:
-        reason = (f"no result within the {arguments.boot_timeout_s:.0f} s cap: killed"
-                  if boot_s >= arguments.boot_timeout_s else "the VM ended without the result marker")
+        if state.kernel_panic is not None:
+            reason = f"the guest kernel panicked ({state.kernel_panic})"
+        elif boot_s >= arguments.boot_timeout_s:
+            reason = f"no result within the {arguments.boot_timeout_s:.0f} s cap: killed"
+        else:
+            reason = "the VM ended without the result marker"
         where = f" while {state.running} ran" if state.running else ""
         print(f"vcan-vm: FAILED: {reason}{where}; console log {console_log}, its last lines:", file=sys.stderr)
         if not debug:
