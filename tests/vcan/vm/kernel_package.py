@@ -1,7 +1,7 @@
 """Debian's kernel for the vcan VM: fetched once with apt, unpacked once, then served from the cache folder.
 
 The cache holds the package as downloaded (linux-image-*.deb) and, beside it, a folder named after the package
-file with vmlinuz, the wanted modules and their dependencies (decompressed to plain .ko, so busybox's insmod
+file with vmlinuz, its uncompressed vmlinux when that can boot through PVH (kernel_image.py), the wanted modules and their dependencies (decompressed to plain .ko, so busybox's insmod
 needs no decompressor) and modules.order, the order to load them in. A folder without its "complete" stamp is
 a run that was interrupted: it is unpacked again. Once both exist, nothing here touches apt or the network.
 """
@@ -18,6 +18,7 @@ import tarfile
 import tempfile
 import time
 
+from kernel_image import pvh_vmlinux
 from modinfo import ModinfoError, load_order, module_depends, module_name
 
 # The metapackage whose dependency names the current ABI's image (linux-image-6.1.0-N-amd64 on Debian 12).
@@ -26,6 +27,7 @@ APT_TIMEOUT_S = 120
 DOWNLOAD_TIMEOUT_S = 600
 UNPACK_TIMEOUT_S = 300
 COMPLETE_STAMP = "complete"
+CACHE_LAYOUT = 2  # raised when the unpacked folder's contents change, so older caches unpack again
 
 
 class KernelError(RuntimeError):
@@ -34,7 +36,8 @@ class KernelError(RuntimeError):
 
 @dataclasses.dataclass(frozen=True)
 class Kernel:
-    vmlinuz: pathlib.Path
+    vmlinuz: pathlib.Path  # the bzImage, as a boot loader would load it
+    vmlinux: pathlib.Path | None  # the same kernel uncompressed, for qemu's PVH boot; None when it cannot
     modules: list[pathlib.Path]  # in load order, dependencies first
     package: str  # the .deb file's name, for the log
     downloaded_s: float  # time spent downloading in this run: 0 on a warm cache
@@ -115,7 +118,7 @@ def _safe_module_name(data: bytes) -> str:
 
 def _stamp_text(deb: pathlib.Path, wanted_modules: list[str]) -> str:
     """What an unpacked folder was made from: another package or another module list unpacks again."""
-    return f"{deb.name}\n{' '.join(sorted(wanted_modules))}\n"
+    return f"layout {CACHE_LAYOUT}\n{deb.name}\n{' '.join(sorted(wanted_modules))}\n"
 
 
 def _scan_package(deb: pathlib.Path, wanted: set[str], loaded: dict[str, tuple[str, bytes]]) -> bytes | None:
@@ -170,6 +173,9 @@ def _unpack(deb: pathlib.Path, wanted_modules: list[str], target: pathlib.Path) 
         raise KernelError(f"{deb.name}: {error}") from error
     (target / "modules").mkdir(parents=True)
     (target / "vmlinuz").write_bytes(vmlinuz)
+    vmlinux = pvh_vmlinux(vmlinuz)
+    if vmlinux is not None:
+        (target / "vmlinux").write_bytes(vmlinux)
     for name in order:
         (target / "modules" / loaded[name][0]).write_bytes(loaded[name][1])
     (target / "modules.order").write_text("".join(loaded[name][0] + "\n" for name in order))
@@ -198,4 +204,6 @@ def prepare_kernel(cache_dir: pathlib.Path, wanted_modules: list[str]) -> Kernel
         shutil.rmtree(unpacked, ignore_errors=True)
         _unpack(deb, wanted_modules, unpacked)
     modules = [unpacked / "modules" / line for line in (unpacked / "modules.order").read_text().split()]
-    return Kernel(vmlinuz=unpacked / "vmlinuz", modules=modules, package=deb.name, downloaded_s=downloaded_s)
+    vmlinux = unpacked / "vmlinux"
+    return Kernel(vmlinuz=unpacked / "vmlinuz", vmlinux=vmlinux if vmlinux.exists() else None, modules=modules,
+                  package=deb.name, downloaded_s=downloaded_s)

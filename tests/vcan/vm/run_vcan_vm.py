@@ -8,7 +8,8 @@ Exit code: the guest's (0 every test passed, 1 a test failed, 2 the guest's setu
 could not build or start the VM, 4 when the VM ended or was killed without the result marker.
 Environment: LEASH_VCAN_DEBUG=1 prints the whole console (kernel messages too); LEASH_VCAN_SHELL=1 opens a
 shell in the guest after the tests (interactive; the boot timeout still applies, raise it with
-LEASH_VCAN_TIMEOUT_S). docs/vcan.md has the details.
+LEASH_VCAN_TIMEOUT_S); LEASH_VCAN_BZIMAGE=1 boots the compressed vmlinuz instead of the PVH vmlinux (5 s
+slower). docs/vcan.md has the details.
 """
 
 from __future__ import annotations
@@ -142,10 +143,12 @@ def main() -> int:
     except (KernelError, ImageError, OSError, subprocess.SubprocessError) as error:
         print(f"vcan-vm: {error}", file=sys.stderr)
         return EXIT_HARNESS_ERROR
-    print(f"vcan-vm: {kernel.package}, {len(kernel.modules)} modules, {len(arguments.tests)} tests, "
-          f"initramfs {image_bytes / 1e6:.1f} MB", flush=True)
 
-    command = qemu_command(kernel.vmlinuz, initramfs, arguments.test_timeout_s, shell, arguments.boot_timeout_s)
+    use_pvh = kernel.vmlinux is not None and os.environ.get("LEASH_VCAN_BZIMAGE") != "1"
+    boot_image = kernel.vmlinux if use_pvh else kernel.vmlinuz
+    command = qemu_command(boot_image, initramfs, arguments.test_timeout_s, shell, arguments.boot_timeout_s)
+    print(f"vcan-vm: {kernel.package} ({'PVH vmlinux' if use_pvh else 'bzImage'}), {len(kernel.modules)} modules, "
+          f"{len(arguments.tests)} tests, initramfs {image_bytes / 1e6:.1f} MB", flush=True)
     console_log = arguments.work_dir / "console.log"
     if shell:
         # Interactive: the terminal is the guest's console; nothing is parsed.

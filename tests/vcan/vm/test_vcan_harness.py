@@ -2,7 +2,9 @@
 archive (read back with cpio(1), an independent reader) and the console protocol."""
 
 import gzip
+import lzma
 import pathlib
+import struct
 import shutil
 import subprocess
 import sys
@@ -13,6 +15,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).parent))
 
 from console_protocol import ConsoleState  # noqa: E402
 from guest_image import ImageError, shared_libraries  # noqa: E402
+from kernel_image import has_pvh_entry, pvh_vmlinux  # noqa: E402
 from modinfo import ModinfoError, load_order, modinfo, module_depends, module_name  # noqa: E402
 from newc_archive import NewcArchive  # noqa: E402
 
@@ -27,6 +30,45 @@ def elf_with_modinfo(folder: pathlib.Path, entries: bytes) -> bytes:
     subprocess.run(["objcopy", "--add-section", f".modinfo={section}", str(HOST_ELF), str(module)], check=True,
                    timeout=30)
     return module.read_bytes()
+
+
+def elf_with_note(name: bytes, note_type: int) -> bytes:
+    """A minimal 64-bit ELF: the file header, one PT_NOTE program header and the note it points to."""
+    padded_name = name + b"\0" * (-len(name) % 4)
+    note = struct.pack("<III", len(name), 4, note_type) + padded_name + b"\0" * 4
+    header = (b"\x7fELF\x02\x01\x01" + b"\0" * 9 + struct.pack("<HHIQQQIHHHHHH", 2, 62, 1, 0, 64, 0, 0, 64, 56, 1,
+                                                              0, 0, 0))
+    program_header = struct.pack("<IIQQQQQQ", 4, 4, 120, 0, 0, len(note), len(note), 4)
+    return header + program_header + note
+
+
+def bzimage(payload: bytes) -> bytes:
+    """A bzImage as the boot protocol lays it out: setup sectors with the header, then the payload."""
+    setup = bytearray(3 * 512)
+    setup[0x1F1] = 2  # setup sectors after the boot sector
+    setup[0x202:0x206] = b"HdrS"
+    struct.pack_into("<H", setup, 0x206, 0x020F)
+    struct.pack_into("<II", setup, 0x248, 16, len(payload))
+    return bytes(setup) + b"\0" * 16 + payload + b"\0" * 32
+
+
+class KernelImageTest(unittest.TestCase):
+    def test_an_xz_payload_with_the_pvh_note_is_unpacked(self):
+        kernel = elf_with_note(b"Xen", 18)
+        self.assertTrue(has_pvh_entry(kernel))
+        self.assertEqual(pvh_vmlinux(bzimage(lzma.compress(kernel, format=lzma.FORMAT_XZ))), kernel)
+
+    def test_a_kernel_without_the_pvh_note_boots_as_bzimage(self):
+        for other_note in (elf_with_note(b"Xen", 6), elf_with_note(b"GNU", 18)):
+            self.assertFalse(has_pvh_entry(other_note))
+            self.assertIsNone(pvh_vmlinux(bzimage(gzip.compress(other_note))))
+        self.assertFalse(has_pvh_entry(HOST_ELF.read_bytes()))
+
+    def test_an_unknown_compression_or_no_bzimage_boots_as_bzimage(self):
+        kernel = elf_with_note(b"Xen", 18)
+        self.assertIsNone(pvh_vmlinux(bzimage(b"\x28\xb5\x2f\xfd" + kernel)))  # zstd's magic
+        self.assertIsNone(pvh_vmlinux(bzimage(b"\xfd7zXZ\x00 truncated")))
+        self.assertIsNone(pvh_vmlinux(kernel))
 
 
 class ModinfoTest(unittest.TestCase):
