@@ -1,8 +1,9 @@
 """Debian's kernel for the vcan VM: fetched once with apt, unpacked once, then served from the cache folder.
 
 The cache holds the package as downloaded (linux-image-*.deb) and, beside it, a folder named after the package
-file with vmlinuz, its uncompressed vmlinux when that can boot through PVH (kernel_image.py), the wanted modules and their dependencies (decompressed to plain .ko, so busybox's insmod
-needs no decompressor) and modules.order, the order to load them in. A folder without its "complete" stamp is
+file with vmlinuz, its uncompressed vmlinux when that can boot through PVH (kernel_image.py), the wanted modules
+and their dependencies (decompressed to plain .ko, so busybox's insmod needs no decompressor) and modules.order,
+the order to load them in. A folder without its "complete" stamp is
 a run that was interrupted: it is unpacked again. Once both exist, nothing here touches apt or the network.
 """
 
@@ -43,13 +44,13 @@ class Kernel:
     downloaded_s: float  # time spent downloading in this run: 0 on a warm cache
 
 
-def _run(command: list[str], timeout_s: float) -> subprocess.CompletedProcess[str]:
+def _run(command: list[str], timeout_s: float, cwd: str | None = None) -> subprocess.CompletedProcess[str]:
     try:
-        return subprocess.run(command, capture_output=True, text=True, timeout=timeout_s, check=False)
+        return subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=timeout_s, check=False)
     except subprocess.TimeoutExpired as error:
         raise KernelError(f"{' '.join(command)} did not finish within {timeout_s:.0f} s") from error
     except FileNotFoundError as error:
-        raise KernelError(f"{command[0]} is not installed (scripts/setup.sh installs what the harness needs)") from error
+        raise KernelError(f"{command[0]} is not installed (scripts/setup.sh installs it)") from error
 
 
 def _refresh_apt_lists() -> None:
@@ -76,14 +77,9 @@ def _download(cache_dir: pathlib.Path) -> pathlib.Path:
     package = _resolve_image_package()
     # Into a temporary folder first, so an interrupted download never leaves a .deb the next run would trust.
     with tempfile.TemporaryDirectory(dir=cache_dir, prefix="download-") as staging:
-        command = ["apt-get", "download", "-qq", package]
-        if os.geteuid() == 0:
-            command[2:2] = ["-o", "APT::Sandbox::User=root"]  # root cannot hand the folder to _apt
-        try:
-            result = subprocess.run(command, cwd=staging, capture_output=True, text=True,
-                                    timeout=DOWNLOAD_TIMEOUT_S, check=False)
-        except subprocess.TimeoutExpired as error:
-            raise KernelError(f"downloading {package} did not finish within {DOWNLOAD_TIMEOUT_S} s") from error
+        # As root, apt would hand the folder to its _apt user and warn that it cannot.
+        sandbox = ["-o", "APT::Sandbox::User=root"] if os.geteuid() == 0 else []
+        result = _run(["apt-get", "download", "-qq", *sandbox, package], DOWNLOAD_TIMEOUT_S, cwd=staging)
         debs = list(pathlib.Path(staging).glob("*.deb"))
         if result.returncode != 0 or len(debs) != 1:
             raise KernelError(f"apt-get download {package} failed: {result.stderr.strip()}")

@@ -15,6 +15,7 @@ slower). docs/vcan.md has the details.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import pathlib
 import queue
@@ -86,13 +87,19 @@ def _read_lines(stream, lines: queue.Queue) -> None:
     lines.put(None)
 
 
-def boot(command: list[str], boot_timeout_s: float, console_log: pathlib.Path, debug: bool
-         ) -> tuple[ConsoleState, float | None, float, list[str]]:
-    """Boots the VM and streams the tests' output; returns the console state, the seconds from start to the
-    'ready' marker and to the end, and the console's last lines for a failure message."""
+@dataclasses.dataclass
+class BootRun:
+    state: ConsoleState
+    ready_s: float | None  # from qemu's start to the 'ready' marker
+    result_s: float | None  # from qemu's start to the 'result' marker
+    ran_s: float  # how long qemu ran
+    tail: list[str]  # the console's last lines, for a failure message
+
+
+def boot(command: list[str], boot_timeout_s: float, console_log: pathlib.Path, debug: bool) -> BootRun:
+    """Boots the VM, streams the tests' output (the whole console when debugging) and logs the console."""
     state = ConsoleState()
-    tail: list[str] = []
-    ready_s = None
+    run = BootRun(state, None, None, 0.0, [])
     start = time.monotonic()
     with console_log.open("w") as log, subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                                         stderr=subprocess.STDOUT) as qemu:
@@ -108,15 +115,53 @@ def boot(command: list[str], boot_timeout_s: float, console_log: pathlib.Path, d
             if line is None:
                 break
             log.write(line + "\n")
-            tail = (tail + [line])[-CONSOLE_TAIL_LINES:]
-            was_ready = state.ready_uptime_s is not None
+            run.tail = (run.tail + [line])[-CONSOLE_TAIL_LINES:]
             shown = state.feed(line)
             if debug or shown is not None:
                 print(line if debug else shown, flush=True)
-            if not was_ready and state.ready_uptime_s is not None:
-                ready_s = time.monotonic() - start
+            if run.ready_s is None and state.ready_uptime_s is not None:
+                run.ready_s = time.monotonic() - start
+            if run.result_s is None and state.result_rc is not None:
+                run.result_s = time.monotonic() - start
         qemu.wait()
-    return state, ready_s, time.monotonic() - start, tail
+    run.ran_s = time.monotonic() - start
+    return run
+
+
+def _seconds(value: float | None) -> str:
+    return f"{value:.1f} s" if value is not None else "never"
+
+
+def report(run: BootRun, tests: list[GuestTest], boot_timeout_s: float, console_log: pathlib.Path,
+           debug: bool) -> int:
+    """Prints the verdicts and returns the harness's exit code."""
+    state = run.state
+    for outcome in state.outcomes:
+        verdict = "passed" if outcome.rc == 0 else f"FAILED (exit {outcome.rc})"
+        print(f"vcan-vm: {outcome.name} {verdict} in {outcome.seconds:.2f} s (guest clock)")
+    if state.result_rc is None:
+        if state.kernel_panic is not None:
+            reason = f"the guest kernel panicked ({state.kernel_panic})"
+        elif run.ran_s >= boot_timeout_s:
+            reason = f"no result within the {boot_timeout_s:.0f} s cap: killed"
+        else:
+            reason = "the VM ended without the result marker"
+        where = f" while {state.running} ran" if state.running else ""
+        print(f"vcan-vm: FAILED: {reason}{where}; console log {console_log}, its last lines:", file=sys.stderr)
+        if not debug:
+            print("\n".join("  | " + line for line in run.tail), file=sys.stderr)
+        return EXIT_NO_RESULT
+    if state.setup_failure is not None:
+        print(f"vcan-vm: FAILED: the guest's setup failed ({state.setup_failure}); no test ran", file=sys.stderr)
+        return state.result_rc
+    if state.result_rc == 0 and len(state.outcomes) != len(tests):
+        print(f"vcan-vm: FAILED: the guest reported success but {len(state.outcomes)} of {len(tests)} tests ran",
+              file=sys.stderr)
+        return 1
+    passed = sum(outcome.rc == 0 for outcome in state.outcomes)
+    print(f"vcan-vm: {passed} of {len(tests)} guest tests passed (guest uptime at result "
+          f"{state.result_uptime_s:.1f} s)")
+    return state.result_rc
 
 
 def main() -> int:
@@ -149,40 +194,15 @@ def main() -> int:
     command = qemu_command(boot_image, initramfs, arguments.test_timeout_s, shell, arguments.boot_timeout_s)
     print(f"vcan-vm: {kernel.package} ({'PVH vmlinux' if use_pvh else 'bzImage'}), {len(kernel.modules)} modules, "
           f"{len(arguments.tests)} tests, initramfs {image_bytes / 1e6:.1f} MB", flush=True)
-    console_log = arguments.work_dir / "console.log"
     if shell:
         # Interactive: the terminal is the guest's console; nothing is parsed.
         return subprocess.run(command, check=False).returncode
-    state, ready_s, boot_s, tail = boot(command, arguments.boot_timeout_s, console_log, debug)
-
-    for outcome in state.outcomes:
-        verdict = "passed" if outcome.rc == 0 else f"FAILED (exit {outcome.rc})"
-        print(f"vcan-vm: {outcome.name} {verdict} in {outcome.seconds:.2f} s (guest clock)")
-    ready_text = f"{ready_s:.1f} s" if ready_s is not None else "never"
+    console_log = arguments.work_dir / "console.log"
+    run = boot(command, arguments.boot_timeout_s, console_log, debug)
     print(f"vcan-vm: timings: kernel cache {kernel_s:.1f} s (download {kernel.downloaded_s:.1f} s), "
-          f"initramfs {image_s:.1f} s, qemu start to ready {ready_text}, to result {boot_s:.1f} s, "
-          f"total {time.monotonic() - total_start:.1f} s")
-    if state.result_rc is None:
-        if state.kernel_panic is not None:
-            reason = f"the guest kernel panicked ({state.kernel_panic})"
-        elif boot_s >= arguments.boot_timeout_s:
-            reason = f"no result within the {arguments.boot_timeout_s:.0f} s cap: killed"
-        else:
-            reason = "the VM ended without the result marker"
-        where = f" while {state.running} ran" if state.running else ""
-        print(f"vcan-vm: FAILED: {reason}{where}; console log {console_log}, its last lines:", file=sys.stderr)
-        if not debug:
-            print("\n".join("  | " + line for line in tail), file=sys.stderr)
-        return EXIT_NO_RESULT
-    missing = len(arguments.tests) - len(state.outcomes)
-    if state.result_rc == 0 and missing:
-        print(f"vcan-vm: FAILED: the guest reported success but only {len(state.outcomes)} of "
-              f"{len(arguments.tests)} tests ran", file=sys.stderr)
-        return 1
-    passed = sum(outcome.rc == 0 for outcome in state.outcomes)
-    print(f"vcan-vm: {passed} of {len(arguments.tests)} guest tests passed "
-          f"(guest uptime at result {state.result_uptime_s:.1f} s)")
-    return state.result_rc
+          f"initramfs {image_s:.1f} s, qemu start to ready {_seconds(run.ready_s)}, to result "
+          f"{_seconds(run.result_s)}, qemu ran {run.ran_s:.1f} s, total {time.monotonic() - total_start:.1f} s")
+    return report(run, arguments.tests, arguments.boot_timeout_s, console_log, debug)
 
 
 if __name__ == "__main__":
