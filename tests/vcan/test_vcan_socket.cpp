@@ -116,7 +116,8 @@ TEST_CASE("vcan: vcan0 and vcan1 are separate buses") {
   sender_0.send(classic_frame(0x123, kPayload));
   sender_1.send(classic_frame(0x456, kPayload));
 
-  // Both frames were sent from one thread, 0x123 first: had it crossed over, it would be queued before 0x456.
+  // Both frames were sent from one thread on the guest's one CPU, 0x123 first: had it crossed over to vcan1, it
+  // would be queued before 0x456.
   CHECK(require_frame(receiver_1).frame.can_id == 0x456U);
   CHECK(receiver_1.nothing_queued());
 }
