@@ -3,3 +3,5 @@
 add_library(leash_hal STATIC robot_io.cpp)
 target_include_directories(leash_hal PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_hal PUBLIC leash_firmware PRIVATE leash_warnings)
+
+add_subdirectory(can)
