@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Installs every system package leash's build and tests need, on a fresh Debian 12, as root.
-# Idempotent: packages already present are left alone, and apt-get update runs only when something is missing.
+# Installs every system package leash's build and tests need, on a fresh Debian 12, as root, then the pinned PyPI
+# packages of scripts/requirements-python.txt into the venv build/venv (never into the system Python).
+# Idempotent: packages already present are left alone, apt-get update runs only when something is missing, and the
+# venv is remade only when the requirements change.
 set -euo pipefail
+cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -11,7 +14,7 @@ packages=(
   libyaml-cpp-dev
   nlohmann-json3-dev
   libcli11-dev
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy python3-venv
 )
 
 missing=()
@@ -21,15 +24,28 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
-  exit 0
-fi
-
-if [ "$(id -u)" -ne 0 ]; then
+elif [ "$(id -u)" -ne 0 ]; then
   echo "setup: missing packages: ${missing[*]}; run this script as root (or install them) first" >&2
   exit 1
+else
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  timeout 900 apt-get update -qq
+  timeout 1800 apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The venv is stamped with the requirements it was made from; other requirements make a new one.
+venv=build/venv
+requirements=scripts/requirements-python.txt
+stamp="$venv/requirements.sha256"
+wanted=$(sha256sum "$requirements" | cut -d' ' -f1)
+if [ -x "$venv/bin/python" ] && [ "$(cat "$stamp" 2>/dev/null)" = "$wanted" ]; then
+  echo "setup: $venv up to date"
+else
+  echo "setup: making $venv from $requirements"
+  rm -rf "$venv"
+  mkdir -p build
+  timeout 300 /usr/bin/python3 -m venv "$venv"
+  timeout 900 "$venv/bin/pip" install --quiet --disable-pip-version-check --no-cache-dir -r "$requirements"
+  echo "$wanted" > "$stamp"
+fi

@@ -50,6 +50,8 @@ struct Heartbeat {
   NodeState node_state = NodeState::booting;
   std::uint8_t protocol_version = kProtocolVersion;
   std::uint8_t counter = 0;
+
+  bool operator==(const Heartbeat&) const = default;
 };
 
 /// leash -> node, every control step (50 ms).
@@ -59,6 +61,8 @@ struct PanCommand {
   float target_angle_rad = 0.0F;   ///< [-pi, pi] from the robot's forward axis, counter-clockwise positive
   float speed_limit_radps = 0.0F;  ///< [0.001, 20]: it must be positive
   std::uint8_t counter = 0;
+
+  bool operator==(const PanCommand&) const = default;
 };
 
 /// leash -> node, when the teacher presses a gripper button.
@@ -68,6 +72,8 @@ struct GripperCommand {
   GripperMotion motion = GripperMotion::open;
   float target_width_m = 0.0F;  ///< [0, 0.25]; closing stops earlier on an object
   std::uint8_t counter = 0;
+
+  bool operator==(const GripperCommand&) const = default;
 };
 
 /// Node -> leash, every 20 ms.
@@ -78,6 +84,8 @@ struct PanStatus {
   bool moving = false;     ///< not yet settled on the last target
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
+
+  bool operator==(const PanStatus&) const = default;
 };
 
 /// Node -> leash, every 20 ms.
@@ -89,6 +97,8 @@ struct Compass {
   float heading_rad = 0.0F;
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
+
+  bool operator==(const Compass&) const = default;
 };
 
 /// Node -> leash, every 50 ms.
@@ -98,6 +108,8 @@ struct Ultrasonic {
   float range_m = 0.0F;  ///< [0, 10]; the sensor's maximum range, ok, when nothing echoes
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
+
+  bool operator==(const Ultrasonic&) const = default;
 };
 
 /// Node -> leash, every 100 ms.
@@ -108,6 +120,8 @@ struct GripperStatus {
   GripperWidthState width_state = GripperWidthState::none;
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
+
+  bool operator==(const GripperStatus&) const = default;
 };
 
 /// Node -> leash, every 20 ms: the teacher's pad.
@@ -121,6 +135,8 @@ struct Joystick {
   bool connected = false;     ///< an unplugged pad is status ok with connected false
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
+
+  bool operator==(const Joystick&) const = default;
 };
 
 /// The frame of `message` for the IO node with `node_id`. Errors: invalid_node_id, not_finite (NaN or infinity),

@@ -59,11 +59,15 @@ struct Heartbeat {
 
   /// The state byte; may hold a value AxisState does not name.
   AxisState current_state() const noexcept { return static_cast<AxisState>(axis_state & 0xFFU); }
+
+  bool operator==(const Heartbeat&) const = default;
 };
 
 /// leash -> axis, on a safety stop: the axis disarms and reports ESTOP_REQUESTED until Clear_Errors.
 struct Estop {
   static constexpr const MessageLayout& kLayout = layouts::kEstop;
+
+  bool operator==(const Estop&) const = default;
 };
 
 /// leash -> axis, on events.
@@ -71,6 +75,8 @@ struct SetAxisState {
   static constexpr const MessageLayout& kLayout = layouts::kSetAxisState;
 
   AxisState requested_state = AxisState::idle;
+
+  bool operator==(const SetAxisState&) const = default;
 };
 
 /// Axis -> leash, every 10 ms.
@@ -79,6 +85,8 @@ struct EncoderEstimates {
 
   float pos_estimate_rev = 0.0F;
   float vel_estimate_revps = 0.0F;
+
+  bool operator==(const EncoderEstimates&) const = default;
 };
 
 /// leash -> axis, on events (once before closed-loop control).
@@ -87,6 +95,8 @@ struct SetControllerMode {
 
   ControlMode control_mode = ControlMode::velocity_control;
   InputMode input_mode = InputMode::passthrough;
+
+  bool operator==(const SetControllerMode&) const = default;
 };
 
 /// leash -> axis, every control step (50 ms).
@@ -95,11 +105,15 @@ struct SetInputVel {
 
   float input_vel_revps = 0.0F;
   float input_torque_ff_nm = 0.0F;
+
+  bool operator==(const SetInputVel&) const = default;
 };
 
 /// leash -> axis, on request.
 struct ClearErrors {
   static constexpr const MessageLayout& kLayout = layouts::kClearErrors;
+
+  bool operator==(const ClearErrors&) const = default;
 };
 
 /// The frame of `message` for the axis with `node_id`. Errors: invalid_node_id, not_finite (a NaN or infinite float),
