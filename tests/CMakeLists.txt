@@ -15,6 +15,10 @@ function(leash_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
+# The PyPI packages of the tests (cantools; pinned in scripts/requirements-python.txt) live in the venv
+# scripts/setup.sh makes under build/.
+set(LEASH_CAN_PYTHON "${LEASH_SOURCE_ROOT}/build/venv/bin/python" CACHE FILEPATH "Python with cantools")
+
 add_subdirectory(unit)
 add_subdirectory(scenario)
 add_subdirectory(sil)

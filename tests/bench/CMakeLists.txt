@@ -4,3 +4,14 @@ target_include_directories(bench_controller PRIVATE ${LEASH_SOURCE_ROOT})
 # A short run under ctest, label bench: it must run and print, its numbers are read, not asserted.
 add_test(NAME bench_controller COMMAND bench_controller --iterations 4000)
 set_tests_properties(bench_controller PROPERTIES LABELS bench)
+
+# The CAN codec's cost per frame, and the bus load the DBC's rates put on a 1 Mbit/s bus (host/tools/can_bus_load.py
+# with the venv's cantools). Label bench: numbers to read, nothing asserted about time.
+add_executable(bench_can_codec bench_can_codec.cpp)
+target_link_libraries(bench_can_codec PRIVATE leash_can_codec leash_warnings)
+target_include_directories(bench_can_codec PRIVATE ${LEASH_SOURCE_ROOT})
+add_test(NAME bench_can_codec COMMAND bench_can_codec --batches 300)
+set_tests_properties(bench_can_codec PROPERTIES LABELS bench)
+add_test(NAME bench_can_bus_load
+  COMMAND ${LEASH_CAN_PYTHON} ${LEASH_SOURCE_ROOT}/host/tools/can_bus_load.py ${LEASH_SOURCE_ROOT}/docs/can/leash.dbc)
+set_tests_properties(bench_can_bus_load PROPERTIES LABELS bench)

@@ -1,7 +1,7 @@
 # The CAN codec (hal/can/codec): packing, node ids, every message of both protocols.
 leash_add_test(test_can_codec LABEL unit
   SOURCES test_frame_packing.cpp test_node_ids.cpp test_odrive_messages.cpp test_io_node_messages.cpp
-          test_every_message.cpp
+          test_every_message.cpp ${LEASH_SOURCE_ROOT}/tests/support/allocation_counter.cpp
   LIBRARIES leash_can_codec)
 
 # The C++ half of the cantools cross-checks: JSON signal values in, frames out, and back.
@@ -10,8 +10,6 @@ add_executable(can_codec_frames can_codec_frames.cpp)
 target_link_libraries(can_codec_frames PRIVATE leash_can_codec leash_warnings nlohmann_json::nlohmann_json)
 target_include_directories(can_codec_frames PRIVATE ${LEASH_SOURCE_ROOT})
 
-# cantools (pinned in scripts/requirements-python.txt) lives in the venv scripts/setup.sh makes under build/.
-set(LEASH_CAN_PYTHON "${LEASH_SOURCE_ROOT}/build/venv/bin/python" CACHE FILEPATH "Python with cantools")
 set(can_crosscheck_environment
   "PYTHONDONTWRITEBYTECODE=1"
   "LEASH_CAN_TOOL=$<TARGET_FILE:can_codec_frames>"

@@ -119,5 +119,15 @@ def value_sets(message, phase=0):
 
 
 def step(signal):
-    """One quantisation step: what the codec and cantools may differ by; floats must agree exactly."""
-    return 0.0 if signal.is_float else signal.scale
+    """One quantisation step of a scaled signal."""
+    return signal.scale
+
+
+QUANTISATION_SLACK = 1e-9
+
+
+def agrees(signal, ours, theirs):
+    """Within one quantisation step for a scaled signal; exactly equal for integers and floats."""
+    if is_scaled(signal):
+        return abs(ours - theirs) <= step(signal) + QUANTISATION_SLACK
+    return ours == theirs

@@ -3,7 +3,6 @@ frames decode in cantools and cantools frames decode in C++ over every signal's 
 quantisation step (and byte for byte), and both refuse the same out-of-range values. Run by ctest (label unit) with
 the venv Python of scripts/setup.sh; LEASH_CAN_TOOL and LEASH_CAN_DBC name the tool and the DBC."""
 
-import math
 import unittest
 
 import can_crosscheck_support as support
@@ -11,7 +10,6 @@ import cantools
 
 TOOL = support.environment("LEASH_CAN_TOOL")
 DBC = support.environment("LEASH_CAN_DBC")
-QUANTISATION_SLACK = 1e-9
 
 
 class DbcCrossCheck(unittest.TestCase):
@@ -54,9 +52,9 @@ class DbcCrossCheck(unittest.TestCase):
                     self.assertEqual(support.raw_range(signal), (ours["raw_minimum"], ours["raw_maximum"]))
                     if signal.minimum is not None:
                         self.assertAlmostEqual(signal.minimum, ours["raw_minimum"] * ours["factor"] + ours["offset"],
-                                               delta=QUANTISATION_SLACK)
+                                               delta=support.QUANTISATION_SLACK)
                         self.assertAlmostEqual(signal.maximum, ours["raw_maximum"] * ours["factor"] + ours["offset"],
-                                               delta=QUANTISATION_SLACK)
+                                               delta=support.QUANTISATION_SLACK)
 
     def test_cpp_frames_decode_in_cantools_over_every_signal_range(self):
         requests = [{"frame_id": message.frame_id, "signals": values}
@@ -76,13 +74,11 @@ class DbcCrossCheck(unittest.TestCase):
                 failures.append(f"{message.name} {request['signals']}: C++ {data.hex()} cantools {expected.hex()}")
             decoded = message.decode(data, decode_choices=False)
             for signal in message.signals:
-                difference = abs(decoded[signal.name] - request["signals"][signal.name])
-                allowed = support.step(signal)
-                if difference > allowed + QUANTISATION_SLACK:
-                    failures.append(f"{message.name}.{signal.name}: sent {request['signals'][signal.name]}, "
-                                    f"cantools read {decoded[signal.name]}")
-                if allowed:
-                    worst_steps = max(worst_steps, difference / allowed)
+                sent = request["signals"][signal.name]
+                if not support.agrees(signal, decoded[signal.name], sent):
+                    failures.append(f"{message.name}.{signal.name}: sent {sent}, cantools read {decoded[signal.name]}")
+                if support.is_scaled(signal):
+                    worst_steps = max(worst_steps, abs(decoded[signal.name] - sent) / support.step(signal))
         self.assert_no_failures(failures, "C++ frames cantools disagrees with")
         print(f"\n{len(requests)} C++ frames decoded by cantools; worst difference {worst_steps:.3f} steps")
 
@@ -103,9 +99,7 @@ class DbcCrossCheck(unittest.TestCase):
             expected = message.decode(bytes(frame["data"]), decode_choices=False)
             for signal in message.signals:
                 ours = result["signals"][signal.name]
-                exact = not support.is_scaled(signal)
-                if (exact and ours != expected[signal.name] and not (math.isnan(ours) and math.isnan(expected[signal.name]))) \
-                        or abs(ours - expected[signal.name]) > support.step(signal) + QUANTISATION_SLACK:
+                if not support.agrees(signal, ours, expected[signal.name]):
                     failures.append(f"{message.name}.{signal.name}: cantools {expected[signal.name]}, C++ {ours}")
         self.assert_no_failures(failures, "cantools frames C++ disagrees with")
         print(f"\n{len(frames)} cantools frames decoded by C++")

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "hal/can/codec/frame_packing.hpp"
+#include "tests/support/allocation_counter.hpp"
 #include "tests/support/can_messages.hpp"
 
 using namespace leash::hal::can;
@@ -126,4 +127,23 @@ TEMPLATE_TEST_CASE("Every message: any payload decodes to an error or to a messa
   }
   CHECK(accepted > kFrames / 20);
   INFO("refused " << refused);
+}
+
+TEMPLATE_TEST_CASE("Every message: encoding and decoding allocate nothing, good input or bad", "",
+                   LEASH_ALL_CAN_MESSAGES) {
+  const std::uint8_t node = nodes<TestType>()[0];
+  const TestType message = sample<TestType>();
+  const CanFrame good = encode(node, message).frame;
+  CanFrame garbage{good.id, good.dlc, {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}};
+  std::size_t refused = 0;
+  leash::test::start_counting_allocations();
+  for (int i = 0; i < 1000; ++i) {
+    refused += encode(node, message).ok() ? 0U : 1U;
+    refused += decode<TestType>(node, good).ok() ? 0U : 1U;
+    refused += decode<TestType>(node, garbage).ok() ? 0U : 1U;
+    refused += decode<TestType>(node + 1U, good).ok() ? 0U : 1U;
+  }
+  const std::size_t allocations = leash::test::stop_counting_allocations();
+  CHECK(allocations == 0);
+  CHECK(refused >= 1000);  // at least the other node's id, every time
 }
