@@ -57,23 +57,32 @@ inline can::odrive::Heartbeat sample<can::odrive::Heartbeat>() { return {.axis_e
 template <>
 inline can::odrive::Estop sample<can::odrive::Estop>() { return {}; }
 template <>
-inline can::odrive::SetAxisState sample<can::odrive::SetAxisState>() { return {.requested_state = can::odrive::AxisState::closed_loop_control}; }
+inline can::odrive::SetAxisState sample<can::odrive::SetAxisState>() {
+  return {.requested_state = can::odrive::AxisState::closed_loop_control};
+}
 template <>
-inline can::odrive::EncoderEstimates sample<can::odrive::EncoderEstimates>() { return {.pos_estimate_rev = 12.5F, .vel_estimate_revps = -1.75F}; }
+inline can::odrive::EncoderEstimates sample<can::odrive::EncoderEstimates>() {
+  return {.pos_estimate_rev = 12.5F, .vel_estimate_revps = -1.75F};
+}
 template <>
 inline can::odrive::SetControllerMode sample<can::odrive::SetControllerMode>() {
   return {.control_mode = can::odrive::ControlMode::velocity_control, .input_mode = can::odrive::InputMode::vel_ramp};
 }
 template <>
-inline can::odrive::SetInputVel sample<can::odrive::SetInputVel>() { return {.input_vel_revps = 1.5F, .input_torque_ff_nm = 0.25F}; }
+inline can::odrive::SetInputVel sample<can::odrive::SetInputVel>() {
+  return {.input_vel_revps = 1.5F, .input_torque_ff_nm = 0.25F};
+}
 template <>
 inline can::odrive::ClearErrors sample<can::odrive::ClearErrors>() { return {}; }
 template <>
 inline can::io_node::Heartbeat sample<can::io_node::Heartbeat>() {
-  return {.uptime_ms = 123456789, .node_state = can::io_node::NodeState::operational, .protocol_version = 1, .counter = 16};
+  return {.uptime_ms = 123456789, .node_state = can::io_node::NodeState::operational, .protocol_version = 1,
+          .counter = 16};
 }
 template <>
-inline can::io_node::PanCommand sample<can::io_node::PanCommand>() { return {.target_angle_rad = -0.5236F, .speed_limit_radps = 6.0F, .counter = 200}; }
+inline can::io_node::PanCommand sample<can::io_node::PanCommand>() {
+  return {.target_angle_rad = -0.5236F, .speed_limit_radps = 6.0F, .counter = 200};
+}
 template <>
 inline can::io_node::GripperCommand sample<can::io_node::GripperCommand>() {
   return {.motion = can::io_node::GripperMotion::close, .target_width_m = 0.03F, .counter = 1};

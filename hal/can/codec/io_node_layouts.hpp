@@ -15,9 +15,11 @@ inline constexpr SignalLayout kCounter{.name = "counter", .start_bit = 56, .leng
 /// DeviceStatus, in every status frame.
 inline constexpr SignalLayout kStatus{.name = "status", .start_bit = 48, .length_bits = 4, .raw_maximum = 3};
 
-inline constexpr SignalLayout kUptime{.name = "uptime_ms", .start_bit = 0, .length_bits = 32, .raw_maximum = 0xFFFFFFFF};
+inline constexpr SignalLayout kUptime{.name = "uptime_ms", .start_bit = 0, .length_bits = 32,
+                                      .raw_maximum = 0xFFFFFFFF};
 inline constexpr SignalLayout kNodeState{.name = "node_state", .start_bit = 32, .length_bits = 4, .raw_maximum = 3};
-inline constexpr SignalLayout kProtocolVersion{.name = "protocol_version", .start_bit = 40, .length_bits = 8, .raw_maximum = 255};
+inline constexpr SignalLayout kProtocolVersion{.name = "protocol_version", .start_bit = 40, .length_bits = 8,
+                                               .raw_maximum = 255};
 
 inline constexpr SignalLayout kTargetAngle{.name = "target_angle_rad", .start_bit = 0, .length_bits = 16,
                                            .type = SignalType::signed_integer, .factor = 0.0001,

@@ -13,15 +13,22 @@ namespace leash::hal::can::odrive {
 inline constexpr std::int64_t kU32Max = 0xFFFFFFFF;
 
 namespace signals {
-inline constexpr SignalLayout kAxisError{.name = "Axis_Error", .start_bit = 0, .length_bits = 32, .raw_maximum = kU32Max};
-inline constexpr SignalLayout kAxisState{.name = "Axis_State", .start_bit = 32, .length_bits = 32, .raw_maximum = kU32Max};
-inline constexpr SignalLayout kAxisRequestedState{.name = "Axis_Requested_State", .start_bit = 0, .length_bits = 32, .raw_maximum = 13};
-inline constexpr SignalLayout kPosEstimate{.name = "Pos_Estimate", .start_bit = 0, .length_bits = 32, .type = SignalType::float32};
-inline constexpr SignalLayout kVelEstimate{.name = "Vel_Estimate", .start_bit = 32, .length_bits = 32, .type = SignalType::float32};
+inline constexpr SignalLayout kAxisError{.name = "Axis_Error", .start_bit = 0, .length_bits = 32,
+                                         .raw_maximum = kU32Max};
+inline constexpr SignalLayout kAxisState{.name = "Axis_State", .start_bit = 32, .length_bits = 32,
+                                         .raw_maximum = kU32Max};
+inline constexpr SignalLayout kAxisRequestedState{.name = "Axis_Requested_State", .start_bit = 0, .length_bits = 32,
+                                                  .raw_maximum = 13};
+inline constexpr SignalLayout kPosEstimate{.name = "Pos_Estimate", .start_bit = 0, .length_bits = 32,
+                                           .type = SignalType::float32};
+inline constexpr SignalLayout kVelEstimate{.name = "Vel_Estimate", .start_bit = 32, .length_bits = 32,
+                                           .type = SignalType::float32};
 inline constexpr SignalLayout kControlMode{.name = "Control_Mode", .start_bit = 0, .length_bits = 32, .raw_maximum = 3};
 inline constexpr SignalLayout kInputMode{.name = "Input_Mode", .start_bit = 32, .length_bits = 32, .raw_maximum = 8};
-inline constexpr SignalLayout kInputVel{.name = "Input_Vel", .start_bit = 0, .length_bits = 32, .type = SignalType::float32};
-inline constexpr SignalLayout kInputTorqueFf{.name = "Input_Torque_FF", .start_bit = 32, .length_bits = 32, .type = SignalType::float32};
+inline constexpr SignalLayout kInputVel{.name = "Input_Vel", .start_bit = 0, .length_bits = 32,
+                                        .type = SignalType::float32};
+inline constexpr SignalLayout kInputTorqueFf{.name = "Input_Torque_FF", .start_bit = 32, .length_bits = 32,
+                                             .type = SignalType::float32};
 
 inline constexpr std::array kHeartbeat{kAxisError, kAxisState};
 inline constexpr std::array kSetAxisState{kAxisRequestedState};

@@ -34,7 +34,12 @@ enum class AxisState : std::uint32_t {
   encoder_hall_phase_calibration = 13,
 };
 
-enum class ControlMode : std::uint32_t { voltage_control = 0, torque_control = 1, velocity_control = 2, position_control = 3 };
+enum class ControlMode : std::uint32_t {
+  voltage_control = 0,
+  torque_control = 1,
+  velocity_control = 2,
+  position_control = 3,
+};
 
 enum class InputMode : std::uint32_t {
   inactive = 0,

@@ -178,7 +178,9 @@ void add(std::map<std::uint32_t, Entry>& entries, std::uint8_t node, const std::
   for (const Field<Message>& field : message_fields) names.insert(field.name);
   std::set<std::string> layout_names;
   for (const can::SignalLayout& signal : Message::kLayout.signals) layout_names.emplace(signal.name);
-  if (names != layout_names) throw std::logic_error("the tool's fields differ from the layout of " + std::string(Message::kLayout.name));
+  if (names != layout_names) {
+    throw std::logic_error("the tool's fields differ from the layout of " + std::string(Message::kLayout.name));
+  }
 
   Entry entry;
   entry.dbc_name = prefix + std::string(Message::kLayout.name);
@@ -186,7 +188,9 @@ void add(std::map<std::uint32_t, Entry>& entries, std::uint8_t node, const std::
   entry.encode = [message_fields, node](const json& signals) {
     if (signals.size() != message_fields.size()) throw std::runtime_error("expected every signal: " + signals.dump());
     Message message;
-    for (const Field<Message>& field : message_fields) field.set(message, signals.at(field.name).template get<double>());
+    for (const Field<Message>& field : message_fields) {
+      field.set(message, signals.at(field.name).template get<double>());
+    }
     const can::Encoded encoded = encode(node, message);
     json data = json::array();
     for (std::size_t i = 0; i < encoded.frame.dlc; ++i) data.push_back(encoded.frame.data[i]);

@@ -24,7 +24,9 @@ std::uint64_t used_bits(const MessageLayout& layout) {
 
 std::uint64_t bits_of(const CanFrame& frame) {
   std::uint64_t bits = 0;
-  for (std::size_t i = 0; i < CanFrame::kMaxDataBytes; ++i) bits |= static_cast<std::uint64_t>(frame.data[i]) << (8U * i);
+  for (std::size_t i = 0; i < CanFrame::kMaxDataBytes; ++i) {
+    bits |= static_cast<std::uint64_t>(frame.data[i]) << (8U * i);
+  }
   return bits;
 }
 
@@ -113,7 +115,9 @@ TEMPLATE_TEST_CASE("Every message: any payload decodes to an error or to a messa
       }
     }
     CanFrame frame{frame_id(node, layout.message_id), layout.dlc, {}};
-    for (std::size_t b = 0; b < CanFrame::kMaxDataBytes; ++b) frame.data[b] = static_cast<std::uint8_t>(bits >> (8U * b));
+    for (std::size_t b = 0; b < CanFrame::kMaxDataBytes; ++b) {
+      frame.data[b] = static_cast<std::uint8_t>(bits >> (8U * b));
+    }
     const Decoded<TestType> decoded = decode<TestType>(node, frame);
     if (!decoded.ok()) {
       ++refused;

@@ -43,7 +43,8 @@ TEST_CASE("IO node: the heartbeat carries uptime, state, protocol version and co
 }
 
 TEST_CASE("IO node: a pan command is a signed angle in 0.0001 rad and a speed in 0.001 rad/s") {
-  const Encoded encoded = encode(kNode, PanCommand{.target_angle_rad = -0.5236F, .speed_limit_radps = 6.0F, .counter = 200});
+  const Encoded encoded =
+      encode(kNode, PanCommand{.target_angle_rad = -0.5236F, .speed_limit_radps = 6.0F, .counter = 200});
   REQUIRE(encoded.ok());
   CHECK(encoded.frame.id == 0x102);
   CHECK(encoded.frame.data == Bytes{0x8C, 0xEB, 0x70, 0x17, 0, 0, 0, 0xC8});  // -5236, 6000
@@ -80,7 +81,8 @@ TEST_CASE("IO node: a pan speed must be positive and at most 20 rad/s") {
 }
 
 TEST_CASE("IO node: a gripper command is a motion and a width in 0.1 mm") {
-  const Encoded encoded = encode(kNode, GripperCommand{.motion = GripperMotion::close, .target_width_m = 0.03F, .counter = 1});
+  const Encoded encoded =
+      encode(kNode, GripperCommand{.motion = GripperMotion::close, .target_width_m = 0.03F, .counter = 1});
   REQUIRE(encoded.ok());
   CHECK(encoded.frame.id == 0x103);
   CHECK(encoded.frame.data == Bytes{0x01, 0x2C, 0x01, 0, 0, 0, 0, 0x01});  // width raw 300
@@ -136,7 +138,8 @@ TEST_CASE("IO node: a compass heading covers 0 to 2 pi, and just below 2 pi is s
 }
 
 TEST_CASE("IO node: ultrasonic range in mm up to 10 m, with the device status") {
-  const Encoded encoded = encode(kNode, Ultrasonic{.range_m = 4.0F, .status = DeviceStatus::out_of_range, .counter = 3});
+  const Encoded encoded =
+      encode(kNode, Ultrasonic{.range_m = 4.0F, .status = DeviceStatus::out_of_range, .counter = 3});
   REQUIRE(encoded.ok());
   CHECK(encoded.frame.id == 0x106);
   CHECK(encoded.frame.data == Bytes{0xA0, 0x0F, 0, 0, 0, 0, 0x02, 0x03});  // 4000
