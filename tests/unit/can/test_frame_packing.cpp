@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include "hal/can/codec/frame_packing.hpp"
 
@@ -174,4 +175,14 @@ TEST_CASE("Frame packing: a frame shorter than 8 bytes keeps the bytes past its 
   CHECK(encoded.frame.dlc == 2);
   const std::array<std::uint8_t, 8> expected{0xEF, 0xBE, 0, 0, 0, 0, 0, 0};
   CHECK(encoded.frame.data == expected);
+}
+
+TEST_CASE("Frame packing: every codec error has its own name for logs and counters") {
+  CHECK(std::string_view(to_string(CodecError::none)) == "none");
+  CHECK(std::string_view(to_string(CodecError::invalid_node_id)) == "invalid_node_id");
+  CHECK(std::string_view(to_string(CodecError::wrong_id)) == "wrong_id");
+  CHECK(std::string_view(to_string(CodecError::wrong_length)) == "wrong_length");
+  CHECK(std::string_view(to_string(CodecError::out_of_range)) == "out_of_range");
+  CHECK(std::string_view(to_string(CodecError::not_finite)) == "not_finite");
+  CHECK(std::string_view(to_string(static_cast<CodecError>(200))) == "unknown");
 }
