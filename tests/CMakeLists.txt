@@ -16,6 +16,10 @@ function(leash_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
+# The PyPI packages of the tests (cantools; pinned in scripts/requirements-python.txt) live in the venv
+# scripts/setup.sh makes under build/.
+set(LEASH_CAN_PYTHON "${LEASH_SOURCE_ROOT}/build/venv/bin/python" CACHE FILEPATH "Python with cantools")
+
 # leash_add_vcan_test(<name> SOURCES <files...> [LIBRARIES <targets...>])
 # leash_add_vcan_test(<name> SCRIPT <file>)
 # A test that needs SocketCAN: a Catch2 executable, or a /bin/sh script, run inside the vcan VM where vcan0 and
