@@ -64,7 +64,7 @@ class Controller {
     command.pan_servo = sweep_.command();
 
     if (snapshot.gripper.ok() && std::isfinite(snapshot.gripper.value.width_m)) {
-      gripper_class_ = classify_gripper_width(snapshot.gripper.value.width_m, parameters_.gripper);
+      gripper_class_.update(snapshot.time_s, snapshot.gripper.value.width_m, parameters_.gripper);
     }
     const bool joystick_usable = snapshot.joystick.ok() && snapshot.joystick.value.connected;
     NavigatorInput input;
@@ -72,7 +72,7 @@ class Controller {
     input.heading_rad = heading_rad;
     command.blocked_ahead = verdict.blocked_ahead;
     input.range_m = verdict.blocked_ahead ? 0.0F : snapshot.ultrasonic_range_m.value;
-    input.gripper = gripper_class_;
+    input.gripper = gripper_class_.value();
     input.teacher = joystick_usable
                         ? teacher_turn(snapshot.joystick.value.axes[JoystickState::kTurnAxis], parameters_.teaching)
                         : TeacherTurn{};
@@ -105,7 +105,7 @@ class Controller {
   PanSweep sweep_;
   SafetyMonitor safety_;
   GripperButtons buttons_;
-  GripperWidthClass gripper_class_ = GripperWidthClass::open;
+  GripperClass gripper_class_;
   BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks_;
   PanoramaBuilder<Capacity::landmarks_per_panorama> panorama_builder_;
   bool panorama_complete_ = false;

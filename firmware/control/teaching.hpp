@@ -24,6 +24,9 @@ struct GripperParameters {
   float open_width_m = 0.10F;
   float big_object_width_m = 0.06F;      ///< jaws closed on a big object
   float small_object_width_m = 0.03F;    ///< jaws closed on a small object
+  /// GS changes only once the width has stayed within steady_tolerance_m for this long (GripperClass).
+  float settle_s = 0.2F;
+  float steady_tolerance_m = 0.002F;
 };
 
 /// The teacher's turn command: the axis scaled to a turn rate, or nothing inside the dead zone / without a
@@ -48,6 +51,33 @@ inline GripperWidthClass classify_gripper_width(float width_m, const GripperPara
   if (to_big < to_open) return GripperWidthClass::big_object;
   return GripperWidthClass::open;
 }
+
+/// GS from the measured width, changed only when the jaws have come to rest. Jaws closing from open onto a small
+/// object pass through the big object's width (0.35 s at 0.1 m/s): read as they move, the gripper would say "big"
+/// for seven control steps at the very place where big and small send the robot different ways, and the contexts
+/// of a big object would steer a robot that holds a small one.
+class GripperClass {
+ public:
+  GripperWidthClass update(double time_s, float width_m, const GripperParameters& parameters) {
+    if (!std::isfinite(width_m)) return class_;
+    if (!has_reference_ || std::fabs(width_m - reference_m_) > parameters.steady_tolerance_m) {
+      has_reference_ = true;
+      reference_m_ = width_m;
+      steady_since_s_ = time_s;
+    }
+    if (time_s - steady_since_s_ >= static_cast<double>(parameters.settle_s)) {
+      class_ = classify_gripper_width(width_m, parameters);
+    }
+    return class_;
+  }
+  GripperWidthClass value() const { return class_; }
+
+ private:
+  GripperWidthClass class_ = GripperWidthClass::open;
+  bool has_reference_ = false;
+  float reference_m_ = 0.0F;
+  double steady_since_s_ = 0.0;
+};
 
 /// Edge-triggered: a button acts on the step it goes down, so holding it does not re-command the gripper.
 class GripperButtons {

@@ -43,6 +43,10 @@ void PickAndPlaceTask::start_leg(const Pose2D& pose) {
 
 Guidance PickAndPlaceTask::update(const Pose2D& pose, double time_s, ObjectSize next_object) {
   Guidance guidance;
+  if (time_s < handling_until_s_) {
+    guidance.desired_heading_rad = pose.heading_rad;  // content while the gripper works
+    return guidance;
+  }
   if (!leg_started_) start_leg(pose);
   const Place& place = target();
   guidance.desired_heading_rad = detour_.heading_rad(pose, route_.desired_heading_rad(pose), place.name);
@@ -73,6 +77,7 @@ Guidance PickAndPlaceTask::update(const Pose2D& pose, double time_s, ObjectSize 
   }
   arrived_ = false;
   leg_started_ = false;
+  handling_until_s_ = time_s + parameters_.handling_s;
   return guidance;
 }
 

@@ -29,6 +29,10 @@ struct PickAndPlaceParameters {
   /// 0.12 m and the controller's stop range 0.2 m put a robot stopped in front of it at about 0.47 m).
   float arrival_distance_m = 0.60F;
   float dwell_s = 1.0F;  ///< stay this long at a block before the gripper button is pressed
+  /// After a press, the teacher lets the gripper finish before asking for the next leg, as a teacher watching
+  /// the jaws would: they travel 0.07 m at 0.1 m/s, and the controller's gripper state settles 0.2 s after. A
+  /// teacher who wanted the turn at once would correct every robot at every block for not knowing yet what it holds.
+  float handling_s = 1.0F;
   RouteFollowerParameters route;
   BlockDetourParameters detour;
 };
@@ -72,6 +76,7 @@ class PickAndPlaceTask {
   ObjectSize object_ = ObjectSize::small;
   bool arrived_ = false;
   double arrived_since_s_ = 0.0;
+  double handling_until_s_ = 0.0;
   int rounds_completed_ = 0;
 };
 

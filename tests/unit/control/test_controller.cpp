@@ -219,6 +219,29 @@ TEST_CASE("gripper buttons act once per press") {
   CHECK(command.gripper.action == GripperAction::open);
 }
 
+TEST_CASE("the gripper state changes only once the jaws are at rest, so closing on a small object never reads big") {
+  const GripperParameters parameters;  // open 0.10 m, big 0.06 m, small 0.03 m; settle 0.2 s within 2 mm
+  GripperClass gripper;
+  double time_s = 0.0;
+  float width_m = parameters.open_width_m;
+  for (; time_s < 1.0; time_s += 0.05) CHECK(gripper.update(time_s, width_m, parameters) == GripperWidthClass::open);
+  // Jaws closing at 0.1 m/s, through the big object's width, onto the small object.
+  bool read_big = false;
+  for (; width_m > parameters.small_object_width_m; time_s += 0.05) {
+    width_m = std::max(parameters.small_object_width_m, width_m - 0.005F);
+    read_big = read_big || gripper.update(time_s, width_m, parameters) == GripperWidthClass::big_object;
+  }
+  CHECK_FALSE(read_big);
+  CHECK(gripper.value() == GripperWidthClass::open);  // just arrived: not settled yet
+  const double arrived_s = time_s;
+  for (; time_s < arrived_s + 0.15; time_s += 0.05) gripper.update(time_s, width_m, parameters);
+  CHECK(gripper.value() == GripperWidthClass::open);
+  for (; time_s < arrived_s + 0.3; time_s += 0.05) gripper.update(time_s, width_m, parameters);
+  CHECK(gripper.value() == GripperWidthClass::small_object);
+  // A width that is not a number changes nothing.
+  CHECK(gripper.update(time_s + 1.0, std::numeric_limits<float>::quiet_NaN(), parameters) == GripperWidthClass::small_object);
+}
+
 TEST_CASE("images become a panorama, and a couple recruited while teaching keeps the heading the phase ends on") {
   auto controller = std::make_unique<RigController>();
   leash::test::ControllerRig rig;

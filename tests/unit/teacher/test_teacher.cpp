@@ -92,13 +92,15 @@ TEST_CASE("pick-and-place: P, then A for a small object or B for a big one, back
   CHECK(task.update(at_p, 10.0, ObjectSize::small).press == GripperAction::hold_current);  // arrived: dwell
   CHECK(task.update(at_p, 11.1, ObjectSize::small).press == GripperAction::close_small);
   CHECK(task.phase() == PickAndPlacePhase::to_drop);
-  // Now heading for A, to the south-west of P.
-  const float toward_a_rad = task.update(at_p, 11.2, ObjectSize::small).desired_heading_rad;
+  // For the handling time (1 s) the teacher is content with the robot's heading, whatever it is...
+  CHECK_THAT(task.update({3.0F, 4.5F, 1.0F}, 11.5, ObjectSize::small).desired_heading_rad, WithinAbs(1.0, 1e-6));
+  // ...then heads for A, to the south-west of P.
+  const float toward_a_rad = task.update(at_p, 12.2, ObjectSize::small).desired_heading_rad;
   CHECK_THAT(toward_a_rad, WithinAbs(wrap_to_two_pi(std::atan2(2.5F - 4.5F, 1.0F - 3.0F)), 1e-5));
   task.update(at_a, 20.0, ObjectSize::big);
   CHECK(task.update(at_a, 21.1, ObjectSize::big).press == GripperAction::open);
   CHECK(task.rounds_completed() == 0);
-  task.update(at_a, 21.2, ObjectSize::big);
+  task.update(at_a, 22.2, ObjectSize::big);
   CHECK(task.update(at_p, 30.0, ObjectSize::big).round_completed);
   CHECK(task.rounds_completed() == 1);
   // The next object is big: B.
@@ -121,7 +123,7 @@ TEST_CASE("pick-and-place follows the world's route for a leg, through its via p
   task.update(at_p, 0.0, ObjectSize::small);
   REQUIRE(task.update(at_p, 1.1, ObjectSize::small).press == GripperAction::close_small);
   // The route runs due west to (1, 4.5) first, then south to A: the teacher heads west, not south-west.
-  CHECK_THAT(task.update(at_p, 1.2, ObjectSize::small).desired_heading_rad, WithinAbs(kPi, 1e-5));
+  CHECK_THAT(task.update(at_p, 2.2, ObjectSize::small).desired_heading_rad, WithinAbs(kPi, 1e-5));
   // Past the via point (reached in steps, as a robot drives), the look-ahead point is on the way south.
   for (const float x_m : {2.5F, 2.0F, 1.5F}) task.update({x_m, 4.5F, kPi}, 10.0, ObjectSize::small);
   const Pose2D turned{1.05F, 4.45F, kPi};
