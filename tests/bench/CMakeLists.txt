@@ -15,3 +15,11 @@ set_tests_properties(bench_can_codec PROPERTIES LABELS bench)
 add_test(NAME bench_can_bus_load
   COMMAND ${LEASH_CAN_PYTHON} ${LEASH_SOURCE_ROOT}/host/tools/can_bus_load.py ${LEASH_SOURCE_ROOT}/docs/can/leash.dbc)
 set_tests_properties(bench_can_bus_load PROPERTIES LABELS bench)
+
+# The whole pick-and-place run on the Bullet platform, camera included: simulated seconds per wall second.
+add_executable(bench_sil_speed bench_sil_speed.cpp)
+target_link_libraries(bench_sil_speed PRIVATE leash_sim_runner leash_sim_world leash_warnings)
+target_include_directories(bench_sil_speed PRIVATE ${LEASH_SOURCE_ROOT})
+target_compile_definitions(bench_sil_speed PRIVATE LEASH_DEFAULT_WORLD="${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml")
+add_test(NAME bench_sil_speed COMMAND bench_sil_speed --rounds 6)
+set_tests_properties(bench_sil_speed PROPERTIES LABELS bench)
