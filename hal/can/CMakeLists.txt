@@ -6,3 +6,25 @@ add_library(leash_can_codec STATIC
   codec/io_node_messages.cpp)
 target_include_directories(leash_can_codec PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_can_codec PRIVATE leash_warnings)
+
+# The SocketCAN transport (docs/can/drivers.md): a raw socket, its filters, error frames, TX deadlines, counters.
+add_library(leash_can_transport STATIC
+  transport/error_frames.cpp
+  transport/frame_dispatcher.cpp
+  transport/socketcan_transport.cpp
+  transport/tx_queue.cpp)
+target_include_directories(leash_can_transport PUBLIC ${LEASH_SOURCE_ROOT})
+target_link_libraries(leash_can_transport PUBLIC leash_can_codec PRIVATE leash_warnings)
+
+# One driver per device of hal/ on the transport (docs/can/drivers.md).
+add_library(leash_can_drivers STATIC
+  drivers/can_compass.cpp
+  drivers/can_gripper.cpp
+  drivers/can_joystick.cpp
+  drivers/can_pan_servo.cpp
+  drivers/can_ultrasonic.cpp
+  drivers/can_wheel_motors.cpp
+  drivers/io_node_link.cpp
+  drivers/odrive_axis.cpp)
+target_include_directories(leash_can_drivers PUBLIC ${LEASH_SOURCE_ROOT})
+target_link_libraries(leash_can_drivers PUBLIC leash_can_transport leash_hal PRIVATE leash_warnings)
