@@ -1,6 +1,7 @@
 #include "hal/can/drivers/odrive_axis.hpp"
 
-#include "hal/can/drivers/io_node_link.hpp"
+#include "hal/can/codec/node_ids.hpp"
+#include "hal/can/transport/subscribe_or_throw.hpp"
 
 namespace leash::hal::can {
 

@@ -1,8 +1,10 @@
-#include "hal/can/drivers/io_node_link.hpp"
+#include "hal/can/transport/subscribe_or_throw.hpp"
 
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+
+#include "hal/can/codec/node_ids.hpp"
 
 namespace leash::hal::can {
 
