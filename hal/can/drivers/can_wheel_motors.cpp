@@ -109,17 +109,16 @@ Sample<WheelState> CanWheelMotors::read() noexcept {
     const SampleStatus status = axis.status(now_s);
     if (severity(status) > severity(worst)) worst = status;
   }
-  if (worst == SampleStatus::ok) {
-    for (const WheelSide side : {WheelSide::left, WheelSide::right}) {
-      const odrive::EncoderEstimates& estimates = axis(side).estimates();
-      const auto index = static_cast<std::size_t>(side);
-      sample_.value.position_rad[index] = to_rad(side, estimates.pos_estimate_rev);
-      sample_.value.velocity_radps[index] = to_rad(side, estimates.vel_estimate_revps);
-    }
-    sample_.stamp_s = std::min(axes_[0].estimates_stamp_s(), axes_[1].estimates_stamp_s());
+  Sample<WheelState> sample;
+  for (const WheelSide side : {WheelSide::left, WheelSide::right}) {
+    const odrive::EncoderEstimates& estimates = axis(side).estimates();
+    const auto index = static_cast<std::size_t>(side);
+    sample.value.position_rad[index] = to_rad(side, estimates.pos_estimate_rev);
+    sample.value.velocity_radps[index] = to_rad(side, estimates.vel_estimate_revps);
   }
-  sample_.status = worst;
-  return sample_;
+  sample.stamp_s = std::min(axes_[0].estimates_stamp_s(), axes_[1].estimates_stamp_s());
+  sample.status = worst;
+  return sample;
 }
 
 }  // namespace leash::hal::can

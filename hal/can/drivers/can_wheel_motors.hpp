@@ -48,8 +48,8 @@ class CanWheelMotors final : public WheelMotors {
   void stop() noexcept override;
   /// Clear_Errors to both axes; a wanted closed loop is asked for again once the heartbeats show no error.
   void clear_errors() noexcept;
-  /// Positions and speeds of both wheels; the status is the worse axis's (fault before stale before out_of_range),
-  /// the stamp the older estimate's.
+  /// Positions and speeds of both wheels from each axis's last estimate while it had no error; the status is the
+  /// worse axis's (fault before stale before out_of_range), the stamp the older estimate's.
   Sample<WheelState> read() noexcept override;
 
   const OdriveAxis& axis(WheelSide side) const noexcept { return axes_[static_cast<std::size_t>(side)]; }
@@ -67,7 +67,6 @@ class CanWheelMotors final : public WheelMotors {
   std::array<OdriveAxis, 2> axes_;
   odrive::AxisState wanted_ = odrive::AxisState::undefined;  ///< nothing asked yet
   double last_request_s_ = 0.0;
-  Sample<WheelState> sample_;
   std::uint64_t stops_ = 0;
   std::uint64_t dropped_commands_ = 0;
 };

@@ -46,8 +46,11 @@ CodecError OdriveAxis::receive_estimates(const CanFrame& frame, double now_s) no
     ++counters_.out_of_range;
     return decoded.error;
   }
-  estimates_ = decoded.message;
-  estimates_stamp_s_ = now_s;
+  // The sample keeps the last value read while the axis was healthy (hal: a sample that is not ok keeps the last).
+  if (axis_error_ == 0U) {
+    estimates_ = decoded.message;
+    estimates_stamp_s_ = now_s;
+  }
   return CodecError::none;
 }
 

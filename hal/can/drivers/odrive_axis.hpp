@@ -38,7 +38,7 @@ class OdriveAxis final : public CanReceiver {
   /// From the last heartbeat, with the firmware 0.5.2 flag bits masked off (Heartbeat::current_state()).
   odrive::AxisState state() const noexcept { return state_; }
   std::uint32_t axis_error() const noexcept { return axis_error_; }
-  /// The last finite estimate and when it came.
+  /// The last finite estimate that came while the axis reported no error, and when it came.
   const odrive::EncoderEstimates& estimates() const noexcept { return estimates_; }
   double estimates_stamp_s() const noexcept { return estimates_stamp_s_; }
 
