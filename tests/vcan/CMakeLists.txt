@@ -10,3 +10,12 @@ leash_add_vcan_test(can_utils_sanity SCRIPT can_utils_sanity.sh)
 add_test(NAME test_vcan_harness COMMAND /usr/bin/python3 -m unittest -v test_vcan_harness
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/vm)
 set_tests_properties(test_vcan_harness PROPERTIES LABELS unit)
+
+# hal/can against vcan0 and vcan1: the transport, every driver against the emulated devices, and the latency from
+# the wire to a driver's sample (a benchmark that prints numbers; it needs SocketCAN, so it runs in the VM).
+leash_add_vcan_test(test_can_transport SOURCES test_can_transport.cpp
+  LIBRARIES leash_can_drivers leash_can_emulator_devices leash_vcan_socket)
+leash_add_vcan_test(test_can_drivers_vcan SOURCES test_can_drivers_vcan.cpp
+  LIBRARIES leash_can_drivers leash_can_emulator_devices leash_vcan_socket)
+leash_add_vcan_test(bench_can_latency SOURCES bench_can_latency.cpp
+  LIBRARIES leash_can_drivers leash_can_emulator_devices leash_vcan_socket)
