@@ -25,6 +25,7 @@ add_library(leash_can_drivers STATIC
   drivers/can_pan_servo.cpp
   drivers/can_ultrasonic.cpp
   drivers/can_wheel_motors.cpp
+  drivers/io_node_heartbeat.cpp
   drivers/odrive_axis.cpp)
 target_include_directories(leash_can_drivers PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_can_drivers PUBLIC leash_can_transport leash_hal PRIVATE leash_warnings)

@@ -16,6 +16,7 @@
 #include "hal/can/drivers/can_pan_servo.hpp"
 #include "hal/can/drivers/can_ultrasonic.hpp"
 #include "hal/can/drivers/can_wheel_motors.hpp"
+#include "hal/can/drivers/io_node_heartbeat.hpp"
 #include "tests/vcan/can_rig.hpp"
 #include "tests/vcan/raw_can_socket.hpp"
 
@@ -31,7 +32,7 @@ namespace {
 constexpr float kPi = std::numbers::pi_v<float>;
 constexpr double kTimeout_s = 3.0;  // bounds every wait; TCG is slow, the frames themselves come within 100 ms
 
-/// All six drivers on leash's side of the rig.
+/// All six drivers and the node's heartbeat on leash's side of the rig.
 struct Drivers {
   can::CanWheelMotors wheels;
   can::CanPanServo pan;
@@ -39,6 +40,7 @@ struct Drivers {
   can::CanUltrasonic ultrasonic;
   can::CanGripper gripper;
   can::CanJoystick joystick;
+  can::IoNodeHeartbeat node;
 
   explicit Drivers(CanRig& rig)
       : wheels(rig.leash_bus, rig.clock),
@@ -46,7 +48,8 @@ struct Drivers {
         compass(rig.leash_bus, rig.clock),
         ultrasonic(rig.leash_bus, rig.clock),
         gripper(rig.leash_bus, rig.clock),
-        joystick(rig.leash_bus, rig.clock) {}
+        joystick(rig.leash_bus, rig.clock),
+        node(rig.leash_bus) {}
 
   bool all_ok() {
     return wheels.read().ok() && pan.read().ok() && compass.read().ok() && ultrasonic.read().ok() &&
@@ -74,6 +77,10 @@ TEST_CASE("vcan drivers: every device reads ok with the values the emulated devi
   CHECK(drivers.gripper.read().value.width_m == Approx(0.10F));
   CHECK(rig.leash_bus.counters().rx.decode_errors == 0);
   CHECK(rig.leash_bus.counters().rx.wrong_length == 0);
+  CHECK(rig.leash_bus.counters().rx.unknown_id == 0);  // every frame the devices send has its driver
+  REQUIRE(rig.run_until([&] { return drivers.node.node_state() == io::NodeState::operational; }, kTimeout_s) >= 0.0);
+  CHECK(drivers.node.status(rig.clock.now_s()) == SampleStatus::ok);
+  CHECK(drivers.node.restarts() == 0);
 }
 
 TEST_CASE("vcan drivers: the wheels go closed loop and turn as commanded; a stop idles the axes") {
@@ -147,11 +154,20 @@ TEST_CASE("vcan drivers: a device that goes silent reads stale within two period
           0.0);
   emulator::IoNodeDevice& node = *rig.devices.io_node();
   node.set_silent(emulator::IoFrame::ultrasonic, true);
-  const double stale_after_s = rig.run_until([&] { return !drivers.ultrasonic.read().ok(); }, kTimeout_s);
+  double age_at_stale_s = 0.0;
+  const double stale_after_s = rig.run_until(
+      [&] {
+        const leash::Sample<float> sample = drivers.ultrasonic.read();
+        age_at_stale_s = rig.clock.now_s() - sample.stamp_s;
+        return !sample.ok();
+      },
+      kTimeout_s);
   REQUIRE(stale_after_s >= 0.0);
   CHECK(drivers.ultrasonic.read().status == SampleStatus::stale);
-  // Two periods of 50 ms after the last frame, which came at most one period before the silence began.
-  CHECK(stale_after_s <= 0.15 + 0.05);
+  // Stale once the last frame is two periods (2 x 50 ms) old, and not before; the bound above leaves 50 ms for the
+  // emulated CPU's hiccups, short of the third period.
+  CHECK(age_at_stale_s > 0.1);
+  CHECK(age_at_stale_s < 0.15);
   CHECK(drivers.compass.read().ok());
   node.set_silent(emulator::IoFrame::ultrasonic, false);
   REQUIRE(rig.run_until([&] { return drivers.ultrasonic.read().ok(); }, kTimeout_s) >= 0.0);
@@ -160,7 +176,8 @@ TEST_CASE("vcan drivers: a device that goes silent reads stale within two period
   REQUIRE(rig.run_until([&] { return drivers.wheels.read().status == SampleStatus::stale; }, kTimeout_s) >= 0.0);
   rig.devices.axis(WheelSide::right)->set_silent(false);
   REQUIRE(rig.run_until([&] { return drivers.wheels.read().ok(); }, kTimeout_s) >= 0.0);
-  WARN("the ultrasonic sensor read stale " << stale_after_s * 1e3 << " ms after it went silent");
+  WARN("the ultrasonic sensor read stale " << stale_after_s * 1e3 << " ms after it went silent, its last frame "
+       << age_at_stale_s * 1e3 << " ms old");
 }
 
 TEST_CASE("vcan drivers: out-of-range frames injected among the device's own are counted and never read ok") {

@@ -10,6 +10,7 @@
 #include "hal/can/drivers/can_joystick.hpp"
 #include "hal/can/drivers/can_pan_servo.hpp"
 #include "hal/can/drivers/can_ultrasonic.hpp"
+#include "hal/can/drivers/io_node_heartbeat.hpp"
 #include "tests/support/fake_can_bus.hpp"
 #include "tests/support/fake_devices.hpp"
 
@@ -219,4 +220,24 @@ TEST_CASE("Two drivers of one device on one bus: the second one's construction s
   FakeClock clock;
   can::CanCompass first(bus, clock);
   CHECK_THROWS_WITH(can::CanCompass(bus, clock), Catch::Contains("0x105"));
+}
+
+TEST_CASE("IoNodeHeartbeat: node state, restarts when the uptime goes down, a foreign protocol version, silence") {
+  FakeCanBus bus;
+  can::IoNodeHeartbeat heartbeat(bus);
+  CHECK(heartbeat.status(0.0) == SampleStatus::stale);
+  bus.deliver(frame_of(io::Heartbeat{.uptime_ms = 5000, .node_state = io::NodeState::operational}), 0.0);
+  CHECK(heartbeat.status(0.0) == SampleStatus::ok);
+  CHECK(heartbeat.uptime_ms() == 5000U);
+  bus.deliver(frame_of(io::Heartbeat{.uptime_ms = 40, .node_state = io::NodeState::booting, .counter = 0}), 0.1);
+  CHECK(heartbeat.restarts() == 1);
+  CHECK(heartbeat.status(0.1) == SampleStatus::ok);
+  bus.deliver(frame_of(io::Heartbeat{.uptime_ms = 140, .node_state = io::NodeState::fault, .counter = 1}), 0.2);
+  CHECK(heartbeat.status(0.2) == SampleStatus::fault);
+  bus.deliver(frame_of(io::Heartbeat{.uptime_ms = 240, .node_state = io::NodeState::operational,
+                                     .protocol_version = 2, .counter = 2}),
+              0.3);
+  CHECK(heartbeat.status(0.3) == SampleStatus::fault);
+  CHECK(heartbeat.status(0.3 + 0.201) == SampleStatus::stale);
+  CHECK(heartbeat.restarts() == 1);
 }
