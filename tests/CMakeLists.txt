@@ -38,6 +38,12 @@ function(leash_add_vcan_test name)
   endif()
 endfunction()
 
+# leash_add_vcan_program(<target>)
+# Puts an executable of the build on the vcan guest's PATH (/usr/bin), for vcan tests to start, e.g. the emulator.
+function(leash_add_vcan_program target)
+  set_property(GLOBAL APPEND PROPERTY LEASH_VCAN_TEST_ARGUMENTS --program ${target}=$<TARGET_FILE:${target}>)
+endfunction()
+
 # The one boot that runs every registered vcan test. The kernel package is cached in vcan-cache (downloaded on the
 # first run only); vcan-work holds the last run's initramfs and console.log. The timeout covers a first download
 # (the harness caps it at 600 s) and the boot (capped at 180 s).

@@ -19,3 +19,5 @@ leash_add_vcan_test(test_can_drivers_vcan SOURCES test_can_drivers_vcan.cpp
   LIBRARIES leash_can_drivers leash_can_emulator_devices leash_vcan_socket)
 leash_add_vcan_test(bench_can_latency SOURCES bench_can_latency.cpp
   LIBRARIES leash_can_drivers leash_can_emulator_devices leash_vcan_socket)
+leash_add_vcan_program(leash_can_emulator)
+leash_add_vcan_test(can_emulator_cli SCRIPT can_emulator_cli.sh)

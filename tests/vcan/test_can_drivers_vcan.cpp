@@ -96,13 +96,20 @@ TEST_CASE("vcan drivers: the wheels go closed loop and turn as commanded; a stop
       },
       kTimeout_s, drive);
   REQUIRE(armed_s >= 0.0);
-  const float start_rad = drivers.wheels.read().value.position_rad[0];
+  // Once the speed is reached, half a second of driving turns the left wheel by kPi * 0.5 s.
+  REQUIRE(rig.run_until([&] { return drivers.wheels.read().ok() &&
+                                     drivers.wheels.read().value.velocity_radps[0] == Approx(kPi); },
+                        kTimeout_s, drive) >= 0.0);
+  const leash::Sample<leash::WheelState> started = drivers.wheels.read();
   rig.run(0.5, drive);
+  // A read right after the run could land in one of the emulated CPU's hiccups (estimates are stale after 20 ms).
+  REQUIRE(rig.run_until([&] { return drivers.wheels.read().ok(); }, kTimeout_s, drive) >= 0.0);
   const leash::Sample<leash::WheelState> moving = drivers.wheels.read();
-  REQUIRE(moving.status == SampleStatus::ok);
   CHECK(moving.value.velocity_radps[0] == Approx(kPi));
   CHECK(moving.value.velocity_radps[1] == Approx(-kPi));
-  CHECK(moving.value.position_rad[0] - start_rad == Approx(0.5F * kPi).margin(0.2));
+  const double driven_s = moving.stamp_s - started.stamp_s;
+  CHECK(moving.value.position_rad[0] - started.value.position_rad[0] == Approx(kPi * driven_s).margin(0.1));
+  CHECK(moving.value.position_rad[1] - started.value.position_rad[1] == Approx(-kPi * driven_s).margin(0.1));
 
   REQUIRE(rig.run_until([&] { return drivers.wheels.axis(WheelSide::left).state() == can::odrive::AxisState::idle; },
                         kTimeout_s, [&] { drivers.wheels.stop(); }) >= 0.0);

@@ -6,6 +6,7 @@ Layout in the guest:
   /leash/modules/*.ko and /leash/modules.order   load order, dependencies first
   /leash/tests/NAME and /leash/tests.list        one line per test: NAME [ARGUMENTS...]
   /usr/bin/cansend, candump, cangen              when can-utils are asked for
+  /usr/bin/NAME                                  each program given (not run itself; tests start it)
 """
 
 from __future__ import annotations
@@ -82,8 +83,9 @@ def _add_program(archive: NewcArchive, host_path: pathlib.Path, guest_path: str)
 
 
 def build_image(target: pathlib.Path, modules: list[pathlib.Path], tests: list[GuestTest],
-                can_utils: bool) -> int:
-    """Writes the initramfs to target and returns its compressed size in bytes."""
+                can_utils: bool, programs: tuple[GuestTest, ...] = ()) -> int:
+    """Writes the initramfs to target and returns its compressed size in bytes. Programs go to /usr/bin, on
+    the guest's PATH, for tests to start."""
     names = [test.name for test in tests]
     malformed = [name for name in names if not name or "/" in name or name.split() != [name]]
     if malformed:
@@ -107,6 +109,8 @@ def build_image(target: pathlib.Path, modules: list[pathlib.Path], tests: list[G
         _add_program(archive, test.path, f"/leash/tests/{test.name}")
     archive.file("/leash/tests.list", "".join(" ".join((test.name,) + test.arguments) + "\n"
                                               for test in tests).encode())
+    for program in programs:
+        _add_program(archive, program.path, f"/usr/bin/{program.name}")
     if can_utils:
         for tool in CAN_UTILS:
             found = shutil.which(tool)
