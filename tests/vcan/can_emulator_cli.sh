@@ -11,8 +11,9 @@ fail() {
 leash_can_emulator --interface can7 --duration-s 1 > /tmp/emulator_missing.txt 2>&1
 rc=$?
 [ "$rc" = 2 ] || fail "missing interface: exit code $rc, expected 2"
-grep -q "can7" /tmp/emulator_missing.txt || fail "missing interface: no message naming it: $(cat /tmp/emulator_missing.txt)"
-echo "missing interface: $(cat /tmp/emulator_missing.txt)"
+missing=$(cat /tmp/emulator_missing.txt)
+echo "$missing" | grep -q "can7" || fail "missing interface: no message naming it: $missing"
+echo "missing interface: $missing"
 
 leash_can_emulator --interface vcan0 --duration-s 4 > /tmp/emulator_out.txt 2>&1 &
 emulator=$!

@@ -83,7 +83,7 @@ TEST_CASE("vcan drivers: every device reads ok with the values the emulated devi
   CHECK(drivers.node.restarts() == 0);
 }
 
-TEST_CASE("vcan drivers: the wheels go closed loop and turn as commanded; a stop idles the axes") {
+TEST_CASE("vcan drivers: the wheels go closed loop and turn as commanded, and a stop idles the axes") {
   CanRig rig;
   Drivers drivers(rig);
   rig.open();
@@ -117,7 +117,7 @@ TEST_CASE("vcan drivers: the wheels go closed loop and turn as commanded; a stop
   CHECK(drivers.wheels.stops() == 1);
 }
 
-TEST_CASE("vcan drivers: an axis error faults the wheels; clear_errors and commands bring them back") {
+TEST_CASE("vcan drivers: an axis error faults the wheels, and clear_errors and commands bring them back") {
   CanRig rig;
   Drivers drivers(rig);
   rig.open();

@@ -71,7 +71,7 @@ TEST_CASE("transport: a missing interface is a clear error, and the closed trans
   CHECK(bus.open("an-interface-name-too-long").error == can::OpenError::no_such_interface);
 }
 
-TEST_CASE("transport: the filter passes only subscribed nodes; an unknown id of one is counted, not dispatched") {
+TEST_CASE("transport: the filter passes only subscribed nodes, and an unknown id of one is counted, not dispatched") {
   leash::hal::MonotonicClock clock;
   can::SocketCanTransport bus;
   can::CanCompass compass(bus, clock);
@@ -112,7 +112,7 @@ TEST_CASE("transport: a wrong length and an out-of-range value are counted and n
   CHECK(bus.counters().rx.dispatched == 0);
 }
 
-TEST_CASE("transport: injected error frames are counted by class; bus-off holds sends until the restart") {
+TEST_CASE("transport: injected error frames are counted by class, and bus-off holds sends until the restart") {
   leash::hal::MonotonicClock clock;
   can::SocketCanTransport bus;
   REQUIRE(bus.open("vcan0").ok());

@@ -12,7 +12,8 @@ CanUltrasonic::CanUltrasonic(CanBus& bus, const Clock& clock, const CanUltrasoni
 CodecError CanUltrasonic::receive(const CanFrame& frame, double now_s) noexcept {
   const float min_range_m = parameters_.min_range_m;
   return receive_device_frame<io_node::Ultrasonic>(
-      parameters_.link.node_id, frame, now_s, sample_, [min_range_m](const io_node::Ultrasonic& message, float& range_m) {
+      parameters_.link.node_id, frame, now_s, sample_,
+      [min_range_m](const io_node::Ultrasonic& message, float& range_m) {
         range_m = message.range_m;
         const SampleStatus status = to_sample_status(message.status);
         return status == SampleStatus::ok && range_m < min_range_m ? SampleStatus::out_of_range : status;

@@ -28,11 +28,13 @@ CanWheelMotors::CanWheelMotors(CanBus& bus, const Clock& clock, const CanWheelMo
             OdriveAxis(bus, parameters.right_node_id, parameters.stale_after_periods)} {}
 
 float CanWheelMotors::to_revps(WheelSide side, float radps) const noexcept {
-  return radps / kTwoPi * parameters_.motor_turns_per_wheel_turn * parameters_.direction[static_cast<std::size_t>(side)];
+  const float direction = parameters_.direction[static_cast<std::size_t>(side)];
+  return radps / kTwoPi * parameters_.motor_turns_per_wheel_turn * direction;
 }
 
 float CanWheelMotors::to_rad(WheelSide side, float rev) const noexcept {
-  return rev * kTwoPi / parameters_.motor_turns_per_wheel_turn * parameters_.direction[static_cast<std::size_t>(side)];
+  const float direction = parameters_.direction[static_cast<std::size_t>(side)];
+  return rev * kTwoPi / parameters_.motor_turns_per_wheel_turn * direction;
 }
 
 void CanWheelMotors::command(float left_radps, float right_radps) noexcept {
@@ -95,7 +97,9 @@ void CanWheelMotors::retry_state(double now_s) noexcept {
     // An axis with an error refuses closed loop; it waits for clear_errors(). An idle one after Estop is as wanted.
     const bool wrong_state = axis.heartbeat_fresh(now_s) && axis.state() != wanted_ && axis.axis_error() == 0U;
     if (!wrong_state) continue;
-    if (wanted_ == odrive::AxisState::closed_loop_control) axis.send_controller_mode(parameters_.input_mode, deadline_s);
+    if (wanted_ == odrive::AxisState::closed_loop_control) {
+      axis.send_controller_mode(parameters_.input_mode, deadline_s);
+    }
     axis.send_state(wanted_, deadline_s);
     asked = true;
   }

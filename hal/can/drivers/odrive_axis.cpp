@@ -78,8 +78,9 @@ bool OdriveAxis::send_state(odrive::AxisState state, double deadline_s) noexcept
 }
 
 bool OdriveAxis::send_controller_mode(odrive::InputMode input_mode, double deadline_s) noexcept {
-  return send(odrive::SetControllerMode{.control_mode = odrive::ControlMode::velocity_control, .input_mode = input_mode},
-              deadline_s);
+  const odrive::SetControllerMode mode{.control_mode = odrive::ControlMode::velocity_control,
+                                       .input_mode = input_mode};
+  return send(mode, deadline_s);
 }
 
 bool OdriveAxis::send_estop(double deadline_s) noexcept { return send(odrive::Estop{}, deadline_s); }

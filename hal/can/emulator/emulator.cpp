@@ -66,7 +66,8 @@ void Emulator::move_io_devices(float dt_s) noexcept {
     gripper_target_m_ = commands.gripper.target_width_m;
     gripper_closing_ = commands.gripper.motion == io_node::GripperMotion::close;
   }
-  readings.gripper.width_m = move_toward(readings.gripper.width_m, gripper_target_m_, parameters_.gripper_speed_mps * dt_s);
+  const float gripper_step_m = parameters_.gripper_speed_mps * dt_s;
+  readings.gripper.width_m = move_toward(readings.gripper.width_m, gripper_target_m_, gripper_step_m);
   const bool holding = gripper_closing_ && readings.gripper.width_m == gripper_target_m_;
   const bool small = std::fabs(gripper_target_m_ - parameters_.small_object_width_m) <
                      std::fabs(gripper_target_m_ - parameters_.big_object_width_m);

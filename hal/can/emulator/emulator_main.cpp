@@ -42,18 +42,14 @@ void sleep_s(double seconds) {
 }
 
 void print_counters(const can::TransportCounters& counters) {
+  using count = unsigned long long;
   std::printf("rx frames %llu dispatched %llu unknown_id %llu wrong_length %llu decode_errors %llu\n",
-              static_cast<unsigned long long>(counters.rx.frames), static_cast<unsigned long long>(counters.rx.dispatched),
-              static_cast<unsigned long long>(counters.rx.unknown_id),
-              static_cast<unsigned long long>(counters.rx.wrong_length),
-              static_cast<unsigned long long>(counters.rx.decode_errors));
-  std::printf("tx sent %llu dropped_deadline %llu dropped_queue_full %llu errors %llu; error frames %llu bus-off %llu\n",
-              static_cast<unsigned long long>(counters.tx.sent),
-              static_cast<unsigned long long>(counters.tx.dropped_deadline),
-              static_cast<unsigned long long>(counters.tx.dropped_queue_full),
-              static_cast<unsigned long long>(counters.tx.errors),
-              static_cast<unsigned long long>(counters.bus.error_frames),
-              static_cast<unsigned long long>(counters.bus.bus_off));
+              count{counters.rx.frames}, count{counters.rx.dispatched}, count{counters.rx.unknown_id},
+              count{counters.rx.wrong_length}, count{counters.rx.decode_errors});
+  std::printf("tx sent %llu dropped_deadline %llu dropped_queue_full %llu errors %llu\n", count{counters.tx.sent},
+              count{counters.tx.dropped_deadline}, count{counters.tx.dropped_queue_full}, count{counters.tx.errors});
+  std::printf("error frames %llu bus-off %llu restarts %llu\n", count{counters.bus.error_frames},
+              count{counters.bus.bus_off}, count{counters.bus.restarts});
 }
 
 int run(const Options& options) {

@@ -74,7 +74,7 @@ TEST_CASE("Emulated axes go closed loop on request and integrate the commanded s
   CHECK(sample.stamp_s > rig.clock.time_s - 0.011);
 }
 
-TEST_CASE("An injected axis error faults the wheels and stops the axis; clear_errors and a command recover") {
+TEST_CASE("An injected axis error faults the wheels and stops the axis, and clear_errors with a command recovers") {
   Rig rig;
   can::CanWheelMotors wheels(rig.leash_side, rig.clock);
   wheels.start();
@@ -149,7 +149,8 @@ TEST_CASE("The emulated pan servo and gripper follow their commands") {
   can::CanPanServo pan(rig.leash_side, rig.clock);
   can::CanGripper gripper(rig.leash_side, rig.clock);
   gripper.command({leash::GripperAction::close_big, 0.06F});
-  rig.run(0.4, [&] { pan.command(0.5F, 2.0F); });  // from the first command at 0.05 s, 2 rad/s reaches 0.5 rad in 0.25 s
+  // From the first command at 0.05 s, 2 rad/s reaches 0.5 rad in 0.25 s.
+  rig.run(0.4, [&] { pan.command(0.5F, 2.0F); });
   CHECK(pan.read().value.angle_rad == Approx(0.5F).margin(1e-3));
   CHECK_FALSE(pan.read().value.moving);
   rig.run(0.3);  // 0.04 m of travel at 0.1 m/s, reported every 100 ms

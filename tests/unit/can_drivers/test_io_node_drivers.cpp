@@ -184,7 +184,7 @@ TEST_CASE("CanGripper maps actions to motions, skips hold_current, and reads hol
   CHECK(driver.read().value.width_m == Approx(0.03F));
 }
 
-TEST_CASE("CanJoystick reads axes, buttons and connected; an axis beyond 1 is out_of_range") {
+TEST_CASE("CanJoystick reads axes, buttons and connected, and an axis beyond 1 is out_of_range") {
   FakeCanBus bus;
   FakeClock clock;
   can::CanJoystick driver(bus, clock);
