@@ -21,3 +21,6 @@ leash_add_vcan_test(bench_can_latency SOURCES bench_can_latency.cpp
   LIBRARIES leash_can_drivers leash_can_emulator_devices leash_vcan_socket)
 leash_add_vcan_program(leash_can_emulator)
 leash_add_vcan_test(can_emulator_cli SCRIPT can_emulator_cli.sh)
+leash_add_vcan_test(test_can_fixed_memory
+  SOURCES test_can_fixed_memory.cpp ${LEASH_SOURCE_ROOT}/tests/support/allocation_counter.cpp
+  LIBRARIES leash_can_drivers leash_can_emulator_devices)

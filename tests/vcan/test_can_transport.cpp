@@ -170,3 +170,34 @@ TEST_CASE("transport: while the link is down a frame waits and is dropped at its
   CHECK(bus.counters().tx.dropped_deadline == 1);
   WARN("two sends on a down link took " << send_s * 1e6 << " us");
 }
+
+TEST_CASE("transport: one poll reads at most max_frames_per_poll, and frames the kernel drops are counted") {
+  leash::hal::MonotonicClock clock;
+  can::SocketCanTransport bus(can::SocketCanParameters{.max_frames_per_poll = 16});
+  can::CanCompass compass(bus, clock);
+  REQUIRE(bus.open("vcan0").ok());
+  RawCanSocket sender("vcan0");
+  // Far more than the socket's receive buffer holds (about 200 kB, several hundred frames).
+  constexpr int kFlood = 3000;
+  for (int i = 0; i < kFlood; ++i) sender.send(compass_frame(static_cast<std::uint8_t>(i)));
+  bus.poll(clock.now_s());
+  CHECK(bus.counters().rx.frames == 16);
+  const double start_s = clock.now_s();
+  std::uint64_t frames_before = 0;
+  while (frames_before != bus.counters().rx.frames && clock.now_s() - start_s < kWait_s) {
+    frames_before = bus.counters().rx.frames;
+    bus.poll(clock.now_s());
+  }
+  CHECK(bus.counters().rx.kernel_dropped == 0);
+  // The kernel reports its drop count with each frame it queues (SO_RXQ_OVFL), so the drops show with the next one.
+  sender.send(compass_frame(0));
+  const std::uint64_t queued = bus.counters().rx.frames;
+  REQUIRE(poll_until(bus, clock, [&] { return bus.counters().rx.frames == queued + 1; }));
+  const can::RxCounters& rx = bus.counters().rx;
+  CHECK(rx.kernel_dropped > 0);
+  CHECK(rx.frames + rx.kernel_dropped == kFlood + 1);
+  // The 8-bit counter sees a gap only modulo 256, so the driver's lost-frame count can only be a lower bound here.
+  CHECK(compass.device().watch().lost_frames() <= rx.kernel_dropped);
+  WARN("of " << kFlood << " frames the kernel queued " << rx.frames << " and dropped " << rx.kernel_dropped);
+}
+

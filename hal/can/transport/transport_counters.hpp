@@ -30,7 +30,9 @@ struct RxCounters {
   std::uint64_t wrong_length = 0;  ///< a dlc other than the message's
   std::uint64_t decode_errors = 0; ///< a value out of range or not finite
   std::uint64_t read_errors = 0;   ///< read() failed with other than EAGAIN (e.g. ENETDOWN when the link went down)
-  std::uint64_t kernel_dropped = 0;  ///< frames the kernel dropped because the socket's queue was full (SO_RXQ_OVFL)
+  /// Frames the kernel dropped because the socket's queue was full (SO_RXQ_OVFL). The kernel reports the count with
+  /// each frame it queues, so drops show once the next frame after them is read.
+  std::uint64_t kernel_dropped = 0;
 };
 
 struct TxCounters {
