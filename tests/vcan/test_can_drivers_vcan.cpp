@@ -1,8 +1,10 @@
 // Every CAN driver against the emulated devices over vcan0, each side with its own SocketCanTransport: values as the
 // devices report them, commands acted on, a device that goes silent stale and ok again, an axis error and its
-// clearing, out-of-range frames injected on the wire.
+// clearing, out-of-range frames injected on the wire, an injected bus-off and the restart.
 #include <linux/can.h>
+#include <linux/can/error.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <span>
@@ -210,3 +212,22 @@ TEST_CASE("vcan drivers: out-of-range frames injected among the device's own are
   // The next frame of the device's own is good again.
   REQUIRE(rig.run_until([&] { return drivers.joystick.read().ok(); }, kTimeout_s) >= 0.0);
 }
+
+TEST_CASE("vcan drivers: an injected bus-off faults every device until the controller reports its restart") {
+  CanRig rig;
+  Drivers drivers(rig);
+  rig.open();
+  REQUIRE(rig.run_until([&] { return drivers.all_ok(); }, kTimeout_s) >= 0.0);
+  leash::vcan_test::RawCanSocket injector("vcan0");
+  const std::array<unsigned char, CAN_ERR_DLC> no_data{};
+  injector.send(leash::vcan_test::classic_frame(CAN_ERR_FLAG | CAN_ERR_BUSOFF, no_data));
+  REQUIRE(rig.run_until([&] { return rig.leash_bus.bus_off(); }, kTimeout_s) >= 0.0);
+  CHECK(drivers.compass.read().status == SampleStatus::fault);
+  CHECK(drivers.wheels.read().status == SampleStatus::fault);
+  CHECK(drivers.joystick.read().status == SampleStatus::fault);
+  injector.send(leash::vcan_test::classic_frame(CAN_ERR_FLAG | CAN_ERR_RESTARTED, no_data));
+  REQUIRE(rig.run_until([&] { return drivers.all_ok(); }, kTimeout_s) >= 0.0);
+  CHECK(rig.leash_bus.counters().bus.bus_off == 1);
+  CHECK(rig.leash_bus.counters().bus.restarts == 1);
+}
+

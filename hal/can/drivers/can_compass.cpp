@@ -3,7 +3,10 @@
 namespace leash::hal::can {
 
 CanCompass::CanCompass(CanBus& bus, const Clock& clock, const IoNodeLink& link)
-    : clock_(clock), link_(link), sample_(io_node::layouts::kCompass, link.stale_after_periods) {
+    : bus_(bus),
+      clock_(clock),
+      link_(link),
+      sample_(io_node::layouts::kCompass, link.stale_after_periods) {
   subscribe_or_throw(bus, link.node_id, io_node::layouts::kCompass, *this);
 }
 

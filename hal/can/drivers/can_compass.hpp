@@ -16,12 +16,13 @@ class CanCompass final : public Compass, public CanReceiver {
   /// Subscribes to the node's Compass frame; bus and clock (the clock of the bus's poll()) must outlive it.
   CanCompass(CanBus& bus, const Clock& clock, const IoNodeLink& link = {});
 
-  Sample<float> read() noexcept override { return sample_.read(clock_.now_s()); }
+  Sample<float> read() noexcept override { return sample_.read(clock_.now_s(), bus_.bus_off()); }
   CodecError receive(const CanFrame& frame, double now_s) noexcept override;
 
   const DeviceSample<float>& device() const noexcept { return sample_; }
 
  private:
+  const CanBus& bus_;
   const Clock& clock_;
   IoNodeLink link_;
   DeviceSample<float> sample_;

@@ -29,7 +29,7 @@ class CanGripper final : public Gripper, public CanReceiver {
   /// open becomes motion Open, close_small and close_big motion Close, each toward command.width_m; hold_current
   /// sends nothing. A width outside [0, 0.25] m or a frame the bus drops is counted in dropped_commands().
   void command(const GripperCommand& command) noexcept override;
-  Sample<GripperState> read() noexcept override { return sample_.read(clock_.now_s()); }
+  Sample<GripperState> read() noexcept override { return sample_.read(clock_.now_s(), bus_.bus_off()); }
   CodecError receive(const CanFrame& frame, double now_s) noexcept override;
 
   const DeviceSample<GripperState>& device() const noexcept { return sample_; }

@@ -17,12 +17,13 @@ class CanJoystick final : public Joystick, public CanReceiver {
   /// Subscribes to the node's Joystick frame; bus and clock (the clock of the bus's poll()) must outlive it.
   CanJoystick(CanBus& bus, const Clock& clock, const IoNodeLink& link = {});
 
-  Sample<JoystickState> read() noexcept override { return sample_.read(clock_.now_s()); }
+  Sample<JoystickState> read() noexcept override { return sample_.read(clock_.now_s(), bus_.bus_off()); }
   CodecError receive(const CanFrame& frame, double now_s) noexcept override;
 
   const DeviceSample<JoystickState>& device() const noexcept { return sample_; }
 
  private:
+  const CanBus& bus_;
   const Clock& clock_;
   IoNodeLink link_;
   DeviceSample<JoystickState> sample_;

@@ -28,7 +28,7 @@ class CanPanServo final : public PanServo, public CanReceiver {
   /// Sends Pan_Command; a target outside [-pi, pi], a speed outside (0, 20] rad/s or a frame the bus drops is counted
   /// in dropped_commands().
   void command(float angle_rad, float speed_radps) noexcept override;
-  Sample<PanServoState> read() noexcept override { return sample_.read(clock_.now_s()); }
+  Sample<PanServoState> read() noexcept override { return sample_.read(clock_.now_s(), bus_.bus_off()); }
   CodecError receive(const CanFrame& frame, double now_s) noexcept override;
 
   const DeviceSample<PanServoState>& device() const noexcept { return sample_; }

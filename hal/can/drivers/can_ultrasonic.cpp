@@ -3,7 +3,8 @@
 namespace leash::hal::can {
 
 CanUltrasonic::CanUltrasonic(CanBus& bus, const Clock& clock, const CanUltrasonicParameters& parameters)
-    : clock_(clock),
+    : bus_(bus),
+      clock_(clock),
       parameters_(parameters),
       sample_(io_node::layouts::kUltrasonic, parameters.link.stale_after_periods) {
   subscribe_or_throw(bus, parameters.link.node_id, io_node::layouts::kUltrasonic, *this);

@@ -22,12 +22,13 @@ class CanUltrasonic final : public Ultrasonic, public CanReceiver {
   /// Subscribes to the node's Ultrasonic frame; bus and clock (the clock of the bus's poll()) must outlive it.
   CanUltrasonic(CanBus& bus, const Clock& clock, const CanUltrasonicParameters& parameters = {});
 
-  Sample<float> read() noexcept override { return sample_.read(clock_.now_s()); }
+  Sample<float> read() noexcept override { return sample_.read(clock_.now_s(), bus_.bus_off()); }
   CodecError receive(const CanFrame& frame, double now_s) noexcept override;
 
   const DeviceSample<float>& device() const noexcept { return sample_; }
 
  private:
+  const CanBus& bus_;
   const Clock& clock_;
   CanUltrasonicParameters parameters_;
   DeviceSample<float> sample_;

@@ -22,7 +22,8 @@ int severity(SampleStatus status) noexcept {
 }  // namespace
 
 CanWheelMotors::CanWheelMotors(CanBus& bus, const Clock& clock, const CanWheelMotorsParameters& parameters)
-    : clock_(clock),
+    : bus_(bus),
+      clock_(clock),
       parameters_(parameters),
       axes_{OdriveAxis(bus, parameters.left_node_id, parameters.stale_after_periods),
             OdriveAxis(bus, parameters.right_node_id, parameters.stale_after_periods)} {}
@@ -108,7 +109,8 @@ void CanWheelMotors::retry_state(double now_s) noexcept {
 
 Sample<WheelState> CanWheelMotors::read() noexcept {
   const double now_s = clock_.now_s();
-  SampleStatus worst = SampleStatus::ok;
+  // The link is down: nothing the axes say can arrive, whatever came before.
+  SampleStatus worst = bus_.bus_off() ? SampleStatus::fault : SampleStatus::ok;
   for (const OdriveAxis& axis : axes_) {
     const SampleStatus status = axis.status(now_s);
     if (severity(status) > severity(worst)) worst = status;

@@ -48,8 +48,9 @@ class CanWheelMotors final : public WheelMotors {
   void stop() noexcept override;
   /// Clear_Errors to both axes; a wanted closed loop is asked for again once the heartbeats show no error.
   void clear_errors() noexcept;
-  /// Positions and speeds of both wheels from each axis's last estimate while it had no error; the status is the
-  /// worse axis's (fault before stale before out_of_range), the stamp the older estimate's.
+  /// Positions and speeds of both wheels from each axis's last estimate while it had no error; the status is fault
+  /// while the bus is off, else the worse axis's (fault before stale before out_of_range); the stamp is the older
+  /// estimate's.
   Sample<WheelState> read() noexcept override;
 
   const OdriveAxis& axis(WheelSide side) const noexcept { return axes_[static_cast<std::size_t>(side)]; }
@@ -62,6 +63,7 @@ class CanWheelMotors final : public WheelMotors {
   void request_state(odrive::AxisState wanted, double now_s) noexcept;
   void retry_state(double now_s) noexcept;
 
+  const CanBus& bus_;
   const Clock& clock_;
   CanWheelMotorsParameters parameters_;
   std::array<OdriveAxis, 2> axes_;

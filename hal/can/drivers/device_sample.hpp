@@ -1,7 +1,7 @@
 #pragma once
 // One IO-node device's sample as its driver keeps it: the last ok value and its stamp, the status of the latest
-// frame, and the frame's watch. read() applies hal's rules: stale when the frame stopped coming, otherwise the latest
-// status; a sample that is not ok keeps the last ok value and stamp.
+// frame, and the frame's watch. read() applies hal's rules: fault while the bus is off (the link is down), stale when
+// the frame stopped coming, otherwise the latest status; a sample that is not ok keeps the last ok value and stamp.
 
 #include <cstdint>
 
@@ -55,9 +55,9 @@ class DeviceSample {
     ++counters_.out_of_range;
   }
 
-  Sample<Value> read(double now_s) const noexcept {
+  Sample<Value> read(double now_s, bool bus_off) const noexcept {
     Sample<Value> sample = sample_;
-    sample.status = watch_.stale(now_s) ? SampleStatus::stale : status_;
+    sample.status = bus_off ? SampleStatus::fault : watch_.stale(now_s) ? SampleStatus::stale : status_;
     return sample;
   }
 

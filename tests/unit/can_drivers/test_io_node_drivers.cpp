@@ -241,3 +241,15 @@ TEST_CASE("IoNodeHeartbeat: node state, restarts when the uptime goes down, a fo
   CHECK(heartbeat.status(0.3 + 0.201) == SampleStatus::stale);
   CHECK(heartbeat.restarts() == 1);
 }
+
+TEST_CASE("IO-node drivers read fault while the bus is off, keeping the last value, and ok after the restart") {
+  FakeCanBus bus;
+  FakeClock clock;
+  can::CanCompass driver(bus, clock);
+  bus.deliver(frame_of(compass(1.0F, 0)), 0.0);
+  bus.bus_off_now = true;
+  CHECK(driver.read().status == SampleStatus::fault);
+  CHECK(driver.read().value == Approx(1.0F).margin(1e-4));
+  bus.bus_off_now = false;
+  CHECK(driver.read().status == SampleStatus::ok);
+}

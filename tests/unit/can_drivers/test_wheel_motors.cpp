@@ -202,3 +202,16 @@ TEST_CASE("CanWheelMotors drops a speed that is not finite, and counts estimates
   CHECK(sample.status == SampleStatus::out_of_range);
   CHECK(sample.value.position_rad[0] == Approx(2.0F * kPi));
 }
+
+TEST_CASE("CanWheelMotors reads fault while the bus is off") {
+  FakeCanBus bus;
+  FakeClock clock;
+  can::CanWheelMotors wheels(bus, clock);
+  feed_axis(bus, 0, 0.0, {});
+  feed_axis(bus, 1, 0.0, {});
+  REQUIRE(wheels.read().status == SampleStatus::ok);
+  bus.bus_off_now = true;
+  CHECK(wheels.read().status == SampleStatus::fault);
+  bus.bus_off_now = false;
+  CHECK(wheels.read().status == SampleStatus::ok);
+}
