@@ -37,7 +37,7 @@ add_library(leash_can_emulator_devices STATIC
   emulator/io_node_device.cpp
   emulator/odrive_axis_device.cpp)
 target_include_directories(leash_can_emulator_devices PUBLIC ${LEASH_SOURCE_ROOT})
-target_link_libraries(leash_can_emulator_devices PUBLIC leash_can_transport leash_firmware PRIVATE leash_warnings)
+target_link_libraries(leash_can_emulator_devices PUBLIC leash_can_drivers PRIVATE leash_warnings)
 
 find_package(CLI11 REQUIRED)
 add_executable(leash_can_emulator emulator/emulator_main.cpp)

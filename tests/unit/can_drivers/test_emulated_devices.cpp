@@ -12,6 +12,7 @@
 #include "hal/can/drivers/can_pan_servo.hpp"
 #include "hal/can/drivers/can_ultrasonic.hpp"
 #include "hal/can/drivers/can_wheel_motors.hpp"
+#include "hal/can/drivers/io_node_heartbeat.hpp"
 #include "hal/can/emulator/emulator.hpp"
 #include "tests/support/fake_can_bus.hpp"
 #include "tests/support/fake_devices.hpp"
@@ -157,4 +158,20 @@ TEST_CASE("The emulated pan servo and gripper follow their commands") {
   CHECK(gripper.read().value.width_m == Approx(0.06F).margin(1e-3));
   CHECK(gripper.read().value.holding);
   CHECK(rig.devices.io_node()->lost_pan_commands() == 0);
+}
+
+TEST_CASE("The emulated IO node's heartbeat says booting, then operational, and degraded while a device is not ok") {
+  Rig rig;
+  can::IoNodeHeartbeat heartbeat(rig.leash_side);
+  can::CanCompass compass(rig.leash_side, rig.clock);
+  rig.run(0.001);
+  CHECK(heartbeat.node_state() == can::io_node::NodeState::booting);  // the first tick sends the heartbeat first
+  rig.run(0.2);
+  CHECK(heartbeat.node_state() == can::io_node::NodeState::operational);
+  rig.devices.io_node()->readings().compass.status = can::io_node::DeviceStatus::fault;
+  rig.run(0.2);
+  CHECK(heartbeat.node_state() == can::io_node::NodeState::degraded);
+  CHECK(compass.read().status == SampleStatus::fault);
+  CHECK(heartbeat.status(rig.clock.time_s) == SampleStatus::ok);
+  CHECK(heartbeat.uptime_ms() >= 300U);
 }
