@@ -1,7 +1,8 @@
 #pragma once
 // The SocketCAN transport: one non-blocking raw socket bound to an interface, filtered to the nodes whose frames the
-// subscribed drivers read, with error frames on. poll() is the whole real-time API: it sends what waits, drops what
-// is past its deadline, and drains the socket into the drivers. The receive and transmit paths use fixed memory.
+// subscribed drivers read, with error frames on. The real-time API is send() (from the drivers' commands) and poll():
+// it sends what waits, drops what is past its deadline, and drains the socket into the drivers. Neither blocks, and
+// both use fixed memory.
 //
 //   SocketCanTransport bus;
 //   CanWheelMotors wheels(bus, clock);                 // drivers subscribe their frame ids
