@@ -41,6 +41,7 @@ ROOM_MARGIN_M = 0.15
 DPI = 150
 
 LEARNING_GRAY = "0.78"
+CORRECTION_COLOUR = "crimson"
 REPRODUCTION_GRAY = "0.35"
 BASIN_GRAY = "0.45"
 PLACE_CELL_COLORMAP = "turbo"
@@ -162,6 +163,13 @@ class Context:
 
 
 @dataclass(frozen=True)
+class Correction:
+    round: int
+    x_m: float
+    y_m: float
+
+
+@dataclass(frozen=True)
 class PlaceField:
     cell: int
     distance_m: np.ndarray
@@ -180,6 +188,7 @@ class RunData:
     reproduction_xy_m: np.ndarray
     basins_xy_m: dict[str, list[np.ndarray]] | None  # keyed by gripper state: open, small, big
     place_field: PlaceField | None
+    corrections: list[Correction] | None
 
 
 def _positive_length_m(node: _Node) -> float:
@@ -297,6 +306,11 @@ def _place_cells(node: _Node) -> list[PlaceCell]:
     return place_cells
 
 
+def _corrections(node: _Node) -> list[Correction]:
+    return [Correction(round=item.key("round").count(), x_m=item.key("x_m").number(), y_m=item.key("y_m").number())
+            for item in node.items()]
+
+
 def _contexts(node: _Node, place_cells: list[PlaceCell]) -> list[Context]:
     place_cell_indices = {cell.index for cell in place_cells}
     nodes = node.items()
@@ -319,6 +333,7 @@ def parse_run_data(document: object) -> RunData:
     reproduction_xy_m = trajectories.key("reproduction").points_m()
     basins = root.optional_key("basins")
     place_field = root.optional_key("place_field")
+    corrections = root.optional_key("corrections")
     return RunData(
         scenario=scenario,
         seed=seed,
@@ -329,6 +344,7 @@ def parse_run_data(document: object) -> RunData:
         reproduction_xy_m=reproduction_xy_m,
         basins_xy_m=_basins(basins) if basins is not None else None,
         place_field=_place_field(place_field) if place_field is not None else None,
+        corrections=_corrections(corrections) if corrections is not None else None,
     )
 
 
@@ -489,6 +505,10 @@ def map_figure(run: RunData, include_learning: bool, title: str) -> Figure:
     draw_world(ax, run.world)
     if include_learning:
         _draw_trajectory(ax, run.learning_xy_m, LEARNING_GRAY, 0.8, "learning")
+        if run.corrections:
+            ax.scatter([c.x_m for c in run.corrections], [c.y_m for c in run.corrections], marker="x", s=14,
+                       color=CORRECTION_COLOUR, linewidths=0.8, zorder=6,
+                       label=f"teacher's correction starts ({len(run.corrections)})")
     _draw_trajectory(ax, run.reproduction_xy_m, REPRODUCTION_GRAY, 1.0, "reproduction")
     draw_place_cells(ax, run.place_cells)
     draw_contexts(ax, run.contexts, run.place_cells)

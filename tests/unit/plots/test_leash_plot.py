@@ -147,6 +147,17 @@ class WritesFigures(ToolCase):
         for name in MAP_FIGURES:
             self.assert_valid_figure(self.out_dir / name)
 
+    def test_corrections_are_read_and_drawn_when_present(self) -> None:
+        run = synthetic_run()
+        run["corrections"] = [{"round": 1, "x_m": 2.0, "y_m": 4.5, "object": "small", "phase": "to_drop"},
+                              {"round": 3, "x_m": 4.1, "y_m": 1.9, "object": "big", "phase": "to_return"}]
+        result = self.run_tool_on_text(json.dumps(run))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assert_valid_figure(self.out_dir / "fig5_learning.png")
+        parsed = load_tool_module().parse_run_data(run)
+        self.assertEqual([(c.round, c.x_m, c.y_m) for c in parsed.corrections], [(1, 2.0, 4.5), (3, 4.1, 1.9)])
+        self.assertIsNone(load_tool_module().parse_run_data(synthetic_run()).corrections)
+
     def test_empty_run_still_draws_the_room(self) -> None:
         run = synthetic_run(with_basins=False, with_place_field=False)
         run.update(place_cells=[], contexts=[], trajectories={"learning": [], "reproduction": []})
@@ -175,6 +186,11 @@ class RejectsBadInput(ToolCase):
     def test_missing_nested_key(self) -> None:
         result = self.run_with(lambda run: run["contexts"][1].pop("inhibits"))
         self.assert_bad_input(result, "missing key 'contexts[1].inhibits'")
+
+    def test_correction_without_a_coordinate(self) -> None:
+        def edit(run):
+            run["corrections"] = [{"round": 1, "x_m": 2.0}]
+        self.assert_bad_input(self.run_with(edit), "missing key 'corrections[0].y_m'")
 
     def test_missing_basin_panel(self) -> None:
         self.assert_bad_input(self.run_with(lambda run: run["basins"].pop("small")), "missing key 'basins.small'")
