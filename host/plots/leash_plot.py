@@ -507,7 +507,7 @@ def map_figure(run: RunData, include_learning: bool, title: str) -> Figure:
         _draw_trajectory(ax, run.learning_xy_m, LEARNING_GRAY, 0.8, "learning")
         if run.corrections:
             ax.scatter([c.x_m for c in run.corrections], [c.y_m for c in run.corrections], marker="x", s=14,
-                       color=CORRECTION_COLOUR, linewidths=0.8, zorder=6,
+                       color=CORRECTION_COLOUR, linewidths=0.8, zorder=8,
                        label=f"teacher's correction starts ({len(run.corrections)})")
     _draw_trajectory(ax, run.reproduction_xy_m, REPRODUCTION_GRAY, 1.0, "reproduction")
     draw_place_cells(ax, run.place_cells)
