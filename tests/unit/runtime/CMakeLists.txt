@@ -1,0 +1,2 @@
+leash_add_test(test_safety_supervisor LABEL unit SOURCES test_safety_supervisor.cpp LIBRARIES leash_runtime_safety)
+leash_add_test(test_loop_watchdog LABEL unit SOURCES test_loop_watchdog.cpp LIBRARIES leash_runtime_safety)
