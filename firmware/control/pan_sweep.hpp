@@ -9,7 +9,7 @@
 // and the image border change its local view and whether it is among the image's strongest: measured on the
 // Bullet platform, a place cell at its own spot answered 0.70 at its learned heading and 0.46 at 30 degrees from
 // it. Within a pass the angles stay fixed on the body, so the servo settles for every shot even while the robot
-// turns. Passes go back and forth (ascending pan angle, then descending) so the servo never makes the long return
+// turns. Each pass is aimed once, just before its first shot. Passes go back and forth (ascending pan angle, then descending) so the servo never makes the long return
 // swing, and a frame is used only when it was exposed with the servo settled on the target.
 
 #include <algorithm>
@@ -40,21 +40,23 @@ struct PanSweepParameters {
 
 class PanSweep {
  public:
-  explicit PanSweep(const PanSweepParameters& parameters = {}) : parameters_(parameters) { align(0.0F); }
+  explicit PanSweep(const PanSweepParameters& parameters = {}) : parameters_(parameters) {
+    aim(0.0F);
+    aligned_ = false;
+  }
 
   PanServoCommand command() const { return {target_rad(), parameters_.servo_speed_radps}; }
   /// The pan angle (on the body) of the shot the sweep waits for.
   float target_rad() const { return pass_rad_[forward_ ? shots_ : count() - 1 - shots_]; }
 
-  /// Aims the current pass at the configured azimuths for a robot heading `heading_rad`, as long as nothing of
-  /// the pass has been shot; once its first shot is taken, the pass keeps its angles on the body.
+  /// Aims the pass about to start at the configured azimuths for a robot heading `heading_rad`: once per pass, on
+  /// the first call after the previous pass completed (or after construction); the pass then keeps its angles on
+  /// the body. Aiming once matters: an azimuth right behind the robot flips between the two end stops with every
+  /// bit of compass noise, and a pass re-aimed at every step would chase it and never settle for a shot.
   void align(float heading_rad) {
-    if (shots_ != 0 || !std::isfinite(heading_rad)) return;
-    const float limit_rad = parameters_.travel_limit_rad;
-    for (std::size_t k = 0; k < count(); ++k) {
-      pass_rad_[k] = std::clamp(wrap_to_pi(parameters_.azimuths_rad[k] - heading_rad), -limit_rad, limit_rad);
-    }
-    std::sort(pass_rad_.begin(), pass_rad_.begin() + static_cast<std::ptrdiff_t>(count()));
+    if (aligned_ || !std::isfinite(heading_rad)) return;
+    aim(heading_rad);
+    aligned_ = true;
   }
 
   /// Whether `frame` is the shot the sweep is waiting for.
@@ -68,16 +70,26 @@ class PanSweep {
     if (++shots_ < count()) return false;
     shots_ = 0;
     forward_ = !forward_;
+    aligned_ = false;
     return true;
   }
 
  private:
+  void aim(float heading_rad) {
+    const float limit_rad = parameters_.travel_limit_rad;
+    for (std::size_t k = 0; k < count(); ++k) {
+      pass_rad_[k] = std::clamp(wrap_to_pi(parameters_.azimuths_rad[k] - heading_rad), -limit_rad, limit_rad);
+    }
+    std::sort(pass_rad_.begin(), pass_rad_.begin() + static_cast<std::ptrdiff_t>(count()));
+  }
+
   std::size_t count() const { return std::clamp<std::size_t>(parameters_.angle_count, 1, kMaxPanAngles); }
 
   PanSweepParameters parameters_;
   std::array<float, kMaxPanAngles> pass_rad_{};  ///< this pass's pan angles, ascending
   std::size_t shots_ = 0;                        ///< shots taken in this pass
   bool forward_ = true;
+  bool aligned_ = false;                         ///< this pass has been aimed
 };
 
 }  // namespace leash
