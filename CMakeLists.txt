@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(LEASH_WARNINGS_AS_ERRORS "Treat warnings in leash's own code as errors" ON)
 option(LEASH_BUILD_TESTS "Build the test suite" ON)
+option(LEASH_BUILD_FUZZERS "Build the libFuzzer targets (clang only; the fuzz preset sets it)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -29,4 +30,7 @@ add_subdirectory(host)
 if(LEASH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(LEASH_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

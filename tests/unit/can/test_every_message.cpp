@@ -8,27 +8,16 @@
 
 #include "hal/can/codec/frame_packing.hpp"
 #include "tests/support/allocation_counter.hpp"
+#include "tests/support/can_frame_bits.hpp"
 #include "tests/support/can_messages.hpp"
 
 using namespace leash::hal::can;
+using leash::test::bits_of;
 using leash::test::decode;
 using leash::test::sample;
+using leash::test::used_bits;
 
 namespace {
-
-std::uint64_t used_bits(const MessageLayout& layout) {
-  std::uint64_t mask = 0;
-  for (const SignalLayout& signal : layout.signals) mask |= field_mask(signal.length_bits) << signal.start_bit;
-  return mask;
-}
-
-std::uint64_t bits_of(const CanFrame& frame) {
-  std::uint64_t bits = 0;
-  for (std::size_t i = 0; i < CanFrame::kMaxDataBytes; ++i) {
-    bits |= static_cast<std::uint64_t>(frame.data[i]) << (8U * i);
-  }
-  return bits;
-}
 
 /// Both axes for an ODrive message; the default and the highest node id for the IO node.
 template <typename Message>

@@ -1,0 +1,59 @@
+// libFuzzer target for the learned network's file decoder (firmware/memory/network_codec.hpp, docs/memory-format.md):
+// the bytes host/memory_file's load_network() hands it after reading a file.
+//
+// The harness writes the correct CRC-32 into the last four bytes of every input of at least a header and a CRC
+// before decoding. Without that, nearly every mutation would stop at bad_crc and the payload walk would go
+// unexplored; the CRC check itself is covered by tests/unit/memory.
+//
+// Checked on each input: a file decode() accepts re-encodes to exactly its bytes, and a file it refuses leaves the
+// network it was loaded into exactly as it was (it starts as the reference network, not empty, so that a partial
+// load would show). A violation aborts, so libFuzzer records the input as a crash.
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <span>
+#include <vector>
+
+#include "firmware/memory/network_header.hpp"
+#include "tests/fuzz/network_file_reference.hpp"
+
+namespace {
+
+using leash::fuzz::FuzzNetwork;
+
+void require(bool holds, const char* what) {
+  if (holds) return;
+  std::fprintf(stderr, "fuzz network file: %s\n", what);
+  std::abort();
+}
+
+const FuzzNetwork& reference() {
+  static const FuzzNetwork network = leash::fuzz::reference_network();
+  return network;
+}
+
+const std::vector<std::uint8_t>& reference_file() {
+  static const std::vector<std::uint8_t> bytes = leash::fuzz::file_of(reference());
+  return bytes;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  require(!reference_file().empty(), "the reference network does not encode");
+  std::vector<std::uint8_t> file(data, data + size);
+  if (file.size() >= leash::network_format::kMinimumBytes) leash::seal_crc(file);
+
+  // Static: the network is too large for a comfortable stack frame under ASan, and the copy resets it per input.
+  static FuzzNetwork network;
+  network = reference();
+  const leash::DecodeStatus status = leash::decode(std::span<const std::uint8_t>(file), network);
+  require(status == leash::validate<leash::fuzz::FuzzCapacity>(file), "validate() and decode() disagree");
+  if (status == leash::DecodeStatus::ok) {
+    require(leash::fuzz::file_of(network) == file, "an accepted file does not re-encode to its own bytes");
+  } else {
+    require(leash::fuzz::file_of(network) == reference_file(), "a refused file changed the network");
+  }
+  return 0;
+}
