@@ -19,6 +19,10 @@ packages=(
   # for debugging, cpio to read the initramfs back in the harness's tests. The kernel itself is fetched by the
   # harness with apt-get download, into the build folder.
   qemu-system-x86 busybox-static cpio can-utils
+  # The fuzz targets (tests/fuzz, docs/can/fuzzing.md): clang, and the compiler-rt runtimes behind
+  # -fsanitize=fuzzer,address,undefined (libclang_rt.fuzzer, .asan, .ubsan_standalone). Not libfuzzer-14-dev: its
+  # libFuzzer.a is for linking by hand, and clang's driver takes libFuzzer from libclang-rt-14-dev.
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

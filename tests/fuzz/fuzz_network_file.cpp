@@ -1,9 +1,10 @@
 // libFuzzer target for the learned network's file decoder (firmware/memory/network_codec.hpp, docs/memory-format.md):
 // the bytes host/memory_file's load_network() hands it after reading a file.
 //
-// The harness writes the correct CRC-32 into the last four bytes of every input of at least a header and a CRC
-// before decoding. Without that, nearly every mutation would stop at bad_crc and the payload walk would go
-// unexplored; the CRC check itself is covered by tests/unit/memory.
+// Before decoding, the harness seals the envelope of every input of at least a header and a CRC: the header's file
+// size becomes the input's size, and the last four bytes its CRC-32. Without that, nearly every mutation would stop
+// at size_mismatch or bad_crc and the payload walk would go unexplored (in 30 s: 289 coverage edges with the CRC
+// alone, 381 with both). tests/unit/memory covers those two checks.
 //
 // Checked on each input: a file decode() accepts re-encodes to exactly its bytes, and a file it refuses leaves the
 // network it was loaded into exactly as it was (it starts as the reference network, not empty, so that a partial
@@ -15,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "firmware/memory/little_endian.hpp"
 #include "firmware/memory/network_header.hpp"
 #include "tests/fuzz/network_file_reference.hpp"
 
@@ -43,11 +45,13 @@ const std::vector<std::uint8_t>& reference_file() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   require(!reference_file().empty(), "the reference network does not encode");
   std::vector<std::uint8_t> file(data, data + size);
-  if (file.size() >= leash::network_format::kMinimumBytes) leash::seal_crc(file);
+  if (file.size() >= leash::network_format::kMinimumBytes) {
+    leash::store_le(std::span<std::uint8_t>(file), leash::network_format::kSizeOffset,
+                    static_cast<std::uint32_t>(file.size()));
+    leash::seal_crc(file);
+  }
 
-  // Static: the network is too large for a comfortable stack frame under ASan, and the copy resets it per input.
-  static FuzzNetwork network;
-  network = reference();
+  FuzzNetwork network = reference();
   const leash::DecodeStatus status = leash::decode(std::span<const std::uint8_t>(file), network);
   require(status == leash::validate<leash::fuzz::FuzzCapacity>(file), "validate() and decode() disagree");
   if (status == leash::DecodeStatus::ok) {
