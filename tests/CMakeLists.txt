@@ -55,8 +55,8 @@ add_subdirectory(bench)
 add_subdirectory(vcan)
 leash_add_vcan_boot()
 
-# The libFuzzer targets of tests/fuzz, 5 s each (16 targets: 80 s of fuzzing): run_fuzz.sh builds them with clang in
-# build/fuzz (the fuzz preset), so this build's compiler does not matter. The timeout covers a first build from
-# scratch (about 35 s on 2 cores) as well. docs/can/fuzzing.md.
+# The libFuzzer targets of tests/fuzz, 5 s each (16 targets, about 95 s of fuzzing): run_fuzz.sh builds them with
+# clang in build/fuzz (the fuzz preset), so this build's compiler does not matter. The timeout also covers a first
+# build from scratch (about 30 s on 2 cores). docs/can/fuzzing.md.
 add_test(NAME fuzz COMMAND ${LEASH_SOURCE_ROOT}/tests/fuzz/run_fuzz.sh 5)
 set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT 400)

@@ -6,6 +6,7 @@
 // (the bits no signal uses and the bytes past dlc are free), and decoding that frame gives the same message.
 // A violation aborts, so libFuzzer records the input as a crash.
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>

@@ -3,8 +3,8 @@
 //
 // Before decoding, the harness seals the envelope of every input of at least a header and a CRC: the header's file
 // size becomes the input's size, and the last four bytes its CRC-32. Without that, nearly every mutation would stop
-// at size_mismatch or bad_crc and the payload walk would go unexplored (in 30 s: 289 coverage edges with the CRC
-// alone, 381 with both). tests/unit/memory covers those two checks.
+// at size_mismatch or bad_crc, short of the payload walk (30 s from the seeds: 595 coverage features with the CRC
+// sealed alone, 704 with both). tests/unit/memory covers those two checks.
 //
 // Checked on each input: a file decode() accepts re-encodes to exactly its bytes, and a file it refuses leaves the
 // network it was loaded into exactly as it was (it starts as the reference network, not empty, so that a partial

@@ -18,6 +18,10 @@ if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
   exit 2
 fi
 
+if ! command -v clang++-14 > /dev/null; then
+  echo "run_fuzz: clang++-14 is missing; scripts/setup.sh installs it (clang-14, libclang-rt-14-dev)" >&2
+  exit 1
+fi
 build=build/fuzz
 timeout 300 cmake --preset fuzz > /dev/null
 timeout 1200 cmake --build --preset fuzz -j2 > "$build/fuzz-build.log" 2>&1 || {
@@ -30,6 +34,12 @@ seeds="$build/fuzz-seeds"
 rm -rf "$seeds"
 timeout 60 "$(cat "$build/tests/fuzz/write_fuzz_seeds.txt")" "$seeds"
 mkdir -p "$build/fuzz-corpus" "$build/fuzz-artifacts" "$build/fuzz-logs"
+
+# ASan keeps freed memory in a quarantine (256 MB by default) to catch use after free. The targets free little per
+# input (libFuzzer's copy of it; the network target a few KB more), so 16 MB still catches it, and keeps the resident
+# size flat: 60 s runs peak at 77 MB instead of up to 700 MB. Set ASAN_OPTIONS to override.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-quarantine_size_mb=16}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
 
 failed=0
 ran=0
