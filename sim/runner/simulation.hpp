@@ -4,7 +4,7 @@
 //
 // One control period (step()):
 //   snapshot = devices read at t  ->  command = controller.step(snapshot)  ->  devices commanded
-//   -> N physics ticks to t + 1/control_rate (each: body, clock, pan servo, gripper, then the camera's exposure)
+//   -> N physics ticks to t + 1/control_rate (SimRobot::tick: body, clock, pan servo, gripper, camera exposure)
 // The teacher (sim/runner/sil_scenario.hpp) sets the joystick before step(). Ground truth (pose()) is for the
 // teacher, the figures and the tests; the controller sees only its snapshot.
 
@@ -12,16 +12,7 @@
 #include <memory>
 
 #include "firmware/control/controller.hpp"
-#include "hal/robot_io.hpp"
-#include "sim/devices/sim_camera.hpp"
-#include "sim/devices/sim_clock.hpp"
-#include "sim/devices/sim_compass.hpp"
-#include "sim/devices/sim_gripper.hpp"
-#include "sim/devices/sim_joystick.hpp"
-#include "sim/devices/sim_pan_servo.hpp"
-#include "sim/devices/sim_ultrasonic.hpp"
-#include "sim/devices/sim_wheel_motors.hpp"
-#include "sim/physics/sim_physics.hpp"
+#include "sim/runner/sim_robot.hpp"
 
 namespace leash::sim {
 
@@ -36,6 +27,12 @@ struct SimulationParameters {
   SimGripperParameters gripper;
   SimCameraParameters camera;
   ControllerParameters controller;
+
+  /// The devices' part, for a SimRobot.
+  SimRobotParameters robot_parameters() const {
+    return {.seed = seed, .robot = robot, .compass = compass, .ultrasonic = ultrasonic, .pan_servo = pan_servo,
+            .gripper = gripper, .camera = camera};
+  }
 };
 
 class Simulation {
@@ -53,28 +50,19 @@ class Simulation {
   /// Ignore the wheel commands (measurements that need the robot to stand still while the controller runs).
   void hold_wheels(bool hold) { hold_wheels_ = hold; }
 
-  double time_s() const { return clock_.now_s(); }
-  Pose2D pose() const { return physics_.robot().pose(); }
+  double time_s() const { return robot_.time_s(); }
+  Pose2D pose() const { return robot_.pose(); }
   const ControllerCommand& command() const { return command_; }
   const RobotController& controller() const { return *controller_; }
   RobotController& mutable_controller() { return *controller_; }
-  const SimGripper& gripper() const { return gripper_; }
-  const SimCamera& camera() const { return camera_; }
-  const WorldDescription& world() const { return physics_.scene().world(); }
+  const SimGripper& gripper() const { return robot_.gripper(); }
+  const SimCamera& camera() const { return robot_.camera(); }
+  const WorldDescription& world() const { return robot_.world(); }
   const SimulationParameters& parameters() const { return parameters_; }
 
  private:
   SimulationParameters parameters_;
-  SimPhysics physics_;
-  SimClock clock_;
-  SimWheelMotors wheels_;
-  SimCompass compass_;
-  SimUltrasonic ultrasonic_;
-  SimPanServo pan_servo_;
-  SimGripper gripper_;
-  SimJoystick joystick_;
-  SimCamera camera_;
-  hal::RobotIo io_;
+  SimRobot robot_;
   std::unique_ptr<RobotController> controller_;
   ControllerCommand command_;
   bool hold_wheels_ = false;

@@ -2,3 +2,4 @@
 add_subdirectory(physics)
 add_subdirectory(render)
 add_subdirectory(scenario)
+add_subdirectory(bridge)

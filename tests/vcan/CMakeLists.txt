@@ -24,3 +24,9 @@ leash_add_vcan_test(can_emulator_cli SCRIPT can_emulator_cli.sh)
 leash_add_vcan_test(test_can_fixed_memory
   SOURCES test_can_fixed_memory.cpp ${LEASH_SOURCE_ROOT}/tests/support/allocation_counter.cpp
   LIBRARIES leash_can_drivers leash_can_emulator_devices)
+
+# The onboard controller on the CAN drivers, taught one lap of the circuit against the Bullet robot behind the CAN
+# bridge (sim/bridge, docs/can/bridge.md).
+leash_add_vcan_program(leash_sim_bridge)
+leash_add_vcan_program(leash_bridge_controller)
+leash_add_vcan_test(sim_bridge_round SCRIPT sim_bridge_round.sh)
