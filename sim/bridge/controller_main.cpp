@@ -48,6 +48,10 @@ struct LoopCounters {
   std::uint64_t moving_steps = 0;    ///< wheels commanded non-zero
   std::uint64_t taught_steps = 0;    ///< the teacher was correcting (the controller's own view of the joystick)
   std::array<std::uint64_t, 6> safety_stop_steps{};  ///< per leash::SafetyStop
+  /// Safety stops once the robot had moved: not the start-up wait for every device's first frames, but inputs
+  /// that went stale or faulted during the run (on a starved CPU, frames that came late).
+  std::uint64_t safety_stop_steps_after_start = 0;
+  double first_move_s = -1.0;  ///< from the program's start to the first non-zero wheel command
 };
 
 volatile std::sig_atomic_t g_stop = 0;
@@ -70,6 +74,8 @@ void print_report(const LoopCounters& loop, const leash::Controller<leash::Defau
   std::printf("mean_step_ms=%.3f\nmax_step_ms=%.3f\n",
               loop.steps == 0 ? 0.0 : 1e3 * loop.total_step_s / static_cast<double>(loop.steps), 1e3 * loop.max_step_s);
   std::printf("moving_steps=%llu\ntaught_steps=%llu\n", count{loop.moving_steps}, count{loop.taught_steps});
+  std::printf("first_move_s=%.2f\nsafety_stop_steps_after_start=%llu\n", loop.first_move_s,
+              count{loop.safety_stop_steps_after_start});
   std::printf("place_cells=%zu\ncontexts=%zu\n", network.place_cells.size(), network.contexts.size());
   for (std::size_t stop = 1; stop < loop.safety_stop_steps.size(); ++stop) {
     std::printf("safety_stop_%s_steps=%llu\n", leash::to_string(static_cast<leash::SafetyStop>(stop)),
@@ -125,9 +131,15 @@ int run(const Options& options) {
     ++loop.steps;
     loop.total_step_s += step_s;
     loop.max_step_s = std::max(loop.max_step_s, step_s);
-    if (command.wheels.left_radps != 0.0F || command.wheels.right_radps != 0.0F) ++loop.moving_steps;
+    if (command.wheels.left_radps != 0.0F || command.wheels.right_radps != 0.0F) {
+      ++loop.moving_steps;
+      if (loop.first_move_s < 0.0) loop.first_move_s = now_s - start_s;
+    }
     if (controller->navigator().state().interaction) ++loop.taught_steps;
     ++loop.safety_stop_steps[static_cast<std::size_t>(command.safety_stop)];
+    if (command.safety_stop != leash::SafetyStop::none && loop.first_move_s >= 0.0) {
+      ++loop.safety_stop_steps_after_start;
+    }
   }
   robot.wheels.stop();
   bus.poll(clock.now_s());
