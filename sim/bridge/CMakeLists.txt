@@ -20,6 +20,7 @@ find_package(CLI11 REQUIRED)
 add_executable(leash_sim_bridge bridge_main.cpp)
 target_link_libraries(leash_sim_bridge PRIVATE leash_sim_bridge_lib CLI11::CLI11 leash_warnings)
 add_executable(leash_bridge_controller controller_main.cpp)
-target_link_libraries(leash_bridge_controller PRIVATE leash_can_drivers leash_sim_frame_share CLI11::CLI11 leash_warnings)
+target_link_libraries(leash_bridge_controller
+  PRIVATE leash_can_drivers leash_sim_frame_share CLI11::CLI11 leash_warnings)
 # The CLI11 false positive of hal/can/CMakeLists.txt (CLI::detail::split inlined into main, GCC 12 at -O2).
 set_source_files_properties(bridge_main.cpp controller_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

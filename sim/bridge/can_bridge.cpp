@@ -1,7 +1,9 @@
 #include "sim/bridge/can_bridge.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace leash::sim::bridge {
 namespace {
@@ -37,11 +39,20 @@ GripperCommand gripper_command(const io_node::GripperCommand& command, const Gri
   return {small ? GripperAction::close_small : GripperAction::close_big, command.target_width_m};
 }
 
+const CanBridgeParameters& checked(const CanBridgeParameters& parameters) {
+  for (const double period_s : {parameters.physics_tick_s, parameters.teacher_period_s, parameters.max_lag_s}) {
+    if (!std::isfinite(period_s) || period_s <= 0.0) {
+      throw std::invalid_argument("CanBridge: physics_tick_s, teacher_period_s and max_lag_s must be positive");
+    }
+  }
+  return parameters;
+}
+
 }  // namespace
 
 CanBridge::CanBridge(hal::can::CanBus& bus, const WorldDescription& world, const CanBridgeParameters& parameters,
                      double start_s, SharedFrameWriter* frames)
-    : parameters_(parameters),
+    : parameters_(checked(parameters)),
       robot_(world, parameters.robot),
       left_(bus, {.node_id = parameters.ids.left_axis}),
       right_(bus, {.node_id = parameters.ids.right_axis}),
@@ -50,8 +61,8 @@ CanBridge::CanBridge(hal::can::CanBus& bus, const WorldDescription& world, const
       teacher_(parameters.teacher),
       circuit_(parameters.circuit),
       clock_offset_s_(start_s),
-      ticks_per_teach_(static_cast<std::uint64_t>(std::lround(parameters.teacher_period_s / parameters.physics_tick_s))) {
-  if (ticks_per_teach_ == 0) ticks_per_teach_ = 1;
+      ticks_per_teach_(std::max<std::uint64_t>(
+          1, static_cast<std::uint64_t>(std::lround(parameters.teacher_period_s / parameters.physics_tick_s)))) {
   teach();
   update_readings();
 }

@@ -53,13 +53,14 @@ struct BridgeCounters {
   double slipped_s = 0.0;               ///< real time the physics skipped because the host was too slow
   std::uint64_t pan_commands = 0;       ///< Pan_Command frames applied to the servo
   std::uint64_t gripper_commands = 0;   ///< Gripper_Command frames applied to the gripper
-  std::uint64_t wheel_commands = 0;     ///< steps where an axis was in closed loop with a non-zero set point
+  std::uint64_t wheel_commands = 0;     ///< step() calls where an axis was in closed loop with a non-zero set point
 };
 
 class CanBridge {
  public:
   /// Subscribes the devices to the bus (throws std::runtime_error when it refuses) and builds the world (throws
-  /// when a wall picture cannot be read). `frames` may be nullptr (no camera consumer); it must outlive the bridge.
+  /// when a wall picture cannot be read, std::invalid_argument when physics_tick_s, teacher_period_s or max_lag_s
+  /// is not positive and finite). `frames` may be nullptr (no camera consumer); it must outlive the bridge.
   CanBridge(hal::can::CanBus& bus, const WorldDescription& world, const CanBridgeParameters& parameters,
             double start_s, SharedFrameWriter* frames);
 

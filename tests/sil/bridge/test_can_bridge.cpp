@@ -5,8 +5,10 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "firmware/control/controller.hpp"
@@ -81,4 +83,16 @@ TEST_CASE("The controller on CAN drivers is taught one lap of the circuit throug
   WARN("lap in " << sim_bridge.rounds()[0].sim_time_s << " s of sim time, " << sim_bridge.rounds()[0].corrections
                  << " corrections, " << controller->navigator().network().place_cells.size() << " place cells, "
                  << camera_stops << " steps stopped for the camera");
+}
+
+TEST_CASE("The bridge refuses a tick or a period that is not positive") {
+  const leash::sim::WorldLoad world = leash::sim::parse_world(bridge::kFig4WorldYaml, "builtin:fig4", "");
+  REQUIRE(world.ok());
+  leash::test::FakeCanBus bus;
+  bridge::CanBridgeParameters zero_tick;
+  zero_tick.physics_tick_s = 0.0;
+  CHECK_THROWS_AS(bridge::CanBridge(bus, world.world(), zero_tick, 0.0, nullptr), std::invalid_argument);
+  bridge::CanBridgeParameters nan_period;
+  nan_period.teacher_period_s = std::nan("");
+  CHECK_THROWS_AS(bridge::CanBridge(bus, world.world(), nan_period, 0.0, nullptr), std::invalid_argument);
 }
