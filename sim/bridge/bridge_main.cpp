@@ -10,6 +10,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -40,6 +41,13 @@ struct Options {
   bridge::CanBridgeParameters bridge;
 };
 
+/// How long one loop (poll, step) took: a long one holds back every device's frames, as one render does.
+struct LoopTimes {
+  std::uint64_t loops = 0;
+  std::uint64_t over_20ms = 0;  ///< loops longer than the IO node's shortest period
+  double max_s = 0.0;
+};
+
 volatile std::sig_atomic_t g_stop = 0;
 
 void request_stop(int /*signal*/) { g_stop = 1; }
@@ -56,7 +64,7 @@ leash::sim::WorldLoad load_world(const std::string& name) {
 
 /// key=value lines, so a shell test can read them with grep.
 void write_report(std::FILE* out, const bridge::CanBridge& sim_bridge, const can::TransportCounters& bus,
-                  double wall_s, std::uint64_t frames_published) {
+                  double wall_s, std::uint64_t frames_published, const LoopTimes& loop) {
   using count = unsigned long long;
   const auto& rounds = sim_bridge.rounds();
   for (std::size_t i = 0; i < rounds.size(); ++i) {
@@ -72,6 +80,8 @@ void write_report(std::FILE* out, const bridge::CanBridge& sim_bridge, const can
                count{counters.ticks}, count{counters.pan_commands}, count{counters.gripper_commands},
                count{counters.wheel_commands});
   std::fprintf(out, "camera_frames=%llu\n", count{frames_published});
+  std::fprintf(out, "loops=%llu\nloops_over_20ms=%llu\nmax_loop_ms=%.1f\n", count{loop.loops}, count{loop.over_20ms},
+               1e3 * loop.max_s);
   for (leash::WheelSide side : {leash::WheelSide::left, leash::WheelSide::right}) {
     const auto& axis = sim_bridge.axis(side).counters();
     std::fprintf(out, "%s_axis_commands=%llu\n", side == leash::WheelSide::left ? "left" : "right",
@@ -108,12 +118,17 @@ int run(const Options& options, const leash::sim::WorldDescription& world) {
               options.interface_name.c_str(), options.frames.c_str());
   std::fflush(stdout);
   std::size_t rounds_printed = 0;
+  LoopTimes loop;
   double now_s = start_s;
   while (g_stop == 0 && sim_bridge.rounds().size() < static_cast<std::size_t>(options.rounds)) {
     now_s = clock.now_s();
     if (options.max_s > 0.0 && now_s - start_s >= options.max_s) break;
     bus.poll(now_s);
     sim_bridge.step(now_s);
+    const double loop_s = clock.now_s() - now_s;
+    ++loop.loops;
+    if (loop_s > 0.020) ++loop.over_20ms;
+    loop.max_s = std::max(loop.max_s, loop_s);
     for (; rounds_printed < sim_bridge.rounds().size(); ++rounds_printed) {
       const bridge::BridgeRound& round = sim_bridge.rounds()[rounds_printed];
       std::printf("leash_sim_bridge: round %zu completed, %u corrections, sim time %.1f s, wall %.1f s\n",
@@ -122,14 +137,14 @@ int run(const Options& options, const leash::sim::WorldDescription& world) {
     }
     sleep_s(options.loop_period_s);
   }
-  write_report(stdout, sim_bridge, bus.counters(), now_s - start_s, frames.published());
+  write_report(stdout, sim_bridge, bus.counters(), now_s - start_s, frames.published(), loop);
   if (!options.report.empty()) {
     std::FILE* file = std::fopen(options.report.c_str(), "w");
     if (file == nullptr) {
       std::fprintf(stderr, "leash_sim_bridge: cannot write %s\n", options.report.c_str());
       return 2;
     }
-    write_report(file, sim_bridge, bus.counters(), now_s - start_s, frames.published());
+    write_report(file, sim_bridge, bus.counters(), now_s - start_s, frames.published(), loop);
     std::fclose(file);
   }
   return sim_bridge.rounds().size() >= static_cast<std::size_t>(options.rounds) ? 0 : 1;

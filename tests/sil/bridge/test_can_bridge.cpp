@@ -53,7 +53,7 @@ TEST_CASE("The controller on CAN drivers is taught one lap of the circuit throug
 
   // 1 ms bus polls, a control step every 50 ms, as leash_bridge_controller runs them.
   std::uint64_t moving_steps = 0;
-  std::uint64_t camera_stops = 0;
+  std::uint64_t stops_after_first_move = 0;
   constexpr int kMaxMs = 150000;
   int ms = 0;
   for (; ms < kMaxMs && sim_bridge.rounds().empty(); ++ms) {
@@ -64,8 +64,8 @@ TEST_CASE("The controller on CAN drivers is taught one lap of the circuit throug
     if (ms % 50 != 0) continue;
     const leash::ControllerCommand command = controller->step(robot.io.read_snapshot());
     robot.io.apply(command);
+    if (command.safety_stop != leash::SafetyStop::none && moving_steps > 0) ++stops_after_first_move;
     if (command.wheels.left_radps != 0.0F || command.wheels.right_radps != 0.0F) ++moving_steps;
-    if (command.safety_stop == leash::SafetyStop::camera) ++camera_stops;
   }
   std::filesystem::remove(path);
   INFO("virtual time " << ms * 1e-3 << " s, corrections " << sim_bridge.corrections());
@@ -74,6 +74,9 @@ TEST_CASE("The controller on CAN drivers is taught one lap of the circuit throug
   CHECK(sim_bridge.rounds()[0].corrections >= 1);
   CHECK(controller->navigator().network().place_cells.size() >= 1);
   CHECK(moving_steps > 0);
+  // In virtual time every frame comes on time, so once every device has reported nothing stops the robot (in the
+  // VM, a starved vCPU delays frames: docs/can/bridge.md).
+  CHECK(stops_after_first_move == 0);
   CHECK(camera.counters().delivered > 0);
   CHECK(sim_bridge.counters().slipped_s == 0.0);
   CHECK(sim_bridge.counters().pan_commands > 0);
@@ -82,7 +85,7 @@ TEST_CASE("The controller on CAN drivers is taught one lap of the circuit throug
   CHECK(robot_bus.rx.unknown_id == 0);
   WARN("lap in " << sim_bridge.rounds()[0].sim_time_s << " s of sim time, " << sim_bridge.rounds()[0].corrections
                  << " corrections, " << controller->navigator().network().place_cells.size() << " place cells, "
-                 << camera_stops << " steps stopped for the camera");
+                 << moving_steps << " moving steps");
 }
 
 TEST_CASE("The bridge refuses a tick or a period that is not positive") {
