@@ -20,6 +20,14 @@ at_least() {  # at_least FILE KEY MIN
   awk -v v="$v" -v m="$3" 'BEGIN { exit !(v + 0 >= m + 0) }' || fail "$2=$v, expected at least $3"
 }
 
+# A missing interface: both programs name it and exit 2.
+for program in leash_sim_bridge leash_bridge_controller; do
+  $program --interface can7 --frames /tmp/unused-frames > /tmp/missing.txt 2>&1
+  rc=$?
+  [ "$rc" = 2 ] || fail "$program on a missing interface: exit code $rc, expected 2"
+  grep -q "can7" /tmp/missing.txt || fail "$program on a missing interface: $(cat /tmp/missing.txt)"
+done
+
 frames=/tmp/leash-camera
 leash_sim_bridge --interface vcan0 --frames "$frames" --rounds 1 --radius-m 0.6 --max-s 50 \
   --report /tmp/bridge_report.txt > /tmp/bridge_out.txt 2>&1 &
