@@ -1,6 +1,6 @@
 // leash_sim_bridge: the Bullet robot on a CAN interface (docs/can/bridge.md). The simulated devices answer as the
-// ODrive axes and the IO node do, the simulated teacher teaches the circuit through the joystick frames, the camera
-// goes out through a frame file. It stops after --rounds completed laps or --max-s of wall time and prints (and
+// ODrive axes and the IO node do, the simulated teacher teaches the circuit (or pick-and-place) through the
+// joystick frames, the camera goes out through a frame file. It stops after --rounds completed laps or --max-s of wall time and prints (and
 // writes to --report) what it counted.
 //
 //   leash_sim_bridge --interface vcan0 --frames /dev/shm/leash-camera --rounds 1 --radius-m 0.6 --max-s 50
@@ -35,6 +35,7 @@ struct Options {
   std::string world = "builtin:fig4";
   std::string frames = "/dev/shm/leash-camera";
   std::string report;
+  std::string scenario = "circuit";
   int rounds = 1;
   double max_s = 0.0;
   double loop_period_s = 0.001;
@@ -68,8 +69,8 @@ void write_report(std::FILE* out, const bridge::CanBridge& sim_bridge, const can
   using count = unsigned long long;
   const auto& rounds = sim_bridge.rounds();
   for (std::size_t i = 0; i < rounds.size(); ++i) {
-    std::fprintf(out, "round=%zu corrections=%u sim_time_s=%.2f\n", i + 1, rounds[i].corrections,
-                 rounds[i].sim_time_s);
+    std::fprintf(out, "round=%zu object=%s corrections=%u sim_time_s=%.2f\n", i + 1, rounds[i].object,
+                 rounds[i].corrections, rounds[i].sim_time_s);
   }
   const bridge::BridgeCounters& counters = sim_bridge.counters();
   std::fprintf(out, "rounds_completed=%zu\n", rounds.size());
@@ -114,7 +115,8 @@ int run(const Options& options, const leash::sim::WorldDescription& world) {
   }
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  std::printf("leash_sim_bridge: circuit of radius %.2f m on %s, frames in %s\n", options.bridge.circuit.radius_m,
+  std::printf("leash_sim_bridge: %s (circuit radius %.2f m) on %s, frames in %s\n",
+              leash::sim::to_string(options.bridge.kind), options.bridge.circuit.radius_m,
               options.interface_name.c_str(), options.frames.c_str());
   std::fflush(stdout);
   std::size_t rounds_printed = 0;
@@ -131,8 +133,8 @@ int run(const Options& options, const leash::sim::WorldDescription& world) {
     loop.max_s = std::max(loop.max_s, loop_s);
     for (; rounds_printed < sim_bridge.rounds().size(); ++rounds_printed) {
       const bridge::BridgeRound& round = sim_bridge.rounds()[rounds_printed];
-      std::printf("leash_sim_bridge: round %zu completed, %u corrections, sim time %.1f s, wall %.1f s\n",
-                  rounds_printed + 1, round.corrections, round.sim_time_s, now_s - start_s);
+      std::printf("leash_sim_bridge: round %zu (object %s) completed, %u corrections, sim time %.1f s, wall %.1f s\n",
+                  rounds_printed + 1, round.object, round.corrections, round.sim_time_s, now_s - start_s);
       std::fflush(stdout);
     }
     sleep_s(options.loop_period_s);
@@ -155,8 +157,10 @@ int run(const Options& options, const leash::sim::WorldDescription& world) {
 int main(int argc, char** argv) {
   Options options;
   bridge::CanBridgeParameters& parameters = options.bridge;
-  CLI::App app{"The Bullet robot on a CAN interface, taught the circuit by the simulated teacher"};
+  CLI::App app{"The Bullet robot on a CAN interface, taught the circuit or pick-and-place by the simulated teacher"};
   app.add_option("--interface", options.interface_name, "CAN interface (default vcan0)");
+  app.add_option("--scenario", options.scenario, "circuit (default) or pick-and-place")
+      ->check(CLI::IsMember({"circuit", "pick-and-place"}));
   app.add_option("--world", options.world, "world file, or builtin:fig4 (default: sim/worlds/fig4.yaml, built in)");
   app.add_option("--seed", parameters.robot.seed, "seed of the compass and camera noise (default 1)");
   app.add_option("--frames", options.frames, "camera frame file (default /dev/shm/leash-camera)");
@@ -171,6 +175,8 @@ int main(int argc, char** argv) {
   app.add_option("--right-node", parameters.ids.right_axis, "node id of the right ODrive axis (default 1)");
   app.add_option("--io-node", parameters.ids.io_node, "node id of the IO node (default 8)");
   CLI11_PARSE(app, argc, argv);
+  parameters.kind =
+      options.scenario == "circuit" ? leash::sim::ScenarioKind::circuit : leash::sim::ScenarioKind::pick_and_place;
   if (!can::valid(parameters.ids)) {
     std::fprintf(stderr, "leash_sim_bridge: node ids must be 0 to 63 and distinct\n");
     return 2;

@@ -60,9 +60,15 @@ CanBridge::CanBridge(hal::can::CanBus& bus, const WorldDescription& world, const
       frames_(frames),
       teacher_(parameters.teacher),
       circuit_(parameters.circuit),
+      pick_and_place_(world, parameters.pick_and_place),
       clock_offset_s_(start_s),
       ticks_per_teach_(std::max<std::uint64_t>(
           1, static_cast<std::uint64_t>(std::lround(parameters.teacher_period_s / parameters.physics_tick_s)))) {
+  if (parameters.kind == ScenarioKind::pick_and_place && !pick_and_place_.valid()) {
+    throw std::runtime_error("pick-and-place needs blocks named " + parameters.pick_and_place.pick_block + ", " +
+                             parameters.pick_and_place.small_drop_block + " and " +
+                             parameters.pick_and_place.big_drop_block + " in the world");
+  }
   teach();
   update_readings();
 }
@@ -117,15 +123,29 @@ void CanBridge::tick() {
   }
 }
 
+Guidance CanBridge::guide() {
+  const Pose2D pose = robot_.pose();
+  if (parameters_.kind == ScenarioKind::circuit) return circuit_.update(pose, GripperWidthClass::open);
+  // As in SilScenario: objects alternate, small first.
+  const ObjectSize next = pick_and_place_.rounds_completed() % 2 == 0 ? ObjectSize::small : ObjectSize::big;
+  return pick_and_place_.update(pose, robot_.time_s(), next);
+}
+
 void CanBridge::teach() {
   const Pose2D pose = robot_.pose();
-  const Guidance guidance = circuit_.update(pose, GripperWidthClass::open);
+  const Guidance guidance = guide();
   if (guidance.round_completed) {
-    rounds_.push_back({teacher_.corrections() - corrections_at_round_start_, robot_.time_s()});
+    const char* object = parameters_.kind == ScenarioKind::circuit ? "none" : to_string(pick_and_place_.object());
+    rounds_.push_back({object, teacher_.corrections() - corrections_at_round_start_, robot_.time_s()});
     corrections_at_round_start_ = teacher_.corrections();
   }
   const float axis = teacher_.turn_axis(pose.heading_rad, guidance.desired_heading_rad, robot_.time_s());
-  robot_.set_joystick(axis, guidance.press, parameters_.teaching);
+  if (guidance.press != GripperAction::hold_current) {
+    held_press_ = guidance.press;
+    press_released_s_ = robot_.time_s() + parameters_.button_hold_s;
+  }
+  if (robot_.time_s() >= press_released_s_) held_press_ = GripperAction::hold_current;
+  robot_.set_joystick(axis, held_press_, parameters_.teaching);
 }
 
 void CanBridge::update_readings() {

@@ -1,8 +1,9 @@
 #pragma once
 // The Bullet robot on a CAN bus: the simulated devices of SimRobot answer as the real ones do, through the device
 // side of hal/can/emulator (two ODrive axes, the IO node), so a controller on the other end of the bus, with its
-// real CAN drivers, cannot tell it from the robot. The simulated teacher of the circuit (sim/teacher) holds the
-// joystick, so that controller is taught as in SIL; the camera's frames go out through a frame file
+// real CAN drivers, cannot tell it from the robot. The simulated teacher (sim/teacher) of the circuit or of
+// pick-and-place holds the joystick, so that controller is taught as in SIL; the camera's frames go out through a
+// frame file
 // (shared_frame.hpp), as the robot's webcam is not on CAN either.
 //
 // Time: the physics runs in real time on CLOCK_MONOTONIC, sim time t maps to start_s + t, and each step() catches
@@ -22,28 +23,36 @@
 #include "hal/can/emulator/odrive_axis_device.hpp"
 #include "hal/can/transport/can_bus.hpp"
 #include "sim/bridge/shared_frame.hpp"
+#include "sim/runner/sil_scenario.hpp"
 #include "sim/runner/sim_robot.hpp"
 #include "sim/teacher/circuit_task.hpp"
 #include "sim/teacher/heading_teacher.hpp"
+#include "sim/teacher/pick_and_place_task.hpp"
 
 namespace leash::sim::bridge {
 
 struct CanBridgeParameters {
+  ScenarioKind kind = ScenarioKind::circuit;
   hal::can::CanNodeIds ids;        ///< the drivers' defaults: axes 0 and 1, IO node 8
   SimRobotParameters robot;
   double physics_tick_s = 0.005;   ///< 200 Hz, as in SIL
   double teacher_period_s = 0.05;  ///< the teacher looks and moves the pad at the controller's 20 Hz
   double max_lag_s = 0.1;          ///< behind real time by more than this: skip the lost time (see above)
-  /// The joystick buttons the controller reads (its TeachingParameters); the circuit presses none, but the
-  /// mapping must agree with the controller's.
+  /// How long the teacher holds a gripper button. In SIL a press lasts one step, read in lockstep; over the bus the
+  /// controller samples Joystick frames on its own clock and would miss so short a press, so it is held as long as
+  /// a hand would hold it, for several control steps (the controller acts on the press's first step only).
+  double button_hold_s = 0.15;
+  /// The joystick buttons the controller reads (its TeachingParameters): pick-and-place presses them.
   TeachingParameters teaching;
   HeadingTeacherParameters teacher;
   /// The circuit of SilScenarioParameters: a counter-clockwise loop of 1.2 m around the room's centre.
   CircuitTaskParameters circuit{3.0F, 3.0F, 1.2F};
+  PickAndPlaceParameters pick_and_place;
 };
 
-/// One completed lap of the circuit.
+/// One completed round: a lap of the circuit, or a pick-and-place round (fetch at P, drop, back to P).
 struct BridgeRound {
+  const char* object = "none";    ///< "none" (circuit), "small", "big"
   std::uint32_t corrections = 0;  ///< the teacher's corrections during the lap
   double sim_time_s = 0.0;        ///< at its end
 };
@@ -59,7 +68,7 @@ struct BridgeCounters {
 class CanBridge {
  public:
   /// Subscribes the devices to the bus (throws std::runtime_error when it refuses) and builds the world (throws
-  /// when a wall picture cannot be read, std::invalid_argument when physics_tick_s, teacher_period_s or max_lag_s
+  /// when a wall picture cannot be read or pick-and-place lacks its blocks, std::invalid_argument when physics_tick_s, teacher_period_s or max_lag_s
   /// is not positive and finite). `frames` may be nullptr (no camera consumer); it must outlive the bridge.
   CanBridge(hal::can::CanBus& bus, const WorldDescription& world, const CanBridgeParameters& parameters,
             double start_s, SharedFrameWriter* frames);
@@ -81,6 +90,7 @@ class CanBridge {
  private:
   void apply_commands();
   void tick();
+  Guidance guide();
   void teach();
   void update_readings();
 
@@ -92,11 +102,14 @@ class CanBridge {
   SharedFrameWriter* frames_;
   HeadingTeacher teacher_;
   CircuitTask circuit_;
+  PickAndPlaceTask pick_and_place_;
   double clock_offset_s_;  ///< CLOCK_MONOTONIC time = sim time + this
   std::uint64_t ticks_per_teach_;
   std::uint64_t pan_commands_seen_ = 0;
   std::uint64_t gripper_commands_seen_ = 0;
   std::uint32_t corrections_at_round_start_ = 0;
+  GripperAction held_press_ = GripperAction::hold_current;
+  double press_released_s_ = 0.0;
   std::vector<BridgeRound> rounds_;
   BridgeCounters counters_;
 };

@@ -1,7 +1,7 @@
 // The CAN bridge end to end on a bus in memory, in virtual time: the onboard controller on the real CAN drivers
-// (CanRobot) and its camera on the frame file, against the Bullet robot behind CanBridge, is taught one lap of the
-// circuit by the simulated teacher. The same chain as the vcan test (tests/vcan/sim_bridge_round.sh) without
-// sockets or real time, so it is exact and quick.
+// (CanRobot) and its camera on the frame file, against the Bullet robot behind CanBridge, is taught by the simulated
+// teacher: a lap of the circuit, and a pick-and-place round with the gripper driven across the bus. The same chain
+// as the vcan test (tests/vcan/sim_bridge_round.sh) without sockets or real time, so it is exact and quick.
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -24,72 +24,113 @@ namespace {
 
 namespace bridge = leash::sim::bridge;
 
-std::string frame_path() {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("leash-bridge-test-" + std::to_string(getpid()));
-  return path.string();
-}
+leash::sim::WorldLoad fig4() { return leash::sim::parse_world(bridge::kFig4WorldYaml, "builtin:fig4", ""); }
 
-}  // namespace
+/// What one run until the first round (or max_s) saw on both sides.
+struct BridgeRun {
+  std::vector<bridge::BridgeRound> rounds;
+  std::uint32_t corrections = 0;
+  bridge::BridgeCounters bridge_counters;
+  std::size_t place_cells = 0;
+  std::uint64_t moving_steps = 0;
+  std::uint64_t stops_after_first_move = 0;
+  std::uint64_t camera_frames = 0;
+  std::uint64_t decode_errors = 0;  ///< both sides
+  std::uint64_t unknown_ids = 0;    ///< the controller's side
+  float held_width_m = 0.0F;        ///< the width the controller's gripper driver first read the jaws holding at
+  bool holding_at_end = false;
+};
 
-TEST_CASE("The controller on CAN drivers is taught one lap of the circuit through the bridge") {
-  const leash::sim::WorldLoad world = leash::sim::parse_world(bridge::kFig4WorldYaml, "builtin:fig4", "");
+/// 1 ms bus polls, a control step every 50 ms, as leash_bridge_controller runs them.
+BridgeRun run_until_first_round(const bridge::CanBridgeParameters& parameters, double max_s) {
+  const leash::sim::WorldLoad world = fig4();
   REQUIRE(world.ok());
   leash::test::FakeClock clock;
   leash::test::FakeCanBus bridge_bus;
   leash::test::FakeCanBus robot_bus;
   bridge_bus.connect(robot_bus);
   robot_bus.connect(bridge_bus);
-
-  const std::string path = frame_path();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("leash-bridge-test-" + std::to_string(getpid()))).string();
   bridge::SharedFrameWriter frames(path);
-  bridge::CanBridgeParameters parameters;
-  parameters.circuit.radius_m = 0.6F;
   bridge::CanBridge sim_bridge(bridge_bus, world.world(), parameters, 0.0, &frames);
   bridge::SharedFrameCamera camera(path, clock);
   leash::hal::can::CanRobot robot(robot_bus, clock, camera);
   auto controller = std::make_unique<leash::Controller<leash::DefaultCapacity>>();
   robot.wheels.start();
 
-  // 1 ms bus polls, a control step every 50 ms, as leash_bridge_controller runs them.
-  std::uint64_t moving_steps = 0;
-  std::uint64_t stops_after_first_move = 0;
-  constexpr int kMaxMs = 150000;
-  int ms = 0;
-  for (; ms < kMaxMs && sim_bridge.rounds().empty(); ++ms) {
-    clock.time_s = ms * 1e-3;
+  BridgeRun run;
+  const auto max_ms = static_cast<long>(max_s * 1e3);
+  for (long ms = 0; ms < max_ms && sim_bridge.rounds().empty(); ++ms) {
+    clock.time_s = static_cast<double>(ms) * 1e-3;
     bridge_bus.poll(clock.time_s);
     sim_bridge.step(clock.time_s);
     robot_bus.poll(clock.time_s);
     if (ms % 50 != 0) continue;
-    const leash::ControllerCommand command = controller->step(robot.io.read_snapshot());
+    const leash::SensorSnapshot snapshot = robot.io.read_snapshot();
+    if (snapshot.gripper.ok()) {
+      if (snapshot.gripper.value.holding && run.held_width_m == 0.0F) run.held_width_m = snapshot.gripper.value.width_m;
+      run.holding_at_end = snapshot.gripper.value.holding;
+    }
+    const leash::ControllerCommand command = controller->step(snapshot);
     robot.io.apply(command);
-    if (command.safety_stop != leash::SafetyStop::none && moving_steps > 0) ++stops_after_first_move;
-    if (command.wheels.left_radps != 0.0F || command.wheels.right_radps != 0.0F) ++moving_steps;
+    if (command.safety_stop != leash::SafetyStop::none && run.moving_steps > 0) ++run.stops_after_first_move;
+    if (command.wheels.left_radps != 0.0F || command.wheels.right_radps != 0.0F) ++run.moving_steps;
   }
   std::filesystem::remove(path);
-  INFO("virtual time " << ms * 1e-3 << " s, corrections " << sim_bridge.corrections());
+  run.rounds = sim_bridge.rounds();
+  run.corrections = sim_bridge.corrections();
+  run.bridge_counters = sim_bridge.counters();
+  run.place_cells = controller->navigator().network().place_cells.size();
+  run.camera_frames = camera.counters().delivered;
+  run.decode_errors = bridge_bus.rx.decode_errors + robot_bus.rx.decode_errors;
+  run.unknown_ids = robot_bus.rx.unknown_id;
+  return run;
+}
 
-  REQUIRE(sim_bridge.rounds().size() == 1);
-  CHECK(sim_bridge.rounds()[0].corrections >= 1);
-  CHECK(controller->navigator().network().place_cells.size() >= 1);
-  CHECK(moving_steps > 0);
+}  // namespace
+
+TEST_CASE("The controller on CAN drivers is taught one lap of the circuit through the bridge") {
+  bridge::CanBridgeParameters parameters;
+  parameters.circuit.radius_m = 0.6F;
+  const BridgeRun run = run_until_first_round(parameters, 150.0);
+  REQUIRE(run.rounds.size() == 1);
+  CHECK(std::string(run.rounds[0].object) == "none");
+  CHECK(run.rounds[0].corrections >= 1);
+  CHECK(run.place_cells >= 1);
+  CHECK(run.moving_steps > 0);
   // In virtual time every frame comes on time, so once every device has reported nothing stops the robot (in the
   // VM, a starved vCPU delays frames: docs/can/bridge.md).
-  CHECK(stops_after_first_move == 0);
-  CHECK(camera.counters().delivered > 0);
-  CHECK(sim_bridge.counters().slipped_s == 0.0);
-  CHECK(sim_bridge.counters().pan_commands > 0);
-  CHECK(bridge_bus.rx.decode_errors == 0);
-  CHECK(robot_bus.rx.decode_errors == 0);
-  CHECK(robot_bus.rx.unknown_id == 0);
-  WARN("lap in " << sim_bridge.rounds()[0].sim_time_s << " s of sim time, " << sim_bridge.rounds()[0].corrections
-                 << " corrections, " << controller->navigator().network().place_cells.size() << " place cells, "
-                 << moving_steps << " moving steps");
+  CHECK(run.stops_after_first_move == 0);
+  CHECK(run.camera_frames > 0);
+  CHECK(run.bridge_counters.slipped_s == 0.0);
+  CHECK(run.bridge_counters.pan_commands > 0);
+  CHECK(run.decode_errors == 0);
+  CHECK(run.unknown_ids == 0);
+  WARN("lap in " << run.rounds[0].sim_time_s << " s of sim time, " << run.rounds[0].corrections << " corrections, "
+                 << run.place_cells << " place cells, " << run.moving_steps << " moving steps");
+}
+
+TEST_CASE("A pick-and-place round through the bridge closes the gripper on the small object and opens it") {
+  bridge::CanBridgeParameters parameters;
+  parameters.kind = leash::sim::ScenarioKind::pick_and_place;
+  const BridgeRun run = run_until_first_round(parameters, 200.0);
+  REQUIRE(run.rounds.size() == 1);
+  CHECK(std::string(run.rounds[0].object) == "small");
+  // Close at P, open at A: the teacher's buttons crossed as Joystick frames, the controller's commands as
+  // Gripper_Command frames, and the jaws' state came back as Gripper_Status.
+  CHECK(run.bridge_counters.gripper_commands >= 2);
+  CHECK(run.held_width_m == Approx(0.03).margin(0.002));  // the small object's width (GripperParameters)
+  CHECK_FALSE(run.holding_at_end);
+  CHECK(run.place_cells >= 1);
+  CHECK(run.decode_errors == 0);
+  WARN("pick-and-place round in " << run.rounds[0].sim_time_s << " s of sim time, " << run.rounds[0].corrections
+                                  << " corrections, " << run.bridge_counters.gripper_commands
+                                  << " gripper commands");
 }
 
 TEST_CASE("The bridge refuses a tick or a period that is not positive") {
-  const leash::sim::WorldLoad world = leash::sim::parse_world(bridge::kFig4WorldYaml, "builtin:fig4", "");
+  const leash::sim::WorldLoad world = fig4();
   REQUIRE(world.ok());
   leash::test::FakeCanBus bus;
   bridge::CanBridgeParameters zero_tick;
