@@ -65,9 +65,7 @@ CanBridge::CanBridge(hal::can::CanBus& bus, const WorldDescription& world, const
       ticks_per_teach_(std::max<std::uint64_t>(
           1, static_cast<std::uint64_t>(std::lround(parameters.teacher_period_s / parameters.physics_tick_s)))) {
   if (parameters.kind == ScenarioKind::pick_and_place && !pick_and_place_.valid()) {
-    throw std::runtime_error("pick-and-place needs blocks named " + parameters.pick_and_place.pick_block + ", " +
-                             parameters.pick_and_place.small_drop_block + " and " +
-                             parameters.pick_and_place.big_drop_block + " in the world");
+    throw std::runtime_error(PickAndPlaceTask::required_blocks(parameters.pick_and_place));
   }
   teach();
   update_readings();

@@ -17,9 +17,7 @@ SilScenario::SilScenario(const WorldDescription& world, const SimulationParamete
       circuit_(parameters.circuit),
       pick_and_place_(world, parameters.pick_and_place) {
   if (parameters.kind == ScenarioKind::pick_and_place && !pick_and_place_.valid()) {
-    throw std::runtime_error("pick-and-place needs blocks named " + parameters.pick_and_place.pick_block + ", " +
-                             parameters.pick_and_place.small_drop_block + " and " +
-                             parameters.pick_and_place.big_drop_block + " in the world");
+    throw std::runtime_error(PickAndPlaceTask::required_blocks(parameters.pick_and_place));
   }
 }
 

@@ -81,4 +81,9 @@ Guidance PickAndPlaceTask::update(const Pose2D& pose, double time_s, ObjectSize 
   return guidance;
 }
 
+std::string PickAndPlaceTask::required_blocks(const PickAndPlaceParameters& parameters) {
+  return "pick-and-place needs blocks named " + parameters.pick_block + ", " + parameters.small_drop_block + " and " +
+         parameters.big_drop_block + " in the world";
+}
+
 }  // namespace leash::sim

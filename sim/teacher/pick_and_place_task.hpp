@@ -45,6 +45,8 @@ class PickAndPlaceTask {
   PickAndPlaceTask(const WorldDescription& world, const PickAndPlaceParameters& parameters = {});
 
   bool valid() const { return valid_; }
+  /// Why a task may not be valid: the block names it needs.
+  static std::string required_blocks(const PickAndPlaceParameters& parameters);
   /// What the teacher should do now. `next_object` is the size to pick at the next visit to P.
   Guidance update(const Pose2D& pose, double time_s, ObjectSize next_object);
 

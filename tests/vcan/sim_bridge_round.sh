@@ -26,6 +26,7 @@ for program in leash_sim_bridge leash_bridge_controller; do
   rc=$?
   [ "$rc" = 2 ] || fail "$program on a missing interface: exit code $rc, expected 2"
   grep -q "can7" /tmp/missing.txt || fail "$program on a missing interface: $(cat /tmp/missing.txt)"
+  echo "missing interface: $(cat /tmp/missing.txt)"
 done
 
 frames=/tmp/leash-camera
