@@ -11,6 +11,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "hal/can/codec/io_node_messages.hpp"
 #include "hal/can/drivers/can_compass.hpp"
 #include "hal/can/drivers/can_gripper.hpp"
@@ -164,19 +166,23 @@ TEST_CASE("vcan drivers: a device that goes silent reads stale within two period
   emulator::IoNodeDevice& node = *rig.devices.io_node();
   node.set_silent(emulator::IoFrame::ultrasonic, true);
   double age_at_stale_s = 0.0;
+  double oldest_ok_age_s = 0.0;  // the oldest last frame the driver still called ok
   const double stale_after_s = rig.run_until(
       [&] {
         const leash::Sample<float> sample = drivers.ultrasonic.read();
-        age_at_stale_s = rig.clock.now_s() - sample.stamp_s;
+        const double age_s = rig.clock.now_s() - sample.stamp_s;
+        if (sample.ok()) oldest_ok_age_s = std::max(oldest_ok_age_s, age_s);
+        age_at_stale_s = age_s;
         return !sample.ok();
       },
       kTimeout_s);
   REQUIRE(stale_after_s >= 0.0);
   CHECK(drivers.ultrasonic.read().status == SampleStatus::stale);
-  // Stale once the last frame is two periods (2 x 50 ms) old, and not before; the bound above leaves 50 ms for the
-  // emulated CPU's hiccups, short of the third period.
+  // Stale once the last frame is two periods (2 x 50 ms) old, and not before: the driver never calls a sample ok
+  // past that age, and never stale short of it. How late after that this loop looks is the emulated CPU's doing
+  // (it has seen 159 ms under load), not the driver's, so it is printed, not asserted.
+  CHECK(oldest_ok_age_s <= 0.1 + 1e-3);
   CHECK(age_at_stale_s > 0.1);
-  CHECK(age_at_stale_s < 0.15);
   CHECK(drivers.compass.read().ok());
   node.set_silent(emulator::IoFrame::ultrasonic, false);
   REQUIRE(rig.run_until([&] { return drivers.ultrasonic.read().ok(); }, kTimeout_s) >= 0.0);
