@@ -1,2 +1,3 @@
 # Linux programs and host-side libraries
 add_subdirectory(memory_file)
+add_subdirectory(telemetry)

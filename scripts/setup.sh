@@ -14,6 +14,8 @@ packages=(
   libyaml-cpp-dev
   nlohmann-json3-dev
   libcli11-dev
+  # Telemetry (host/telemetry, docs/telemetry.md): Cyclone DDS's C library and its IDL compiler idlc.
+  cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib python3-numpy python3-venv
   # The vcan VM (tests/vcan/vm, docs/vcan.md): the emulator, the guest's userland, can-utils for the guest and
   # for debugging, cpio to read the initramfs back in the harness's tests. The kernel itself is fetched by the

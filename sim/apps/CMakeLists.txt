@@ -3,5 +3,5 @@ target_link_libraries(leash_scripted_teach PRIVATE leash_sim_scripted leash_warn
 
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(leash_sil sil_main.cpp)
-target_link_libraries(leash_sil PRIVATE leash_sim_report CLI11::CLI11 leash_warnings)
+add_executable(leash_sil sil_main.cpp sil_telemetry.cpp)
+target_link_libraries(leash_sil PRIVATE leash_sim_report leash_telemetry CLI11::CLI11 leash_warnings)

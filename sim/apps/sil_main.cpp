@@ -19,6 +19,7 @@
 #include <string>
 #include <thread>
 
+#include "sim/apps/sil_telemetry.hpp"
 #include "sim/runner/probes.hpp"
 #include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"
@@ -40,6 +41,8 @@ struct Options {
   bool basins = false;
   bool place_field = false;
   std::string trace;
+  bool telemetry = false;
+  leash::telemetry::ParticipantParameters dds;
 };
 
 /// Learning ends when the last `clean` rounds of every object kind seen needed no correction.
@@ -98,6 +101,10 @@ int main(int argc, char** argv) {
   app.add_flag("--basins", options.basins, "trace the attraction basins (Fig. 7) after teaching");
   app.add_flag("--place-field", options.place_field, "measure one place cell's field after teaching");
   app.add_option("--trace", options.trace, "write every control step's teacher and model state to this CSV file");
+  app.add_flag("--telemetry", options.telemetry, "publish every control step and the learning events over DDS (docs/telemetry.md)");
+  app.add_option("--domain-id", options.dds.domain_id, "DDS domain id of --telemetry")->check(CLI::Range(0, 232));
+  app.add_option("--dds-config", options.dds.config_file, "Cyclone DDS config file of --telemetry (host/telemetry/cyclonedds-loopback.xml: this machine only)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
   const WorldLoad world = load_world_file(options.world);
@@ -136,6 +143,19 @@ int main(int argc, char** argv) {
     scenario->set_trace(trace.get());
   }
 
+  std::unique_ptr<SilTelemetry> telemetry;
+  if (options.telemetry) {
+    try {
+      leash::telemetry::PublisherParameters publisher;
+      publisher.participant = options.dds;
+      telemetry = std::make_unique<SilTelemetry>(publisher);
+    } catch (const std::exception& failure) {
+      std::fprintf(stderr, "leash_sil: telemetry: %s\n", failure.what());
+      return 2;
+    }
+    scenario->set_step_observer(telemetry.get());
+  }
+
   std::printf("leash_sil: %s in %s, seed %llu\n", options.scenario.c_str(), options.world.c_str(),
               static_cast<unsigned long long>(options.seed));
   RunSummary summary;
@@ -161,6 +181,13 @@ int main(int argc, char** argv) {
     pace();
   }
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (telemetry) {
+    scenario->set_step_observer(nullptr);
+    const leash::telemetry::PublisherStats sent = telemetry->publisher().stats();
+    std::printf("telemetry: %llu samples and %llu events queued, %llu and %llu dropped (queue full)\n",
+                static_cast<unsigned long long>(sent.streams_queued), static_cast<unsigned long long>(sent.events_queued),
+                static_cast<unsigned long long>(sent.streams_dropped), static_cast<unsigned long long>(sent.events_dropped));
+  }
 
   const auto& learned_network = scenario->simulation().controller().navigator().network();
   std::unique_ptr<BasinMaps> basins;

@@ -40,6 +40,7 @@ void SilScenario::step() {
   simulation_.set_joystick(axis, guidance.press);
   simulation_.step();
   record();
+  if (observer_ != nullptr) observer_->on_step(simulation_);
   if (trace_ != nullptr) {
     const auto& navigator = simulation_.controller().navigator();
     const int active = navigator.state().evaluation.context.active;

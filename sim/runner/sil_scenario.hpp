@@ -11,6 +11,7 @@
 
 #include "sim/geometry/floor_point.hpp"
 #include "sim/runner/simulation.hpp"
+#include "sim/runner/step_observer.hpp"
 #include "sim/runner/step_trace.hpp"
 #include "sim/teacher/circuit_task.hpp"
 #include "sim/teacher/heading_teacher.hpp"
@@ -72,6 +73,8 @@ class SilScenario {
   void start_reproduction() { reproducing_ = true; }
   /// From now on, every control step is written to `trace` (nullptr: stop tracing). The trace must outlive its use.
   void set_trace(StepTrace* trace) { trace_ = trace; }
+  /// From now on, `observer` sees every control step (nullptr: stop). It must outlive its use.
+  void set_step_observer(StepObserver* observer) { observer_ = observer; }
 
   const Simulation& simulation() const { return simulation_; }
   const HeadingTeacher& teacher() const { return teacher_; }
@@ -105,6 +108,7 @@ class SilScenario {
   std::vector<CorrectionRecord> corrections_;
   std::uint64_t trajectory_hash_ = 14695981039346656037ULL;
   StepTrace* trace_ = nullptr;
+  StepObserver* observer_ = nullptr;
 };
 
 const char* to_string(ScenarioKind kind);

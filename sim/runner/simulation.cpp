@@ -58,7 +58,8 @@ void Simulation::set_joystick(float turn_axis, GripperAction press) {
 }
 
 void Simulation::step() {
-  command_ = controller_->step(io_.read_snapshot());
+  snapshot_ = io_.read_snapshot();
+  command_ = controller_->step(snapshot_);
   io_.apply(command_);
   if (hold_wheels_) wheels_.stop();
   const double tick_s = parameters_.control_period_s / parameters_.physics_ticks_per_control;

@@ -56,6 +56,8 @@ class Simulation {
   double time_s() const { return clock_.now_s(); }
   Pose2D pose() const { return physics_.robot().pose(); }
   const ControllerCommand& command() const { return command_; }
+  /// What the controller saw in the last step (its camera image pointer is only valid during that step).
+  const SensorSnapshot& snapshot() const { return snapshot_; }
   const RobotController& controller() const { return *controller_; }
   RobotController& mutable_controller() { return *controller_; }
   const SimGripper& gripper() const { return gripper_; }
@@ -76,6 +78,7 @@ class Simulation {
   SimCamera camera_;
   hal::RobotIo io_;
   std::unique_ptr<RobotController> controller_;
+  SensorSnapshot snapshot_;
   ControllerCommand command_;
   bool hold_wheels_ = false;
 };

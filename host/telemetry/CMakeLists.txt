@@ -1,0 +1,21 @@
+# Telemetry over Cyclone DDS (docs/telemetry.md): the IDL types, compiled by idlc at build time, and the
+# publisher the controller's loop hands its samples to.
+enable_language(C)
+find_package(CycloneDDS 0.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+# ROS 2 types are plain (final) CDR structs.
+idlc_generate(TARGET leash_telemetry_idl FILES idl/ros_types.idl idl/leash_types.idl
+  INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl DEFAULT_EXTENSIBILITY final)
+
+# The generated C, compiled once (idlc_generate's target is an INTERFACE library that would compile it into
+# every consumer); not our code, so without leash_warnings, and its headers come in as SYSTEM.
+add_library(leash_telemetry_messages STATIC)
+target_link_libraries(leash_telemetry_messages PRIVATE leash_telemetry_idl PUBLIC CycloneDDS::ddsc)
+target_include_directories(leash_telemetry_messages SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+
+add_library(leash_telemetry STATIC dds_topics.cpp dds_participant.cpp message_mapping.cpp telemetry_publisher.cpp
+  controller_adapter.cpp)
+target_link_libraries(leash_telemetry PUBLIC leash_telemetry_messages leash_firmware Threads::Threads
+  PRIVATE leash_warnings)
+add_dependencies(leash_telemetry leash_telemetry_idl_generate)

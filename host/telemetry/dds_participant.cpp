@@ -1,0 +1,52 @@
+#include "host/telemetry/dds_participant.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace leash::telemetry {
+
+std::string dds_error(const char* what, dds_return_t code) {
+  return std::string(what) + ": " + dds_strretcode(code);
+}
+
+namespace {
+
+std::string read_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read the Cyclone DDS config " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+Participant::Participant(const ParticipantParameters& parameters) {
+  if (parameters.domain_id > 232) {
+    throw std::runtime_error("domain id " + std::to_string(parameters.domain_id) + " is out of range 0-232");
+  }
+  const auto domain_id = static_cast<dds_domainid_t>(parameters.domain_id);
+  if (!parameters.config_file.empty()) {
+    // The file's text, not a file:// URI: a missing file is then our clear error rather than Cyclone's.
+    const std::string config = read_config(parameters.config_file);
+    domain_ = dds_create_domain(domain_id, config.c_str());
+    if (domain_ < 0) {
+      throw std::runtime_error(dds_error(("cannot create DDS domain from " + parameters.config_file).c_str(), domain_));
+    }
+  }
+  participant_ = dds_create_participant(domain_id, nullptr, nullptr);
+  if (participant_ < 0) {
+    const dds_return_t code = participant_;
+    if (domain_ > 0) dds_delete(domain_);
+    throw std::runtime_error(dds_error("cannot create DDS participant", code));
+  }
+}
+
+Participant::~Participant() {
+  dds_delete(participant_);
+  if (domain_ > 0) dds_delete(domain_);
+}
+
+}  // namespace leash::telemetry

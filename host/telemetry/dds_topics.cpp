@@ -1,0 +1,51 @@
+#include "host/telemetry/dds_topics.hpp"
+
+#include "leash_types.h"
+
+namespace leash::telemetry {
+
+const std::array<TopicInfo, kTopicCount>& topics() {
+  static const std::array<TopicInfo, kTopicCount> table{{
+      {Topic::model_state, "rt/leash/model_state", &leash_msgs_msg_dds__ModelState__desc, TopicQos::stream},
+      {Topic::learning_counts, "rt/leash/learning_counts", &leash_msgs_msg_dds__LearningCounts__desc, TopicQos::state},
+      {Topic::ultrasonic, "rt/leash/ultrasonic", &sensor_msgs_msg_dds__Range__desc, TopicQos::stream},
+      {Topic::joystick, "rt/leash/joy", &sensor_msgs_msg_dds__Joy__desc, TopicQos::stream},
+      {Topic::command, "rt/leash/cmd_vel", &geometry_msgs_msg_dds__Twist__desc, TopicQos::stream},
+      {Topic::true_pose, "rt/leash/true_pose", &geometry_msgs_msg_dds__Pose2D__desc, TopicQos::stream},
+      {Topic::place_cell_recruited, "rt/leash/place_cell_recruited", &leash_msgs_msg_dds__PlaceCellRecruited__desc,
+       TopicQos::event},
+      {Topic::context_recruited, "rt/leash/context_recruited", &leash_msgs_msg_dds__ContextRecruited__desc,
+       TopicQos::event},
+      {Topic::correction_phase, "rt/leash/correction_phase", &leash_msgs_msg_dds__CorrectionPhase__desc,
+       TopicQos::event},
+      {Topic::telemetry_stats, "rt/leash/telemetry_stats", &leash_msgs_msg_dds__TelemetryStats__desc, TopicQos::state},
+  }};
+  return table;
+}
+
+const TopicInfo& topic_info(Topic topic) { return topics()[static_cast<std::size_t>(topic)]; }
+
+dds_qos_t* create_qos(TopicQos qos) {
+  dds_qos_t* result = dds_create_qos();
+  switch (qos) {
+    case TopicQos::stream:
+      dds_qset_reliability(result, DDS_RELIABILITY_BEST_EFFORT, 0);
+      dds_qset_history(result, DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_durability(result, DDS_DURABILITY_VOLATILE);
+      break;
+    case TopicQos::event:
+      // A slow reader may hold the writer for at most 100 ms (on the publisher thread, never the control thread).
+      dds_qset_reliability(result, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_history(result, DDS_HISTORY_KEEP_LAST, kEventHistoryDepth);
+      dds_qset_durability(result, DDS_DURABILITY_TRANSIENT_LOCAL);
+      break;
+    case TopicQos::state:
+      dds_qset_reliability(result, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+      dds_qset_history(result, DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_durability(result, DDS_DURABILITY_TRANSIENT_LOCAL);
+      break;
+  }
+  return result;
+}
+
+}  // namespace leash::telemetry

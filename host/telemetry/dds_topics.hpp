@@ -1,0 +1,39 @@
+#pragma once
+// The topics leash publishes, their types and QoS: one table shared by the publisher and the host tools, so
+// both sides always agree. Names follow ROS 2's wire mapping (topic "rt/<name>", type <pkg>::msg::dds_::<Name>_).
+
+#include <array>
+#include <string_view>
+
+#include <dds/dds.h>
+
+namespace leash::telemetry {
+
+enum class TopicQos {
+  stream,  ///< best-effort, keep-last 1, volatile: a late sample is worthless
+  event,   ///< reliable, keep-last kEventHistoryDepth, transient-local: a late subscriber gets the recent events
+  state,   ///< reliable, keep-last 1, transient-local: a late subscriber gets the latest value
+};
+
+/// The writer keeps this many events for late subscribers.
+inline constexpr int kEventHistoryDepth = 256;
+
+enum class Topic { model_state, learning_counts, ultrasonic, joystick, command, true_pose, place_cell_recruited,
+                   context_recruited, correction_phase, telemetry_stats };
+
+struct TopicInfo {
+  Topic topic;
+  std::string_view name;  ///< the DDS topic name
+  const dds_topic_descriptor_t* descriptor;
+  TopicQos qos;
+};
+
+inline constexpr std::size_t kTopicCount = 10;
+/// Every topic, indexed by Topic.
+const std::array<TopicInfo, kTopicCount>& topics();
+const TopicInfo& topic_info(Topic topic);
+
+/// A new QoS object for writers and readers of `qos` (free it with dds_delete_qos).
+dds_qos_t* create_qos(TopicQos qos);
+
+}  // namespace leash::telemetry

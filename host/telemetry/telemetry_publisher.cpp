@@ -1,0 +1,178 @@
+#include "host/telemetry/telemetry_publisher.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "host/telemetry/message_mapping.hpp"
+
+namespace leash::telemetry {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+/// The longest the publisher thread sleeps without checking the rings (a wake-up lost to the lock-free push is
+/// caught by this).
+constexpr auto kIdlePoll = std::chrono::milliseconds(20);
+
+}  // namespace
+
+TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters)
+    : parameters_(parameters),
+      participant_(parameters.participant),
+      streams_(std::make_unique<SpscQueue<StreamSample, kStreamSlots>>()),
+      events_(std::make_unique<SpscQueue<TelemetryEvent, kEventSlots>>()) {
+  for (const TopicInfo& info : topics()) {
+    const std::string name(info.name);
+    const dds_entity_t topic = dds_create_topic(participant_.handle(), info.descriptor, name.c_str(), nullptr, nullptr);
+    if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
+    dds_qos_t* qos = create_qos(info.qos);
+    const dds_entity_t writer = dds_create_writer(participant_.handle(), topic, qos, nullptr);
+    dds_delete_qos(qos);
+    if (writer < 0) throw std::runtime_error(dds_error(("cannot create the writer of " + name).c_str(), writer));
+    writers_[static_cast<std::size_t>(info.topic)] = writer;
+  }
+  thread_ = std::thread([this] { run(); });
+}
+
+TelemetryPublisher::~TelemetryPublisher() {
+  stop_.store(true);
+  wake();
+  thread_.join();
+}
+
+bool TelemetryPublisher::publish(const StreamSample& sample) {
+  if (!streams_->try_push(sample)) {
+    streams_dropped_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  streams_queued_.fetch_add(1, std::memory_order_relaxed);
+  wake();
+  return true;
+}
+
+bool TelemetryPublisher::publish(const TelemetryEvent& event) {
+  if (!events_->try_push(event)) {
+    events_dropped_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  events_queued_.fetch_add(1, std::memory_order_relaxed);
+  wake();
+  return true;
+}
+
+PublisherStats TelemetryPublisher::stats() const {
+  return {streams_queued_.load(), streams_dropped_.load(), events_queued_.load(), events_dropped_.load(),
+          write_errors_.load()};
+}
+
+std::uint32_t TelemetryPublisher::matched_readers(Topic topic) const {
+  dds_publication_matched_status_t status{};
+  if (dds_get_publication_matched_status(writers_[static_cast<std::size_t>(topic)], &status) < 0) return 0;
+  return status.current_count;
+}
+
+bool TelemetryPublisher::wait_until_drained(double timeout_s) const {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+  while (written_.load() < streams_queued_.load() + events_queued_.load()) {
+    if (Clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
+void TelemetryPublisher::wake() {
+  // No lock on the control thread: the condition variable only shortens the publisher's sleep.
+  wake_.notify_one();
+}
+
+void TelemetryPublisher::run() {
+  const auto stats_period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(parameters_.stats_period_s));
+  auto next_stats = Clock::now() + stats_period;
+  while (!stop_.load()) {
+    drain();
+    if (Clock::now() >= next_stats) {
+      write_stats(last_time_s_);
+      next_stats = Clock::now() + stats_period;
+    }
+    std::unique_lock lock(wake_mutex_);
+    wake_.wait_until(lock, std::min(next_stats, Clock::now() + kIdlePoll),
+                     [this] { return stop_.load() || !streams_->empty() || !events_->empty(); });
+  }
+  drain();
+  write_stats(last_time_s_);
+}
+
+void TelemetryPublisher::drain() {
+  TelemetryEvent event;
+  StreamSample sample;
+  bool any = true;
+  while (any) {
+    any = false;
+    // Events first: a recruitment reaches a subscriber before the state that follows it.
+    while (events_->try_pop(event)) {
+      write_event(event);
+      any = true;
+    }
+    if (streams_->try_pop(sample)) {
+      write_stream(sample);
+      any = true;
+    }
+  }
+}
+
+void TelemetryPublisher::write(Topic topic, const void* message) {
+  if (dds_write(writers_[static_cast<std::size_t>(topic)], message) < 0) {
+    write_errors_.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+void TelemetryPublisher::write_stream(const StreamSample& queued) {
+  StreamSample sample = queued;
+  StreamMessages messages;
+  map_stream(sample, parameters_.frame_id.data(), RangeSensorInfo{}, messages);
+  write(Topic::model_state, &messages.model);
+  write(Topic::ultrasonic, &messages.range);
+  write(Topic::joystick, &messages.joy);
+  write(Topic::command, &messages.command);
+  if (sample.has_true_pose) write(Topic::true_pose, &messages.true_pose);
+  if (!counts_sent_ || !(sample.counts == last_counts_)) {
+    write(Topic::learning_counts, &messages.counts);
+    last_counts_ = sample.counts;
+    counts_sent_ = true;
+  }
+  last_time_s_ = sample.time_s;
+  written_.fetch_add(1);
+}
+
+void TelemetryPublisher::write_event(const TelemetryEvent& event) {
+  char* frame_id = parameters_.frame_id.data();
+  switch (event.kind) {
+    case EventKind::place_cell_recruited: {
+      const auto message = map_place_cell_recruited(event, frame_id);
+      write(Topic::place_cell_recruited, &message);
+      break;
+    }
+    case EventKind::context_recruited: {
+      const auto message = map_context_recruited(event, frame_id);
+      write(Topic::context_recruited, &message);
+      break;
+    }
+    case EventKind::correction_started:
+    case EventKind::correction_ended: {
+      const auto message = map_correction_phase(event, frame_id);
+      write(Topic::correction_phase, &message);
+      break;
+    }
+  }
+  written_.fetch_add(1);
+}
+
+void TelemetryPublisher::write_stats(double time_s) {
+  const PublisherStats stats = this->stats();
+  leash_msgs_msg_dds__TelemetryStats_ message{{to_time(time_s), parameters_.frame_id.data()},
+                                              stats.streams_queued, stats.streams_dropped, stats.events_queued,
+                                              stats.events_dropped, stats.write_errors};
+  write(Topic::telemetry_stats, &message);
+}
+
+}  // namespace leash::telemetry

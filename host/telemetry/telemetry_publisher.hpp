@@ -1,0 +1,98 @@
+#pragma once
+// Publishes leash's telemetry over Cyclone DDS without ever blocking the control loop.
+//
+//   control thread: publish(stream) / publish(event)  --copy-->  bounded SPSC rings (fixed memory)
+//   publisher thread: drains the rings, maps to the ROS-layout messages, dds_write()s them
+//
+// A full ring refuses the sample and counts a drop; the counts go out on rt/leash/telemetry_stats (reliable,
+// transient-local) once a second and at shutdown. Topics and QoS: host/telemetry/dds_topics.hpp,
+// docs/telemetry.md. One control thread only: publish() must always be called from the same thread.
+
+#include <array>
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "host/telemetry/dds_participant.hpp"
+#include "host/telemetry/dds_topics.hpp"
+#include "host/telemetry/spsc_queue.hpp"
+#include "host/telemetry/telemetry_snapshot.hpp"
+
+namespace leash::telemetry {
+
+struct PublisherParameters {
+  ParticipantParameters participant;
+  /// std_msgs/Header frame_id of every message.
+  std::string frame_id = "leash";
+  /// How often the drop counts are published, s.
+  double stats_period_s = 1.0;
+};
+
+struct PublisherStats {
+  std::uint64_t streams_queued = 0;
+  std::uint64_t streams_dropped = 0;
+  std::uint64_t events_queued = 0;
+  std::uint64_t events_dropped = 0;
+  std::uint64_t write_errors = 0;
+};
+
+class TelemetryPublisher {
+ public:
+  static constexpr std::size_t kStreamSlots = 8;    ///< 0.4 s of 20 Hz samples
+  static constexpr std::size_t kEventSlots = 256;
+
+  /// Creates the participant, topics and writers, and starts the publisher thread. Throws std::runtime_error
+  /// with the reason when DDS cannot be set up.
+  explicit TelemetryPublisher(const PublisherParameters& parameters);
+  /// Publishes what is still queued and the final stats, then stops the thread.
+  ~TelemetryPublisher();
+  TelemetryPublisher(const TelemetryPublisher&) = delete;
+  TelemetryPublisher& operator=(const TelemetryPublisher&) = delete;
+
+  /// Control thread: copies `sample` into the ring; false (and a counted drop) when the ring is full.
+  bool publish(const StreamSample& sample);
+  bool publish(const TelemetryEvent& event);
+
+  /// Any thread: the counts so far.
+  PublisherStats stats() const;
+  /// How many readers the writer of `topic` has matched (for tests and tools that wait for subscribers).
+  std::uint32_t matched_readers(Topic topic) const;
+  /// Blocks until `publish()`ed samples have all been written, or timeout_s passes; true when drained.
+  bool wait_until_drained(double timeout_s) const;
+
+ private:
+  void run();
+  void drain();
+  void write_stream(const StreamSample& sample);
+  void write_event(const TelemetryEvent& event);
+  void write_stats(double time_s);
+  void write(Topic topic, const void* message);
+  void wake();
+
+  PublisherParameters parameters_;
+  Participant participant_;
+  std::array<dds_entity_t, kTopicCount> writers_{};
+  // unique_ptr: the rings are large, and must not move once the thread runs.
+  std::unique_ptr<SpscQueue<StreamSample, kStreamSlots>> streams_;
+  std::unique_ptr<SpscQueue<TelemetryEvent, kEventSlots>> events_;
+  std::atomic<std::uint64_t> streams_queued_{0};
+  std::atomic<std::uint64_t> streams_dropped_{0};
+  std::atomic<std::uint64_t> events_queued_{0};
+  std::atomic<std::uint64_t> events_dropped_{0};
+  std::atomic<std::uint64_t> write_errors_{0};
+  std::atomic<std::uint64_t> written_{0};  ///< streams and events written (or failed), for wait_until_drained
+  std::atomic<bool> stop_{false};
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;
+  // Publisher thread only.
+  LearningCounts last_counts_{};
+  bool counts_sent_ = false;
+  double last_time_s_ = 0.0;
+  std::thread thread_;
+};
+
+}  // namespace leash::telemetry
