@@ -1,3 +1,4 @@
 # Linux programs and host-side libraries
 add_subdirectory(memory_file)
 add_subdirectory(telemetry)
+add_subdirectory(tools/telemetry)

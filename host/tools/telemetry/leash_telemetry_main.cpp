@@ -1,0 +1,221 @@
+// leash_telemetry: the host's view of the robot's DDS telemetry (docs/telemetry.md).
+//
+//   leash_telemetry list   [--domain-id N] [--dds-config FILE] [--wait S]      the topics being published
+//   leash_telemetry echo   [--topics rt/leash/a,rt/leash/b] [--timeout S]             every sample, a JSON line each
+//   leash_telemetry record --out FILE [--topics ...] [--timeout S]           the same lines, into FILE
+//
+// echo and record run until --timeout (0: until interrupted), until stdin closes (--until-stdin-closes), or
+// Ctrl-C. --ready prints {"ready":true} once every reader has matched a writer (for scripts and tests).
+// Exit code: 0 done, 1 no writer matched within --timeout with --ready, 2 bad arguments or DDS set-up.
+
+#include <CLI/CLI.hpp>
+#include <poll.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "host/telemetry/dds_participant.hpp"
+#include "host/telemetry/dds_topics.hpp"
+#include "host/tools/telemetry/message_json.hpp"
+
+namespace {
+
+using namespace leash::telemetry;
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t interrupted = 0;
+void on_signal(int) { interrupted = 1; }
+
+struct Options {
+  ParticipantParameters dds;
+  std::string topics;  ///< comma-separated; empty: every leash topic
+  double timeout_s = 0.0;
+  double wait_s = 2.0;
+  bool until_stdin_closes = false;
+  bool ready = false;
+  std::string out;
+};
+
+/// True once stdin reports end of file (or an error): the parent that started us is done.
+bool stdin_closed() {
+  pollfd descriptor{STDIN_FILENO, POLLIN, 0};
+  if (::poll(&descriptor, 1, 0) <= 0) return false;
+  if ((descriptor.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0) return true;
+  char byte = 0;
+  return ::read(STDIN_FILENO, &byte, 1) <= 0;
+}
+
+struct Subscription {
+  const TopicInfo* info = nullptr;
+  dds_entity_t reader = 0;
+};
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  while (start <= list.size() && !list.empty()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    if (comma > start) items.push_back(list.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return items;
+}
+
+std::vector<Subscription> subscribe(const Participant& participant, const std::vector<std::string>& wanted) {
+  std::vector<Subscription> subscriptions;
+  for (const TopicInfo& info : topics()) {
+    if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), info.name) == wanted.end()) continue;
+    const std::string name(info.name);
+    const dds_entity_t topic = dds_create_topic(participant.handle(), info.descriptor, name.c_str(), nullptr, nullptr);
+    if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
+    dds_qos_t* qos = create_qos(info.qos);
+    const dds_entity_t reader = dds_create_reader(participant.handle(), topic, qos, nullptr);
+    dds_delete_qos(qos);
+    if (reader < 0) throw std::runtime_error(dds_error(("cannot read " + name).c_str(), reader));
+    subscriptions.push_back({&info, reader});
+  }
+  for (const std::string& name : wanted) {
+    bool known = false;
+    for (const Subscription& subscription : subscriptions) known = known || subscription.info->name == name;
+    if (!known) throw std::runtime_error("unknown topic " + name + " (leash_telemetry list shows them)");
+  }
+  return subscriptions;
+}
+
+bool all_matched(const std::vector<Subscription>& subscriptions) {
+  for (const Subscription& subscription : subscriptions) {
+    dds_subscription_matched_status_t status{};
+    if (dds_get_subscription_matched_status(subscription.reader, &status) < 0 || status.current_count == 0) return false;
+  }
+  return true;
+}
+
+/// Writes every sample the readers hold as a JSON line; returns how many.
+std::size_t take_all(const std::vector<Subscription>& subscriptions, std::ostream& out) {
+  constexpr std::size_t kBatch = 64;
+  std::size_t taken = 0;
+  for (const Subscription& subscription : subscriptions) {
+    while (true) {
+      void* samples[kBatch] = {};
+      dds_sample_info_t infos[kBatch];
+      const dds_return_t count = dds_take(subscription.reader, samples, infos, kBatch, kBatch);
+      if (count <= 0) break;
+      for (dds_return_t i = 0; i < count; ++i) {
+        if (!infos[i].valid_data) continue;
+        nlohmann::json line{{"topic", subscription.info->name},
+                            {"type", subscription.info->descriptor->m_typename},
+                            {"data", message_json(subscription.info->topic, samples[i])}};
+        out << line.dump() << '\n';
+        ++taken;
+      }
+      out.flush();
+      dds_return_loan(subscription.reader, samples, count);
+    }
+  }
+  return taken;
+}
+
+int echo(const Options& options) {
+  std::ofstream file;
+  if (!options.out.empty()) {
+    file.open(options.out);
+    if (!file) {
+      std::fprintf(stderr, "leash_telemetry: cannot open %s for writing\n", options.out.c_str());
+      return 2;
+    }
+  }
+  std::ostream& out = options.out.empty() ? std::cout : file;
+  const Participant participant(options.dds);
+  const std::vector<Subscription> subscriptions = subscribe(participant, split(options.topics));
+  const dds_entity_t waitset = dds_create_waitset(participant.handle());
+  for (const Subscription& subscription : subscriptions) {
+    dds_waitset_attach(waitset, dds_create_readcondition(subscription.reader, DDS_ANY_STATE), 0);
+  }
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
+  bool ready_sent = false;
+  std::size_t samples = 0;
+  while (interrupted == 0) {
+    dds_waitset_wait(waitset, nullptr, 0, DDS_MSECS(20));
+    samples += take_all(subscriptions, out);
+    if (options.ready && !ready_sent && all_matched(subscriptions)) {
+      std::cout << "{\"ready\":true}" << std::endl;
+      ready_sent = true;
+    }
+    if (options.until_stdin_closes && stdin_closed()) break;
+    if (options.timeout_s > 0.0 && Clock::now() >= deadline) break;
+  }
+  samples += take_all(subscriptions, out);
+  std::fprintf(stderr, "leash_telemetry: %zu samples\n", samples);
+  return options.ready && !ready_sent ? 1 : 0;
+}
+
+int list(const Options& options) {
+  const Participant participant(options.dds);
+  const dds_entity_t reader = dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+  if (reader < 0) throw std::runtime_error(dds_error("cannot read the discovered publications", reader));
+  // Discovery takes a moment: collect what appears during --wait.
+  std::map<std::string, std::string> found;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.wait_s));
+  while (Clock::now() < deadline && interrupted == 0) {
+    void* samples[16] = {};
+    dds_sample_info_t infos[16];
+    const dds_return_t count = dds_take(reader, samples, infos, 16, 16);
+    for (dds_return_t i = 0; i < count; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto* endpoint = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+      found[endpoint->topic_name] = endpoint->type_name;
+    }
+    if (count > 0) dds_return_loan(reader, samples, count);
+    dds_sleepfor(DDS_MSECS(50));
+  }
+  for (const auto& [topic, type] : found) std::printf("%-36s %s\n", topic.c_str(), type.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{"leash telemetry on the host: list, echo and record the robot's DDS topics"};
+  app.require_subcommand(1);
+  auto add_dds = [&](CLI::App* command) {
+    command->add_option("--domain-id", options.dds.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
+    command->add_option("--dds-config", options.dds.config_file, "Cyclone DDS config file")->check(CLI::ExistingFile);
+  };
+  auto add_reading = [&](CLI::App* command) {
+    add_dds(command);
+    command->add_option("--topics", options.topics, "comma-separated topics to read (default: every leash topic)");
+    command->add_option("--timeout", options.timeout_s, "stop after this many seconds (0: run until interrupted)")
+        ->check(CLI::NonNegativeNumber);
+    command->add_flag("--until-stdin-closes", options.until_stdin_closes, "stop when stdin reaches end of file");
+    command->add_flag("--ready", options.ready, "print {\"ready\":true} once every reader matched a writer");
+  };
+  CLI::App* list_command = app.add_subcommand("list", "the topics and types published in the domain");
+  add_dds(list_command);
+  list_command->add_option("--wait", options.wait_s, "seconds to collect discovered publications")->check(CLI::PositiveNumber);
+  CLI::App* echo_command = app.add_subcommand("echo", "print every sample as a JSON line");
+  add_reading(echo_command);
+  CLI::App* record_command = app.add_subcommand("record", "write every sample as a JSON line to a file");
+  add_reading(record_command);
+  record_command->add_option("--out", options.out, "the recording (JSON lines)")->required();
+  CLI11_PARSE(app, argc, argv);
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    if (list_command->parsed()) return list(options);
+    return echo(options);
+  } catch (const std::exception& failure) {
+    std::fprintf(stderr, "leash_telemetry: %s\n", failure.what());
+    return 2;
+  }
+}
