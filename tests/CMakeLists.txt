@@ -4,7 +4,7 @@ include(Catch)
 add_library(leash_catch_main STATIC support/catch_main.cpp)
 target_link_libraries(leash_catch_main PUBLIC Catch2::Catch2)
 
-# leash_add_test(<name> LABEL <unit|sil|bench> SOURCES <files...> [LIBRARIES <targets...>])
+# leash_add_test(<name> LABEL <unit|sil|bench|dds> SOURCES <files...> [LIBRARIES <targets...>])
 # One Catch2 executable; every TEST_CASE becomes a ctest test carrying the label. Tests that need SocketCAN
 # use leash_add_vcan_test (below) instead.
 function(leash_add_test name)
@@ -58,5 +58,6 @@ add_subdirectory(unit)
 add_subdirectory(scenario)
 add_subdirectory(sil)
 add_subdirectory(bench)
+add_subdirectory(dds)
 add_subdirectory(vcan)
 leash_add_vcan_boot()

@@ -38,6 +38,9 @@ dds_qos_t* create_qos(TopicQos qos) {
       dds_qset_reliability(result, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
       dds_qset_history(result, DDS_HISTORY_KEEP_LAST, kEventHistoryDepth);
       dds_qset_durability(result, DDS_DURABILITY_TRANSIENT_LOCAL);
+      // Cyclone keeps durability_service.history for late joiners (default keep-last 1), not the history QoS.
+      dds_qset_durability_service(result, 0, DDS_HISTORY_KEEP_LAST, kEventHistoryDepth, DDS_LENGTH_UNLIMITED,
+                                  DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
       break;
     case TopicQos::state:
       dds_qset_reliability(result, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
