@@ -10,9 +10,6 @@ namespace leash::telemetry {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-/// The longest the publisher thread sleeps without checking the rings (a wake-up lost to the lock-free push is
-/// caught by this).
-constexpr auto kIdlePoll = std::chrono::milliseconds(20);
 
 }  // namespace
 
@@ -35,8 +32,11 @@ TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters)
 }
 
 TelemetryPublisher::~TelemetryPublisher() {
-  stop_.store(true);
-  wake();
+  {
+    const std::lock_guard lock(stop_mutex_);
+    stop_ = true;
+  }
+  stop_signal_.notify_one();
   thread_.join();
 }
 
@@ -46,7 +46,6 @@ bool TelemetryPublisher::publish(const StreamSample& sample) {
     return false;
   }
   streams_queued_.fetch_add(1, std::memory_order_relaxed);
-  wake();
   return true;
 }
 
@@ -56,7 +55,6 @@ bool TelemetryPublisher::publish(const TelemetryEvent& event) {
     return false;
   }
   events_queued_.fetch_add(1, std::memory_order_relaxed);
-  wake();
   return true;
 }
 
@@ -80,24 +78,22 @@ bool TelemetryPublisher::wait_until_drained(double timeout_s) const {
   return true;
 }
 
-void TelemetryPublisher::wake() {
-  // No lock on the control thread: the condition variable only shortens the publisher's sleep.
-  wake_.notify_one();
-}
-
 void TelemetryPublisher::run() {
   const auto stats_period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(parameters_.stats_period_s));
+  const auto poll_period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(parameters_.poll_period_s));
   auto next_stats = Clock::now() + stats_period;
-  while (!stop_.load()) {
+  std::unique_lock lock(stop_mutex_);
+  while (!stop_) {
+    lock.unlock();
     drain();
     if (Clock::now() >= next_stats) {
       write_stats(last_time_s_);
       next_stats = Clock::now() + stats_period;
     }
-    std::unique_lock lock(wake_mutex_);
-    wake_.wait_until(lock, std::min(next_stats, Clock::now() + kIdlePoll),
-                     [this] { return stop_.load() || !streams_->empty() || !events_->empty(); });
+    lock.lock();
+    stop_signal_.wait_for(lock, poll_period, [this] { return stop_; });
   }
+  lock.unlock();
   drain();
   write_stats(last_time_s_);
 }

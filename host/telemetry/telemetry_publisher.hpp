@@ -2,7 +2,11 @@
 // Publishes leash's telemetry over Cyclone DDS without ever blocking the control loop.
 //
 //   control thread: publish(stream) / publish(event)  --copy-->  bounded SPSC rings (fixed memory)
-//   publisher thread: drains the rings, maps to the ROS-layout messages, dds_write()s them
+//   publisher thread: every poll_period_s, drains the rings, maps to the ROS-layout messages, dds_write()s them
+//
+// The control thread makes no system call: waking the publisher thread on each push cost about 5 us (a futex
+// wake) and let the woken thread preempt the control thread (docs/telemetry.md has the numbers); polling adds
+// at most poll_period_s of latency instead.
 //
 // A full ring refuses the sample and counts a drop; the counts go out on rt/leash/telemetry_stats (reliable,
 // transient-local) once a second and at shutdown. Topics and QoS: host/telemetry/dds_topics.hpp,
@@ -30,6 +34,8 @@ struct PublisherParameters {
   std::string frame_id = "leash";
   /// How often the drop counts are published, s.
   double stats_period_s = 1.0;
+  /// How often the publisher thread looks into the rings, s (at most this much latency is added).
+  double poll_period_s = 0.002;
 };
 
 struct PublisherStats {
@@ -71,7 +77,6 @@ class TelemetryPublisher {
   void write_event(const TelemetryEvent& event);
   void write_stats(double time_s);
   void write(Topic topic, const void* message);
-  void wake();
 
   PublisherParameters parameters_;
   Participant participant_;
@@ -85,9 +90,9 @@ class TelemetryPublisher {
   std::atomic<std::uint64_t> events_dropped_{0};
   std::atomic<std::uint64_t> write_errors_{0};
   std::atomic<std::uint64_t> written_{0};  ///< streams and events written (or failed), for wait_until_drained
-  std::atomic<bool> stop_{false};
-  std::mutex wake_mutex_;
-  std::condition_variable wake_;
+  std::mutex stop_mutex_;
+  std::condition_variable stop_signal_;
+  bool stop_ = false;  ///< guarded by stop_mutex_
   // Publisher thread only.
   LearningCounts last_counts_{};
   bool counts_sent_ = false;

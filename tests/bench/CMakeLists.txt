@@ -23,3 +23,11 @@ target_include_directories(bench_sil_speed PRIVATE ${LEASH_SOURCE_ROOT})
 target_compile_definitions(bench_sil_speed PRIVATE LEASH_DEFAULT_WORLD="${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml")
 add_test(NAME bench_sil_speed COMMAND bench_sil_speed --rounds 6)
 set_tests_properties(bench_sil_speed PROPERTIES LABELS bench)
+
+# The telemetry over Cyclone DDS on loopback: publish cost, end-to-end latency, samples per second, drops at 20 Hz.
+add_executable(bench_telemetry bench_telemetry.cpp)
+target_link_libraries(bench_telemetry PRIVATE leash_telemetry leash_warnings)
+target_include_directories(bench_telemetry PRIVATE ${LEASH_SOURCE_ROOT})
+add_test(NAME bench_telemetry COMMAND bench_telemetry --dds-config ${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml
+  --domain-id 120 --seconds-at-20hz 5)
+set_tests_properties(bench_telemetry PROPERTIES LABELS bench TIMEOUT 120)
