@@ -7,3 +7,12 @@ add_dependencies(test_dds_telemetry leash_telemetry_tool)
 target_compile_definitions(test_dds_telemetry PRIVATE
   LEASH_TELEMETRY_TOOL="$<TARGET_FILE:leash_telemetry_tool>"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+
+leash_add_test(test_sil_telemetry LABEL dds SOURCES test_sil_telemetry.cpp LIBRARIES nlohmann_json::nlohmann_json)
+add_dependencies(test_sil_telemetry leash_telemetry_tool leash_sil)
+target_compile_definitions(test_sil_telemetry PRIVATE
+  LEASH_TELEMETRY_TOOL="$<TARGET_FILE:leash_telemetry_tool>"
+  LEASH_SIL="$<TARGET_FILE:leash_sil>"
+  LEASH_WORLD="${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml"
+  LEASH_SIL_OUT="${CMAKE_CURRENT_BINARY_DIR}/sil-telemetry-out"
+  LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
