@@ -6,6 +6,8 @@
 
 namespace leash::telemetry {
 
+static_assert(kJoystickAxes == JoystickState::kAxisCount, "ROS Joy carries every axis of the joystick");
+
 void fill_stream_sample(const NavigatorState& state, std::span<const float> activities, std::size_t place_cell_count,
                         const SensorSnapshot& snapshot, const ControllerCommand& command, const DriveGeometry& drive,
                         StreamSample& out) {
@@ -46,7 +48,7 @@ void fill_stream_sample(const NavigatorState& state, std::span<const float> acti
                                                  : std::numeric_limits<float>::quiet_NaN();
   const bool joystick = snapshot.joystick.ok() && snapshot.joystick.value.connected;
   for (std::size_t i = 0; i < kJoystickAxes; ++i) {
-    out.joystick_axes[i] = joystick && i < snapshot.joystick.value.axes.size() ? snapshot.joystick.value.axes[i] : 0.0F;
+    out.joystick_axes[i] = joystick ? snapshot.joystick.value.axes[i] : 0.0F;
   }
   out.joystick_buttons = joystick ? snapshot.joystick.value.buttons & ((1U << kJoystickButtons) - 1U) : 0U;
 

@@ -1,6 +1,5 @@
 #include "host/telemetry/dds_participant.hpp"
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>

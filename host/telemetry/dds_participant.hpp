@@ -1,6 +1,7 @@
 #pragma once
 // A Cyclone DDS domain and participant, configured from a file, owned for the object's lifetime.
 
+#include <cstdint>
 #include <string>
 
 #include <dds/dds.h>

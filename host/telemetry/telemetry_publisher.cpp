@@ -122,8 +122,7 @@ void TelemetryPublisher::write(Topic topic, const void* message) {
   }
 }
 
-void TelemetryPublisher::write_stream(const StreamSample& queued) {
-  StreamSample sample = queued;
+void TelemetryPublisher::write_stream(StreamSample& sample) {
   StreamMessages messages;
   map_stream(sample, parameters_.frame_id.data(), RangeSensorInfo{}, messages);
   write(Topic::model_state, &messages.model);

@@ -73,7 +73,8 @@ class TelemetryPublisher {
  private:
   void run();
   void drain();
-  void write_stream(const StreamSample& sample);
+  /// `sample` is the publisher thread's own copy: the messages point into it.
+  void write_stream(StreamSample& sample);
   void write_event(const TelemetryEvent& event);
   void write_stats(double time_s);
   void write(Topic topic, const void* message);

@@ -4,6 +4,7 @@
 // was learned or a correction phase began or ended.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
