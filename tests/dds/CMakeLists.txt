@@ -1,11 +1,12 @@
 # Telemetry over real Cyclone DDS on loopback (label dds): publisher here, subscriber in another process
-# (leash_telemetry echo). Each test uses its own domain id (101-104) and host/telemetry/cyclonedds-loopback.xml.
+# (leash_telemetry echo). Each test uses its own domain id (101-107) and host/telemetry/cyclonedds-loopback.xml.
 find_package(nlohmann_json 3 REQUIRED)
 leash_add_test(test_dds_telemetry LABEL dds SOURCES test_dds_telemetry.cpp
   LIBRARIES leash_telemetry nlohmann_json::nlohmann_json)
 add_dependencies(test_dds_telemetry leash_telemetry_tool)
 target_compile_definitions(test_dds_telemetry PRIVATE
   LEASH_TELEMETRY_TOOL="$<TARGET_FILE:leash_telemetry_tool>"
+  LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
 
 leash_add_test(test_sil_telemetry LABEL dds SOURCES test_sil_telemetry.cpp LIBRARIES nlohmann_json::nlohmann_json)

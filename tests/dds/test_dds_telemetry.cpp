@@ -5,6 +5,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -247,4 +250,41 @@ TEST_CASE("A missing config file or a bad domain id is a clear error") {
   CHECK_THROWS_WITH(TelemetryPublisher(missing), Catch::Contains("/nonexistent/cyclone.xml"));
   PublisherParameters bad_domain = parameters(300);
   CHECK_THROWS_WITH(TelemetryPublisher(bad_domain), Catch::Contains("out of range"));
+}
+
+TEST_CASE("leash_telemetry record writes the samples it receives to a file, a JSON line each") {
+  constexpr std::uint32_t kDomain = 106;
+  const std::string path = std::string(LEASH_TEST_OUT) + "/recording.jsonl";
+  std::remove(path.c_str());
+  TelemetryPublisher publisher(parameters(kDomain));
+  REQUIRE(publisher.publish(event(EventKind::place_cell_recruited, 3)));
+  REQUIRE(publisher.publish(event(EventKind::correction_started, 1)));
+  REQUIRE(publisher.wait_until_drained(2.0));
+
+  ChildProcess recorder({LEASH_TELEMETRY_TOOL, "record", "--out", path, "--domain-id", std::to_string(kDomain),
+                         "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--timeout", "3", "--topics",
+                         "rt/leash/place_cell_recruited,rt/leash/correction_phase"});
+  REQUIRE(recorder.wait(15.0) == 0);
+
+  std::ifstream recording(path);
+  REQUIRE(recording);
+  std::vector<nlohmann::json> lines;
+  std::string line;
+  while (std::getline(recording, line)) lines.push_back(nlohmann::json::parse(line));
+  REQUIRE(lines.size() == 2);
+  std::set<std::string> topics_seen;
+  for (const auto& message : lines) topics_seen.insert(message["topic"].get<std::string>());
+  CHECK(topics_seen == std::set<std::string>{"rt/leash/place_cell_recruited", "rt/leash/correction_phase"});
+  for (const auto& message : lines) {
+    if (message["topic"] == "rt/leash/place_cell_recruited") {
+      CHECK(message["type"] == "leash_msgs::msg::dds_::PlaceCellRecruited_");
+      CHECK(message["data"]["place_cell"] == 3);
+    }
+  }
+}
+
+TEST_CASE("leash_telemetry refuses a topic it does not know") {
+  ChildProcess echo({LEASH_TELEMETRY_TOOL, "echo", "--domain-id", "107", "--dds-config", LEASH_DDS_LOOPBACK_CONFIG,
+                     "--timeout", "1", "--topics", "rt/leash/nonsense"});
+  CHECK(echo.wait(10.0) == 2);
 }
