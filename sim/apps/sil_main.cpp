@@ -5,6 +5,8 @@
 // Teaches the scenario until every object size has gone two rounds without a correction (or --max-rounds),
 // reproduces it for --reproduce rounds, then writes out/result.json and out/run-data.json (plot it with
 // host/plots/leash_plot.py), with the attraction basins (--basins) and a place-field measurement (--place-field).
+// --telemetry publishes every control step and the learning events over DDS (--domain-id, --dds-config;
+// docs/telemetry.md).
 // Exit code: 0 learned and reproduced without a correction, 1 not, 2 bad arguments or world file.
 
 #include <CLI/CLI.hpp>
