@@ -13,7 +13,8 @@ void Simulation::set_joystick(float turn_axis, GripperAction press) {
 
 void Simulation::step() {
   hal::RobotIo& io = robot_.io();
-  command_ = controller_->step(io.read_snapshot());
+  snapshot_ = io.read_snapshot();
+  command_ = controller_->step(snapshot_);
   io.apply(command_);
   if (hold_wheels_) robot_.wheels().stop();
   const double tick_s = parameters_.control_period_s / parameters_.physics_ticks_per_control;

@@ -53,6 +53,8 @@ class Simulation {
   double time_s() const { return robot_.time_s(); }
   Pose2D pose() const { return robot_.pose(); }
   const ControllerCommand& command() const { return command_; }
+  /// What the controller saw in the last step (its camera image pointer is only valid during that step).
+  const SensorSnapshot& snapshot() const { return snapshot_; }
   const RobotController& controller() const { return *controller_; }
   RobotController& mutable_controller() { return *controller_; }
   const SimGripper& gripper() const { return robot_.gripper(); }
@@ -64,6 +66,7 @@ class Simulation {
   SimulationParameters parameters_;
   SimRobot robot_;
   std::unique_ptr<RobotController> controller_;
+  SensorSnapshot snapshot_;
   ControllerCommand command_;
   bool hold_wheels_ = false;
 };
