@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   }
 
   SimulationParameters simulation;
-  simulation.seed = options.seed;
+  simulation.devices.seed = options.seed;
   SilScenarioParameters parameters;
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
   std::unique_ptr<SilScenario> scenario;

@@ -75,7 +75,7 @@ PlaceField measure_place_field(const WorldDescription& world, const SimulationPa
                                const PlaceFieldParameters& parameters) {
   PlaceField field;
   field.cell = cell;
-  const float robot_clearance_m = simulation.robot.body_radius_m + 0.05F;
+  const float robot_clearance_m = simulation.devices.robot.body_radius_m + 0.05F;
   for (float distance_m = 0.0F; distance_m <= parameters.max_distance_m + 1e-4F; distance_m += parameters.step_m) {
     float sum = 0.0F;
     int samples = 0;

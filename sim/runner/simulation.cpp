@@ -4,7 +4,7 @@ namespace leash::sim {
 
 Simulation::Simulation(const WorldDescription& world, const SimulationParameters& parameters)
     : parameters_(parameters),
-      robot_(world, parameters.robot_parameters()),
+      robot_(world, parameters.devices),
       controller_(std::make_unique<RobotController>(parameters.controller)) {}
 
 void Simulation::set_joystick(float turn_axis, GripperAction press) {

@@ -17,22 +17,10 @@
 namespace leash::sim {
 
 struct SimulationParameters {
-  std::uint64_t seed = 1;          ///< every random stream (compass noise, camera noise) derives from it
   int physics_ticks_per_control = 10;  ///< 200 Hz physics under the 20 Hz controller
   double control_period_s = 0.05;
-  RobotBodyParameters robot;
-  SimCompassParameters compass;
-  SimUltrasonicParameters ultrasonic;
-  SimPanServoParameters pan_servo;
-  SimGripperParameters gripper;
-  SimCameraParameters camera;
+  SimRobotParameters devices;          ///< the seed of every random stream, the body and every device
   ControllerParameters controller;
-
-  /// The devices' part, for a SimRobot.
-  SimRobotParameters robot_parameters() const {
-    return {.seed = seed, .robot = robot, .compass = compass, .ultrasonic = ultrasonic, .pan_servo = pan_servo,
-            .gripper = gripper, .camera = camera};
-  }
 };
 
 class Simulation {

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   leash::sim::SimulationParameters simulation;
-  simulation.seed = seed;
+  simulation.devices.seed = seed;
   leash::sim::SilScenarioParameters parameters;
   parameters.kind = leash::sim::ScenarioKind::pick_and_place;
   leash::sim::SilScenario scenario(world.world(), simulation, parameters);

@@ -35,7 +35,7 @@ TEST_CASE("a place cell answers at its spot whatever the robot's heading") {
   const float x_m = 2.0F;
   const float y_m = 3.5F;
   SimulationParameters parameters;
-  parameters.seed = 5;
+  parameters.devices.seed = 5;
   // Teach one couple at the spot, facing east: stand through a sweep, then a short deflection of the joystick
   // (an interaction with no place cell yet recruits one).
   Simulation teaching(world_with_start(x_m, y_m, 0.0F), parameters);

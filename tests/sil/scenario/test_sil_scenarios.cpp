@@ -20,7 +20,7 @@ WorldDescription fig4_world() {
 
 std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed) {
   SimulationParameters simulation;
-  simulation.seed = seed;
+  simulation.devices.seed = seed;
   SilScenarioParameters parameters;
   parameters.kind = kind;
   return std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
