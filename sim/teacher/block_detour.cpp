@@ -17,7 +17,8 @@ BlockDetour::BlockDetour(const std::vector<Block>& blocks, const BlockDetourPara
 float BlockDetour::heading_rad(const Pose2D& pose, float desired_rad, const std::string& goal_block) const {
   const Obstacle* nearest = nullptr;
   float nearest_m = INFINITY;
-  float bearing_rad = 0.0F;  // from the robot to the nearest block in the way
+  float bearing_rad = 0.0F;      // from the robot to the nearest block in the way
+  float half_width_rad = 0.0F;   // the angle between that bearing and the tangent to take
   for (const Obstacle& obstacle : obstacles_) {
     if (obstacle.name == goal_block) continue;
     const float dx = obstacle.centre.x_m - pose.x_m;
@@ -28,15 +29,14 @@ float BlockDetour::heading_rad(const Pose2D& pose, float desired_rad, const std:
     // In the way: inside the circle and heading into its half, or outside and heading between its tangents.
     const float off_rad = std::fabs(wrap_to_pi(desired_rad - bearing));
     const bool inside = distance_m < obstacle.radius_m;
-    const float half_width_rad = inside ? kPi / 2.0F : std::asin(obstacle.radius_m / distance_m);
-    if (off_rad >= half_width_rad) continue;
+    const float width_rad = inside ? kPi / 2.0F : std::asin(obstacle.radius_m / distance_m);
+    if (off_rad >= width_rad) continue;
     nearest = &obstacle;
     nearest_m = distance_m;
     bearing_rad = bearing;
+    half_width_rad = width_rad;
   }
   if (nearest == nullptr) return wrap_to_two_pi(desired_rad);
-  const float half_width_rad =
-      nearest_m < nearest->radius_m ? kPi / 2.0F : std::asin(nearest->radius_m / nearest_m);
   // The tangent on the side the desired heading already leans to.
   const float side = wrap_to_pi(desired_rad - bearing_rad) >= 0.0F ? 1.0F : -1.0F;
   return wrap_to_two_pi(bearing_rad + side * half_width_rad);
