@@ -21,6 +21,15 @@ std::unique_ptr<Simulation> probe_simulation(const WorldDescription& world, cons
   return probe;
 }
 
+/// PC^R of `cell` once a robot standing still at `pose` has swept its camera for `settle_s`.
+float standing_activity(const WorldDescription& world, const SimulationParameters& simulation,
+                        const Network<DefaultCapacity>& learned, int cell, const Pose2D& pose, double settle_s) {
+  auto probe = probe_simulation(world, simulation, learned, pose);
+  probe->hold_wheels(true);
+  while (probe->time_s() < settle_s) probe->step();
+  return probe->controller().navigator().raw_activities()[static_cast<std::size_t>(cell)];
+}
+
 /// Room for the robot's body at (x, y): inside the walls and clear of every block.
 bool free_spot(const WorldDescription& world, float x_m, float y_m, float wall_clearance_m, float block_clearance_m) {
   if (x_m < wall_clearance_m || y_m < wall_clearance_m || x_m > world.room_width_m - wall_clearance_m ||
@@ -85,10 +94,7 @@ PlaceField measure_place_field(const WorldDescription& world, const SimulationPa
       const float x_m = spot.x_m + distance_m * std::cos(bearing_rad);
       const float y_m = spot.y_m + distance_m * std::sin(bearing_rad);
       if (!free_spot(world, x_m, y_m, robot_clearance_m, 0.35F)) continue;
-      auto probe = probe_simulation(world, simulation, learned, {x_m, y_m, spot.heading_rad});
-      probe->hold_wheels(true);
-      while (probe->time_s() < parameters.settle_s) probe->step();
-      sum += probe->controller().navigator().raw_activities()[static_cast<std::size_t>(cell)];
+      sum += standing_activity(world, simulation, learned, cell, {x_m, y_m, spot.heading_rad}, parameters.settle_s);
       ++samples;
     }
     if (samples == 0) continue;
@@ -110,6 +116,17 @@ PlaceField measure_place_field(const WorldDescription& world, const SimulationPa
     }
   }
   return field;
+}
+
+std::vector<float> measure_heading_response(const WorldDescription& world, const SimulationParameters& simulation,
+                                            const Network<DefaultCapacity>& learned, int cell, const Pose2D& spot,
+                                            int directions, double settle_s) {
+  std::vector<float> activity;
+  for (int k = 0; k < directions; ++k) {
+    const float heading_rad = wrap_to_two_pi(spot.heading_rad + kTwoPi * static_cast<float>(k) / static_cast<float>(directions));
+    activity.push_back(standing_activity(world, simulation, learned, cell, {spot.x_m, spot.y_m, heading_rad}, settle_s));
+  }
+  return activity;
 }
 
 }  // namespace leash::sim

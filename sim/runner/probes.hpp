@@ -1,8 +1,9 @@
 #pragma once
 // Measurements on a taught network, each in fresh simulations that start from a chosen pose with the learned
 // network loaded and no teacher: the paper's Fig. 7 (attraction basins: where the robot goes from a grid of start
-// positions, per gripper state) and the place field of one place cell (its raw activity against the distance from
-// the spot where it was learned).
+// positions, per gripper state), the place field of one place cell (its raw activity against the distance from
+// the spot where it was learned), and its heading response (its raw activity at that spot against the robot's
+// heading there).
 
 #include <array>
 #include <vector>
@@ -43,5 +44,11 @@ struct PlaceField {
 PlaceField measure_place_field(const WorldDescription& world, const SimulationParameters& simulation,
                                const Network<DefaultCapacity>& learned, int cell, const Pose2D& spot,
                                const PlaceFieldParameters& parameters = {});
+
+/// Raw activity PC^R of `cell` with the robot standing at `spot` facing each of `directions` headings, evenly spaced
+/// from spot.heading_rad; each reading after `settle_s` of standing still (at least one full pan sweep).
+std::vector<float> measure_heading_response(const WorldDescription& world, const SimulationParameters& simulation,
+                                            const Network<DefaultCapacity>& learned, int cell, const Pose2D& spot,
+                                            int directions = 12, double settle_s = 4.0);
 
 }  // namespace leash::sim

@@ -7,5 +7,5 @@ add_test(NAME leash_sil_rejects_a_bad_world
 set_tests_properties(leash_sil_rejects_a_bad_world PROPERTIES LABELS sil
   PASS_REGULAR_EXPRESSION "bad_world.yaml:[0-9]+: blocks\\[1\\]")
 
-leash_add_test(test_sil_place_cells LABEL sil SOURCES test_sil_place_cells.cpp LIBRARIES leash_sim_runner leash_sim_world)
+leash_add_test(test_sil_place_cells LABEL sil SOURCES test_sil_place_cells.cpp LIBRARIES leash_sim_report leash_sim_world)
 target_compile_definitions(test_sil_place_cells PRIVATE LEASH_WORLDS_DIR="${LEASH_SOURCE_ROOT}/sim/worlds")

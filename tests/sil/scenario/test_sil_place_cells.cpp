@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "firmware/common/angles.hpp"
+#include "sim/runner/probes.hpp"
 #include "sim/runner/simulation.hpp"
 #include "sim/world/world_file.hpp"
 
@@ -47,20 +49,12 @@ TEST_CASE("a place cell answers at its spot whatever the robot's heading") {
   const auto& network = teaching.controller().navigator().network();
   REQUIRE(network.place_cells.size() == 1);
 
-  float at_learned = 0.0F;
-  float lowest = 1.0F;
-  for (int k = 0; k < 12; ++k) {
-    const float heading_rad = kTwoPi * static_cast<float>(k) / 12.0F;  // every 30 degrees
-    Simulation probe(world_with_start(x_m, y_m, heading_rad), parameters);
-    probe.mutable_controller().mutable_navigator().mutable_network() = network;
-    probe.mutable_controller().mutable_navigator().reset_short_term();
-    probe.hold_wheels(true);
-    while (probe.time_s() < kSweepS) probe.step();
-    const float activity = probe.controller().navigator().raw_activities()[0];
-    std::printf("heading %3d deg: activity %.2f\n", 30 * k, activity);
-    if (k == 0) at_learned = activity;
-    lowest = std::min(lowest, activity);
-  }
+  const std::vector<float> activity =
+      measure_heading_response(world_with_start(x_m, y_m, 0.0F), parameters, network, 0, {x_m, y_m, 0.0F}, 12, kSweepS);
+  REQUIRE(activity.size() == 12);
+  for (std::size_t k = 0; k < activity.size(); ++k) std::printf("heading %3zu deg: activity %.2f\n", 30 * k, activity[k]);
+  const float at_learned = activity[0];
+  const float lowest = *std::min_element(activity.begin(), activity.end());
   CHECK(at_learned > 0.9F);
   CHECK(lowest > 0.55F);
 }
