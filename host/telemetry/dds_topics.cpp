@@ -51,4 +51,10 @@ dds_qos_t* create_qos(TopicQos qos) {
   return result;
 }
 
+dds_qos_t* create_recorder_qos(TopicQos qos) {
+  dds_qos_t* result = create_qos(qos);
+  dds_qset_history(result, DDS_HISTORY_KEEP_LAST, kRecorderHistoryDepth);
+  return result;
+}
+
 }  // namespace leash::telemetry

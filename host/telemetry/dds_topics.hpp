@@ -33,7 +33,15 @@ inline constexpr std::size_t kTopicCount = 10;
 const std::array<TopicInfo, kTopicCount>& topics();
 const TopicInfo& topic_info(Topic topic);
 
-/// A new QoS object for writers and readers of `qos` (free it with dds_delete_qos).
+/// A reader that records or echoes keeps this many samples per topic, so a subscriber descheduled for a while
+/// (a loaded host: 12 s at 20 Hz) loses none: history depth is a reader's own choice, and depth 1 would let
+/// a second sample overwrite the first before the reader takes it.
+inline constexpr int kRecorderHistoryDepth = 256;
+
+/// A new QoS object for writers of `qos` and for readers that only want the latest value (free it with
+/// dds_delete_qos).
 dds_qos_t* create_qos(TopicQos qos);
+/// create_qos with keep-last kRecorderHistoryDepth: for readers that must see every sample that arrives.
+dds_qos_t* create_recorder_qos(TopicQos qos);
 
 }  // namespace leash::telemetry

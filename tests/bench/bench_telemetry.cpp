@@ -35,9 +35,7 @@ int subscribe(const ParticipantParameters& dds) {
   const Participant participant(dds);
   const TopicInfo& info = topic_info(Topic::model_state);
   const dds_entity_t topic = dds_create_topic(participant.handle(), info.descriptor, std::string(info.name).c_str(), nullptr, nullptr);
-  dds_qos_t* qos = create_qos(info.qos);
-  // The reader keeps more than the writer's keep-last 1, so a burst is not thinned on this side.
-  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 64);
+  dds_qos_t* qos = create_recorder_qos(info.qos);
   const dds_entity_t reader = dds_create_reader(participant.handle(), topic, qos, nullptr);
   dds_delete_qos(qos);
   if (reader < 0) return 2;

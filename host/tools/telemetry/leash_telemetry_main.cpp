@@ -77,7 +77,7 @@ std::vector<Subscription> subscribe(const Participant& participant, const std::v
     const std::string name(info.name);
     const dds_entity_t topic = dds_create_topic(participant.handle(), info.descriptor, name.c_str(), nullptr, nullptr);
     if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
-    dds_qos_t* qos = create_qos(info.qos);
+    dds_qos_t* qos = create_recorder_qos(info.qos);
     const dds_entity_t reader = dds_create_reader(participant.handle(), topic, qos, nullptr);
     dds_delete_qos(qos);
     if (reader < 0) throw std::runtime_error(dds_error(("cannot read " + name).c_str(), reader));
