@@ -1,4 +1,5 @@
 # Linux programs and host-side libraries
+add_subdirectory(config)
 add_subdirectory(memory_file)
 add_subdirectory(runtime)
 add_subdirectory(telemetry)

@@ -14,6 +14,8 @@ packages=(
   libyaml-cpp-dev
   nlohmann-json3-dev
   libcli11-dev
+  # The runtime's webcam (hal/linux/v4l2_camera.hpp): OpenCV's V4L2 capture and its image conversion.
+  libopencv-core-dev libopencv-imgproc-dev libopencv-videoio-dev
   # Telemetry (host/telemetry, docs/telemetry.md): Cyclone DDS's C library and its IDL compiler idlc.
   cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib python3-numpy python3-venv

@@ -1,5 +1,23 @@
-# The onboard runtime's safety: the supervisor's state table and the control loop's watchdog (issue 6).
+# The onboard runtime (issue 6, docs/runtime.md, docs/runtime-safety.md).
 find_package(Threads REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The safety: the supervisor's state table and the control loop's watchdog.
 add_library(leash_runtime_safety STATIC safety_supervisor.cpp loop_watchdog.cpp)
 target_include_directories(leash_runtime_safety PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_runtime_safety PUBLIC Threads::Threads PRIVATE leash_warnings)
+
+# The config, the memory on disk, the devices' lifecycle, the loop's timer: everything but main(), for the tests.
+add_library(leash_runtime_lib STATIC runtime_config.cpp memory_store.cpp device_readings.cpp robot_devices.cpp
+  can_devices.cpp in_memory_devices.cpp runtime_camera.cpp synthetic_camera.cpp realtime.cpp loop_timer.cpp
+  signals.cpp runtime.cpp)
+target_include_directories(leash_runtime_lib PUBLIC ${LEASH_SOURCE_ROOT})
+target_link_libraries(leash_runtime_lib
+  PUBLIC leash_runtime_safety leash_yaml_fields leash_host_memory_file leash_can_drivers leash_hal_linux
+         leash_hal_v4l2 leash_telemetry leash_firmware
+  PRIVATE leash_warnings)
+
+add_executable(leash_runtime runtime_main.cpp)
+target_link_libraries(leash_runtime PRIVATE leash_runtime_lib CLI11::CLI11 leash_warnings)
+# The CLI11 false positive of hal/can/CMakeLists.txt (CLI::detail::split inlined into main, GCC 12 at -O2).
+set_source_files_properties(runtime_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -106,7 +106,7 @@ int run(const Options& options, const leash::sim::WorldDescription& world) {
   const leash::hal::MonotonicClock clock;
   const double start_s = clock.now_s();
   can::SocketCanTransport bus;
-  bridge::SharedFrameWriter frames(options.frames);
+  leash::hal::SharedFrameWriter frames(options.frames);
   bridge::CanBridge sim_bridge(bus, world, options.bridge, start_s, &frames);
   const can::OpenResult opened = bus.open(options.interface_name.c_str());
   if (!opened.ok()) {

@@ -51,7 +51,7 @@ const CanBridgeParameters& checked(const CanBridgeParameters& parameters) {
 }  // namespace
 
 CanBridge::CanBridge(hal::can::CanBus& bus, const WorldDescription& world, const CanBridgeParameters& parameters,
-                     double start_s, SharedFrameWriter* frames)
+                     double start_s, hal::SharedFrameWriter* frames)
     : parameters_(checked(parameters)),
       robot_(world, parameters.robot),
       left_(bus, {.node_id = parameters.ids.left_axis}),

@@ -22,7 +22,7 @@
 #include "hal/can/emulator/io_node_device.hpp"
 #include "hal/can/emulator/odrive_axis_device.hpp"
 #include "hal/can/transport/can_bus.hpp"
-#include "sim/bridge/shared_frame.hpp"
+#include "hal/linux/shared_frame.hpp"
 #include "sim/runner/sil_scenario.hpp"
 #include "sim/runner/sim_robot.hpp"
 #include "sim/teacher/circuit_task.hpp"
@@ -71,7 +71,7 @@ class CanBridge {
   /// when a wall picture cannot be read or pick-and-place lacks its blocks, std::invalid_argument when physics_tick_s, teacher_period_s or max_lag_s
   /// is not positive and finite). `frames` may be nullptr (no camera consumer); it must outlive the bridge.
   CanBridge(hal::can::CanBus& bus, const WorldDescription& world, const CanBridgeParameters& parameters,
-            double start_s, SharedFrameWriter* frames);
+            double start_s, hal::SharedFrameWriter* frames);
 
   /// Applies the commands the bus's poll() delivered, moves the world on to now_s, and sends the frames due.
   void step(double now_s);
@@ -99,7 +99,7 @@ class CanBridge {
   hal::can::emulator::OdriveAxisDevice left_;
   hal::can::emulator::OdriveAxisDevice right_;
   hal::can::emulator::IoNodeDevice io_node_;
-  SharedFrameWriter* frames_;
+  hal::SharedFrameWriter* frames_;
   HeadingTeacher teacher_;
   CircuitTask circuit_;
   PickAndPlaceTask pick_and_place_;

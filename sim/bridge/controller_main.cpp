@@ -24,7 +24,7 @@
 #include "hal/can/drivers/can_robot.hpp"
 #include "hal/can/transport/socketcan_transport.hpp"
 #include "hal/linux/monotonic_clock.hpp"
-#include "sim/bridge/shared_frame_camera.hpp"
+#include "hal/linux/shared_frame_camera.hpp"
 
 namespace {
 
@@ -66,7 +66,7 @@ void sleep_until(double monotonic_s) {
 }
 
 void print_report(const LoopCounters& loop, const leash::Controller<leash::DefaultCapacity>& controller,
-                  const can::CanRobot& robot, const leash::sim::bridge::SharedFrameCamera& camera,
+                  const can::CanRobot& robot, const leash::hal::SharedFrameCamera& camera,
                   const can::TransportCounters& bus) {
   using count = unsigned long long;
   const auto& network = controller.navigator().network();
@@ -94,7 +94,7 @@ void print_report(const LoopCounters& loop, const leash::Controller<leash::Defau
 int run(const Options& options) {
   leash::hal::MonotonicClock clock;
   can::SocketCanTransport bus;
-  leash::sim::bridge::SharedFrameCamera camera(options.frames, clock);
+  leash::hal::SharedFrameCamera camera(options.frames, clock);
   can::CanRobot robot(bus, clock, camera, options.ids);
   const can::OpenResult opened = bus.open(options.interface_name.c_str());
   if (!opened.ok()) {

@@ -9,13 +9,28 @@
 #include <optional>
 #include <vector>
 
+#include "host/config/yaml_fields.hpp"
 #include "sim/world/block_footprint.hpp"
 #include "sim/world/file_bytes.hpp"
 #include "sim/world/textures.hpp"
-#include "sim/world/yaml_fields.hpp"
 
 namespace leash::sim {
 namespace {
+
+// The strict YAML reader the runtime's config shares (host/config/yaml_fields.hpp).
+using config::Field;
+using config::FieldError;
+using config::Mapping;
+using config::load_single_document;
+using config::line_of;
+using config::number_text;
+using config::plain_integer;
+using config::read_integer;
+using config::read_number;
+using config::read_sequence;
+using config::read_text;
+using config::read_unsigned;
+using config::reject;
 
 constexpr std::int64_t kFormatVersion = 1;
 /// Larger rooms are not wrong in principle, but a 6 m room typed as 600 is far likelier than a 600 m hall.

@@ -71,6 +71,9 @@ class ChildProcess {
     }
   }
 
+  /// The child's process id while it runs, -1 once waited for.
+  pid_t pid() const { return pid_; }
+
   void close_stdin() {
     if (stdin_ >= 0) ::close(stdin_);
     stdin_ = -1;

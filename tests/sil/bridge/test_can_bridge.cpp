@@ -15,7 +15,7 @@
 #include "hal/can/drivers/can_robot.hpp"
 #include "sim/bridge/builtin_world.hpp"
 #include "sim/bridge/can_bridge.hpp"
-#include "sim/bridge/shared_frame_camera.hpp"
+#include "hal/linux/shared_frame_camera.hpp"
 #include "sim/world/world_file.hpp"
 #include "tests/support/fake_can_bus.hpp"
 #include "tests/support/fake_devices.hpp"
@@ -52,9 +52,9 @@ BridgeRun run_until_first_round(const bridge::CanBridgeParameters& parameters, d
   robot_bus.connect(bridge_bus);
   const std::string path =
       (std::filesystem::temp_directory_path() / ("leash-bridge-test-" + std::to_string(getpid()))).string();
-  bridge::SharedFrameWriter frames(path);
+  leash::hal::SharedFrameWriter frames(path);
   bridge::CanBridge sim_bridge(bridge_bus, world.world(), parameters, 0.0, &frames);
-  bridge::SharedFrameCamera camera(path, clock);
+  leash::hal::SharedFrameCamera camera(path, clock);
   leash::hal::can::CanRobot robot(robot_bus, clock, camera);
   auto controller = std::make_unique<leash::Controller<leash::DefaultCapacity>>();
   robot.wheels.start();

@@ -8,16 +8,16 @@
 #include <memory>
 #include <string>
 
-#include "sim/bridge/shared_frame.hpp"
-#include "sim/bridge/shared_frame_camera.hpp"
+#include "hal/linux/shared_frame.hpp"
+#include "hal/linux/shared_frame_camera.hpp"
 #include "tests/support/fake_devices.hpp"
 
 namespace {
 
 using leash::GrayImage;
 using leash::SampleStatus;
-using leash::sim::bridge::SharedFrameCamera;
-using leash::sim::bridge::SharedFrameWriter;
+using leash::hal::SharedFrameCamera;
+using leash::hal::SharedFrameWriter;
 
 std::string frame_path(const std::string& name) {
   const std::filesystem::path folder =

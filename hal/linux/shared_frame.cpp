@@ -1,4 +1,4 @@
-#include "sim/bridge/shared_frame.hpp"
+#include "hal/linux/shared_frame.hpp"
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -11,7 +11,7 @@
 #include <new>
 #include <stdexcept>
 
-namespace leash::sim::bridge {
+namespace leash::hal {
 namespace {
 
 std::string failure(const char* call, const std::string& path) {
@@ -96,4 +96,4 @@ void SharedFrameWriter::publish(const GrayImage& image, float pan_angle_rad, dou
   ++published_;
 }
 
-}  // namespace leash::sim::bridge
+}  // namespace leash::hal

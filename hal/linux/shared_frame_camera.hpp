@@ -1,6 +1,6 @@
 #pragma once
-// hal::Camera on the frame file the CAN bridge writes (shared_frame.hpp): the controller-side process's camera
-// while the robot is simulated. Each new whole frame is copied out once and delivered once (CameraFrameLatch).
+// hal::Camera on the frame file the CAN bridge writes (shared_frame.hpp): the camera of leash_bridge_controller and
+// of leash_runtime (camera source shared_frame) while the robot is simulated. Each new whole frame is copied out once and delivered once (CameraFrameLatch).
 //
 // Status: ok for a new frame; stale when none came since the last read (or none yet); fault while the file is
 // missing or not a frame file (the bridge not started): it is looked for again at every read.
@@ -14,14 +14,14 @@
 #include "hal/camera.hpp"
 #include "hal/camera_frame_latch.hpp"
 #include "hal/clock.hpp"
-#include "sim/bridge/shared_frame.hpp"
+#include "hal/linux/shared_frame.hpp"
 
-namespace leash::sim::bridge {
+namespace leash::hal {
 
-class SharedFrameCamera final : public hal::Camera {
+class SharedFrameCamera final : public Camera {
  public:
   /// The clock stamps fault samples; it must outlive the camera.
-  SharedFrameCamera(std::string path, const hal::Clock& clock, double recheck_s = 1.0)
+  SharedFrameCamera(std::string path, const Clock& clock, double recheck_s = 1.0)
       : path_(std::move(path)), clock_(clock), recheck_s_(recheck_s) {}
 
   Sample<CameraFrame> read() noexcept override;
@@ -39,7 +39,7 @@ class SharedFrameCamera final : public hal::Camera {
   bool take_new_frame() noexcept;
 
   std::string path_;
-  const hal::Clock& clock_;
+  const Clock& clock_;
   double recheck_s_;
   double last_frame_or_check_s_ = 0.0;
   SharedFrameMapping mapping_;
@@ -48,8 +48,8 @@ class SharedFrameCamera final : public hal::Camera {
   /// Two images: the one delivered by the last read() stays unchanged until the next read().
   std::array<GrayImage, 2> images_{};
   const GrayImage* on_loan_ = nullptr;
-  hal::CameraFrameLatch latch_;
+  CameraFrameLatch latch_;
   Counters counters_;
 };
 
-}  // namespace leash::sim::bridge
+}  // namespace leash::hal

@@ -13,7 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-namespace leash::sim {
+namespace leash::config {
 
 /// What went wrong, and where. Thrown by the readers below.
 struct FieldError {
@@ -66,6 +66,9 @@ std::int64_t read_integer(const Field& field, std::int64_t low, std::int64_t hig
 /// A decimal integer within [0, 2^64).
 std::uint64_t read_unsigned(const Field& field);
 
+/// `true` or `false`, unquoted (YAML 1.2's spellings only: "yes", "on" and "1" are refused).
+bool read_bool(const Field& field);
+
 /// A non-empty scalar, as written.
 std::string read_text(const Field& field);
 
@@ -79,4 +82,4 @@ std::optional<std::int64_t> plain_integer(const YAML::Node& value);
 /// Shortest text that reads back as `value`: "6", "0.15", "-2.5".
 std::string number_text(float value);
 
-}  // namespace leash::sim
+}  // namespace leash::config

@@ -1,8 +1,8 @@
-#include "sim/bridge/shared_frame_camera.hpp"
+#include "hal/linux/shared_frame_camera.hpp"
 
 #include <cstring>
 
-namespace leash::sim::bridge {
+namespace leash::hal {
 
 bool SharedFrameCamera::take_new_frame() noexcept {
   const SharedFrameLayout& layout = *mapping_.layout();
@@ -56,4 +56,4 @@ Sample<CameraFrame> SharedFrameCamera::read() noexcept {
   return frame;
 }
 
-}  // namespace leash::sim::bridge
+}  // namespace leash::hal

@@ -1,4 +1,4 @@
-#include "sim/world/yaml_fields.hpp"
+#include "host/config/yaml_fields.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <system_error>
 
-namespace leash::sim {
+namespace leash::config {
 namespace {
 
 /// yaml-cpp tags a quoted scalar "!" and a plain one "?": a quoted "6" is text, not a number.
@@ -159,6 +159,12 @@ std::uint64_t read_unsigned(const Field& field) {
   return *value;
 }
 
+bool read_bool(const Field& field) {
+  if (is_plain_scalar(field.node) && field.node.Scalar() == "true") return true;
+  if (is_plain_scalar(field.node) && field.node.Scalar() == "false") return false;
+  reject(field, "expected true or false, found " + found(field.node));
+}
+
 std::string read_text(const Field& field) {
   if (!field.node.IsScalar() || field.node.Scalar().empty()) reject(field, "expected text, found " + found(field.node));
   return field.node.Scalar();
@@ -181,4 +187,4 @@ std::string number_text(float value) {
   return std::string(buffer.data(), result.ptr);
 }
 
-}  // namespace leash::sim
+}  // namespace leash::config

@@ -1,0 +1,5 @@
+# The strict YAML field reader (unknown keys, duplicates, types and ranges named with their line): the runtime's
+# config file and the simulator's world files read through it.
+add_library(leash_yaml_fields STATIC yaml_fields.cpp)
+target_include_directories(leash_yaml_fields PUBLIC ${LEASH_SOURCE_ROOT})
+target_link_libraries(leash_yaml_fields PUBLIC yaml-cpp PRIVATE leash_warnings)

@@ -1,0 +1,41 @@
+#pragma once
+// The robot on its CAN bus: SocketCAN, the CAN drivers bound by CanRobot, the IO node's heartbeat, and the camera
+// beside them.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hal/can/drivers/can_robot.hpp"
+#include "hal/can/transport/socketcan_transport.hpp"
+#include "host/runtime/device_readings.hpp"
+#include "host/runtime/robot_devices.hpp"
+#include "host/runtime/runtime_camera.hpp"
+
+namespace leash::runtime {
+
+class CanDevices final : public RobotDevices {
+ public:
+  CanDevices(const RuntimeConfig& config, hal::Clock& clock);
+
+  std::string configure() override;
+  void poll(double now_s) noexcept override { bus_.poll(now_s); }
+  std::vector<ProbeReading> probe(double now_s) override;
+  void activate() noexcept override { robot_.wheels.start(); }
+  void stop_motors() noexcept override { robot_.wheels.stop(); }
+  void hold_motors() noexcept override { robot_.wheels.command(0.0F, 0.0F); }
+  bool motor_error() const noexcept override;
+  void flush(double timeout_s) noexcept override;
+  hal::RobotIo& io() noexcept override { return robot_.io; }
+  std::string report() const override;
+
+ private:
+  std::string interface_;
+  hal::Clock& clock_;
+  hal::can::SocketCanTransport bus_;
+  RuntimeCamera camera_;
+  hal::can::CanRobot robot_;
+  DeviceReadings readings_;
+};
+
+}  // namespace leash::runtime

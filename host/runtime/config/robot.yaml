@@ -1,0 +1,47 @@
+# leash_runtime's config (docs/runtime.md lists every key, its default and its range). The systemd unit runs
+#   /usr/bin/leash_runtime run --config /etc/leash/robot.yaml
+# Check it on the robot with: leash_runtime check --config /etc/leash/robot.yaml
+version: 1
+
+# can: the robot's CAN bus; in_memory: devices that answer ok and never move (tests, benchmarks).
+devices: can
+
+can:
+  interface: can0
+  left_axis_node: 0     # the left wheel's ODrive axis (axis.config.can.node_id)
+  right_axis_node: 1
+  io_node: 8            # the IO node (compass, pan servo, ultrasonic, gripper, joystick)
+
+camera:
+  source: v4l2          # v4l2, shared_frame (the CAN bridge's frame file) or synthetic
+  device: /dev/video0
+
+control:
+  rate_hz: 20
+  realtime_priority: 50 # SCHED_FIFO; 0: do not ask
+  lock_memory: true
+  check_timeout_s: 3
+  teaching: false       # true while a teacher teaches: losing the joystick then stops the robot
+
+controller:
+  cruise_speed_mps: 0.15
+  turn_gain_radps: 1.5
+  max_turn_rate_radps: 1.0
+  slow_down_range_m: 0.6
+  stop_range_m: 0.2
+  obstacle_range_m: 0.5
+  place_recruitment_floor: 0.5
+  joystick_dead_zone: 0.15
+  joystick_turn_rate_radps: 1.0
+  wheel_radius_m: 0.035
+  track_width_m: 0.2
+  max_wheel_speed_radps: 12
+
+memory:
+  file: /var/lib/leash/memory.leash
+  autosave_period_s: 60
+
+telemetry:
+  enabled: false
+  domain_id: 0
+  # cyclone_config: /etc/leash/cyclonedds.xml

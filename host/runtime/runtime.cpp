@@ -1,0 +1,270 @@
+#include "host/runtime/runtime.hpp"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "firmware/control/controller.hpp"
+#include "hal/linux/monotonic_clock.hpp"
+#include "host/runtime/loop_timer.hpp"
+#include "host/runtime/loop_watchdog.hpp"
+#include "host/runtime/memory_store.hpp"
+#include "host/runtime/realtime.hpp"
+#include "host/runtime/robot_devices.hpp"
+#include "host/runtime/safety_supervisor.hpp"
+#include "host/runtime/signals.hpp"
+#include "host/telemetry/controller_adapter.hpp"
+#include "host/telemetry/telemetry_publisher.hpp"
+
+namespace leash::runtime {
+namespace {
+
+using RuntimeController = Controller<DefaultCapacity>;
+
+void say(std::FILE* out, const std::string& line) {
+  std::fprintf(out, "leash_runtime: %s\n", line.c_str());
+  std::fflush(out);
+}
+
+/// What the loop counted, for the exit report.
+struct LoopCounters {
+  std::uint64_t steps = 0;
+  std::array<std::uint64_t, 6> supervisor_steps{};  ///< per SupervisorState
+  std::uint64_t saves_requested = 0;
+  std::uint64_t telemetry_dropped = 0;
+};
+
+/// The conditions the supervisor judges, from one snapshot.
+class ConditionReader {
+ public:
+  explicit ConditionReader(const RuntimeConfig& config)
+      : teaching_(config.control.teaching), camera_timeout_s_(config.controller.safety.camera_timeout_s) {}
+
+  SupervisorConditions read(const SensorSnapshot& snapshot, bool motor_error, double loop_age_s, bool reset) {
+    if (snapshot.camera.ok()) last_frame_s_ = snapshot.camera.stamp_s;
+    const bool camera_ok = last_frame_s_ >= 0.0 && snapshot.time_s - last_frame_s_ <= camera_timeout_s_;
+    SupervisorConditions conditions;
+    conditions.sensors_ok = snapshot.compass_heading_rad.ok() && snapshot.ultrasonic_range_m.ok() &&
+                            snapshot.pan_servo.ok() && snapshot.wheels.ok() && camera_ok;
+    conditions.motor_error = motor_error || snapshot.wheels.status == SampleStatus::fault;
+    conditions.teaching = teaching_;
+    conditions.joystick_ok = snapshot.joystick.ok() && snapshot.joystick.value.connected;
+    conditions.loop_age_s = loop_age_s;
+    conditions.reset_requested = reset;
+    return conditions;
+  }
+
+ private:
+  bool teaching_;
+  double camera_timeout_s_;
+  double last_frame_s_ = -1.0;
+};
+
+/// The supervisor decides what reaches the wheels; the pan servo and the gripper always get the controller's.
+void apply(const ControllerCommand& command, MotorAction action, RobotDevices& devices) {
+  hal::RobotIo& io = devices.io();
+  switch (action) {
+    case MotorAction::drive: io.apply(command); return;
+    case MotorAction::hold_zero: {
+      ControllerCommand held = command;
+      held.wheels = {};
+      io.apply(held);
+      return;
+    }
+    case MotorAction::idle:
+    case MotorAction::estop:
+      // The CAN wheel driver's stop() idles the axes (CanWheelMotorsParameters::estop_on_stop is off): both latched
+      // states end with the motors unpowered, which is what estop asks for.
+      if (command.gripper.action != GripperAction::hold_current) io.gripper.command(command.gripper);
+      io.pan_servo.command(command.pan_servo.angle_rad, command.pan_servo.speed_radps);
+      devices.stop_motors();
+      return;
+  }
+}
+
+std::unique_ptr<telemetry::TelemetryPublisher> start_telemetry(const TelemetryConfig& config, std::FILE* log) {
+  if (!config.enabled) return nullptr;
+  telemetry::PublisherParameters parameters;
+  parameters.participant.domain_id = config.domain_id;
+  parameters.participant.config_file = config.cyclone_config;
+  auto publisher = std::make_unique<telemetry::TelemetryPublisher>(parameters);
+  say(log, "telemetry: publishing on DDS domain " + std::to_string(config.domain_id));
+  return publisher;
+}
+
+/// Memory and devices up to (not including) activation; nullptr after saying why, with `exit_code` set.
+std::unique_ptr<RobotDevices> bring_up(const RuntimeConfig& config, hal::Clock& clock, RuntimeController& controller,
+                                       std::FILE* log, int& exit_code) {
+  const MemoryStartResult memory = start_memory(config.memory.file, controller.mutable_navigator().mutable_network());
+  if (memory.stale_removed > 0) {
+    say(log, "memory: removed " + std::to_string(memory.stale_removed) + " temporary file(s) of an interrupted save");
+  }
+  if (memory.outcome == MemoryStart::refused) {
+    std::fprintf(stderr, "leash_runtime: %s\n", memory.message.c_str());
+    exit_code = kExitMemory;
+    return nullptr;
+  }
+  say(log, memory.message);
+
+  auto devices = make_robot_devices(config, clock);
+  const std::string configured = devices->configure();
+  if (!configured.empty()) {
+    std::fprintf(stderr, "leash_runtime: configure: %s\n", configured.c_str());
+    exit_code = kExitDevice;
+    return nullptr;
+  }
+  say(log, "devices: configured (" + std::string(to_string(config.devices)) + ", camera " +
+               to_string(config.camera.source) + ")");
+  const std::string not_ready = check_ready(*devices, clock, config.control.check_timeout_s);
+  if (!not_ready.empty()) {
+    std::fprintf(stderr, "leash_runtime: check: devices not ready:\n%s\n", not_ready.c_str());
+    exit_code = kExitDevice;
+    return nullptr;
+  }
+  say(log, "devices: every first sample ok");
+  return devices;
+}
+
+void print_report(const LoopCounters& loop, const LoopTimer& timer, const RuntimeController& controller,
+                  const NetworkSaver& saver, const RobotDevices& devices) {
+  using count = unsigned long long;
+  const PeriodStatistics periods = timer.statistics();
+  std::printf("steps=%llu\noverruns=%llu\n", count{loop.steps}, count{timer.overruns()});
+  std::printf("period_median_ms=%.3f\nperiod_p99_ms=%.3f\nperiod_max_ms=%.3f\nperiod_min_ms=%.3f\n",
+              1e3 * periods.median_s, 1e3 * periods.p99_s, 1e3 * periods.max_s, 1e3 * periods.min_s);
+  for (std::size_t state = 0; state < loop.supervisor_steps.size(); ++state) {
+    std::printf("supervisor_%s_steps=%llu\n", to_string(static_cast<SupervisorState>(state)),
+                count{loop.supervisor_steps[state]});
+  }
+  const auto& network = controller.navigator().network();
+  std::printf("place_cells=%zu\ncontexts=%zu\n", network.place_cells.size(), network.contexts.size());
+  std::printf("corrections=%u\n", controller.navigator().state().counters.corrections);
+  std::printf("autosaves=%llu\nsave_failures=%llu\ntelemetry_dropped=%llu\n", count{saver.saves()},
+              count{saver.failures()}, count{loop.telemetry_dropped});
+  std::printf("%s", devices.report().c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE* log) {
+  install_signal_handlers();
+  hal::MonotonicClock clock;
+  // A few megabytes of fixed memory: on the heap, made once.
+  auto controller = std::make_unique<RuntimeController>(config.controller);
+  int exit_code = kExitOk;
+  std::unique_ptr<RobotDevices> devices = bring_up(config, clock, *controller, log, exit_code);
+  if (!devices) return exit_code;
+
+  std::unique_ptr<telemetry::TelemetryPublisher> publisher;
+  try {
+    publisher = start_telemetry(config.telemetry, log);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "leash_runtime: telemetry: %s\n", error.what());
+    return kExitDevice;
+  }
+  NetworkSaver saver(config.memory.file);
+  say(log, enter_realtime(config.control.realtime_priority, config.control.lock_memory).message);
+
+  devices->activate();
+  LoopWatchdog watchdog([&devices] { devices->stop_motors(); },
+                        WatchdogParameters{.stall_after_s = 3.0 / config.control.rate_hz, .check_period_s = 0.02});
+  SafetySupervisor supervisor(SupervisorParameters{.stall_after_s = 3.0 / config.control.rate_hz});
+  ConditionReader conditions(config);
+  telemetry::StreamSample sample;
+  telemetry::EventDetector events;
+  LoopCounters loop;
+  LoopTimer timer(1.0 / config.control.rate_hz);
+  char running[160];
+  std::snprintf(running, sizeof running, "running at %g Hz; autosave every %g s to ", config.control.rate_hz,
+                config.memory.autosave_period_s);
+  say(log, running + config.memory.file);
+
+  const double start_s = clock.now_s();
+  double last_step_s = start_s;
+  double next_autosave_s = start_s + config.memory.autosave_period_s;
+  bool save_pending = false;
+  timer.start();
+  while (true) {
+    const SignalRequests requests = take_signal_requests();
+    if (requests.stop) break;
+    const double now_s = clock.now_s();
+    if (options.duration_s > 0.0 && now_s - start_s >= options.duration_s) break;
+    save_pending = save_pending || requests.save;
+    if (requests.save) ++loop.saves_requested;
+
+    devices->poll(now_s);
+    const SensorSnapshot snapshot = devices->io().read_snapshot();
+    const ControllerCommand command = controller->step(snapshot);
+    const SupervisorOutput verdict = supervisor.update(
+        conditions.read(snapshot, devices->motor_error(), snapshot.time_s - last_step_s, requests.reset),
+        snapshot.time_s);
+    apply(command, verdict.motors, *devices);
+    devices->poll(clock.now_s());  // the commands go on the wire now, not at the next step
+    watchdog.kick();
+    last_step_s = clock.now_s();
+    ++loop.steps;
+    ++loop.supervisor_steps[static_cast<std::size_t>(verdict.state)];
+
+    if (publisher) {
+      telemetry::fill_stream_sample(controller->navigator(), snapshot, command, config.controller.drive, sample);
+      const telemetry::StepEvents step_events = events.detect(controller->navigator().state());
+      for (std::size_t i = 0; i < step_events.count; ++i) publisher->publish(step_events.events[i]);
+      if (!publisher->publish(sample)) ++loop.telemetry_dropped;
+    }
+    if (now_s >= next_autosave_s) {
+      save_pending = true;
+      next_autosave_s = now_s + config.memory.autosave_period_s;
+    }
+    // A save still being written is not waited for: the request stays pending until the saver is free.
+    if (save_pending && saver.request(controller->navigator().network())) save_pending = false;
+
+    // A signal cuts the sleep short; only a stop ends the wait early (it is seen at the top of the loop).
+    while (!timer.wait_next() && !stop_requested()) {
+    }
+  }
+
+  // Motors first: zero velocity, then idle, on the wire before anything slower happens.
+  devices->stop_motors();
+  devices->flush(0.1);
+  say(log, "stopping: motors stopped (zero velocity, then idle)");
+  saver.wait_idle();
+  const FileStatus saved = save_memory(config.memory.file, controller->navigator().network());
+  if (saved.ok()) {
+    say(log, "memory: saved " + config.memory.file + " (" +
+                 std::to_string(controller->navigator().network().place_cells.size()) + " place cells)");
+  } else {
+    std::fprintf(stderr, "leash_runtime: memory: save failed: %s\n", saved.message.c_str());
+  }
+  print_report(loop, timer, *controller, saver, *devices);
+  return saved.ok() ? kExitOk : kExitSaveFailed;
+}
+
+int check_robot(const RuntimeConfig& config, std::FILE* log) {
+  hal::MonotonicClock clock;
+  auto controller = std::make_unique<RuntimeController>(config.controller);
+  int exit_code = kExitOk;
+  const MemoryStartResult memory = start_memory(config.memory.file, controller->mutable_navigator().mutable_network());
+  say(log, memory.message);
+  auto devices = make_robot_devices(config, clock);
+  const std::string configured = devices->configure();
+  if (!configured.empty()) {
+    std::fprintf(stderr, "leash_runtime: configure: %s\n", configured.c_str());
+    return kExitDevice;
+  }
+  // The same wait as bring-up, then one more probe for the table.
+  const std::string not_ready = check_ready(*devices, clock, config.control.check_timeout_s);
+  const double now_s = clock.now_s();
+  devices->poll(now_s);
+  std::printf("%s", format_probe_table(devices->probe(now_s)).c_str());
+  std::fflush(stdout);
+  if (!not_ready.empty()) {
+    std::fprintf(stderr, "leash_runtime: check: devices not ready:\n%s\n", not_ready.c_str());
+    exit_code = kExitDevice;
+  }
+  if (memory.outcome == MemoryStart::refused) exit_code = kExitMemory;
+  return exit_code;
+}
+
+}  // namespace leash::runtime
