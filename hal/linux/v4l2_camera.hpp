@@ -23,6 +23,7 @@
 #include "hal/camera.hpp"
 #include "hal/camera_frame_latch.hpp"
 #include "hal/clock.hpp"
+#include "hal/linux/v4l2_camera_device.hpp"
 #include "hal/pan_servo.hpp"
 
 namespace leash::hal {
@@ -33,7 +34,7 @@ struct V4l2CameraParameters {
   double frame_rate_hz = 15.0;
 };
 
-class V4l2Camera final : public Camera {
+class V4l2Camera final : public V4l2CameraDevice {
  public:
   /// The clock must outlive the camera.
   V4l2Camera(std::string device, const Clock& clock, const V4l2CameraParameters& parameters = {});
@@ -41,20 +42,12 @@ class V4l2Camera final : public Camera {
   V4l2Camera(const V4l2Camera&) = delete;
   V4l2Camera& operator=(const V4l2Camera&) = delete;
 
-  /// The servo the camera sits on; read on the control thread only (in read()), and it must outlive the camera. A
-  /// separate call because the robot's devices are usually built after their camera (CanRobot takes it).
-  void attach_pan_servo(PanServo& pan_servo) noexcept { pan_servo_ = &pan_servo; }
-
-  /// Opens the device and starts the capture thread. Empty on success, else why, naming the device ("no such
-  /// device" when the path does not exist). Needs the pan servo attached.
-  std::string open();
-
+  void attach_pan_servo(PanServo& pan_servo) noexcept override { pan_servo_ = &pan_servo; }
+  std::string open() override;
   Sample<CameraFrame> read() noexcept override;
-
-  std::uint64_t captured() const noexcept { return captured_.load(); }
-  std::uint64_t unconvertible() const noexcept { return unconvertible_.load(); }
-  /// Why capture stopped; empty while it runs (any thread).
-  std::string problem() const;
+  std::uint64_t captured() const noexcept override { return captured_.load(); }
+  std::uint64_t unconvertible() const noexcept override { return unconvertible_.load(); }
+  std::string problem() const override;
 
  private:
   void capture();

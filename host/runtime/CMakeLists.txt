@@ -14,10 +14,15 @@ add_library(leash_runtime_lib STATIC runtime_config.cpp memory_store.cpp device_
 target_include_directories(leash_runtime_lib PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_runtime_lib
   PUBLIC leash_runtime_safety leash_yaml_fields leash_host_memory_file leash_can_drivers leash_hal_linux
-         leash_hal_v4l2 leash_telemetry leash_firmware
+         leash_telemetry leash_firmware
   PRIVATE leash_warnings)
 
 add_executable(leash_runtime runtime_main.cpp)
 target_link_libraries(leash_runtime PRIVATE leash_runtime_lib CLI11::CLI11 leash_warnings)
+# The V4L2 camera module is dlopen()ed, not linked (hal/linux/v4l2_camera_module.hpp): found through the RUNPATH,
+# in the build folder and, installed, in ../lib/leash beside bin/.
+add_dependencies(leash_runtime leash_v4l2_camera)
+set_target_properties(leash_runtime PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/hal/linux
+  INSTALL_RPATH "$ORIGIN/../lib/leash")
 # The CLI11 false positive of hal/can/CMakeLists.txt (CLI::detail::split inlined into main, GCC 12 at -O2).
 set_source_files_properties(runtime_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -169,8 +169,9 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
 
   devices->activate();
   LoopWatchdog watchdog([&devices] { devices->stop_motors(); },
-                        WatchdogParameters{.stall_after_s = 3.0 / config.control.rate_hz, .check_period_s = 0.02});
-  SafetySupervisor supervisor(SupervisorParameters{.stall_after_s = 3.0 / config.control.rate_hz});
+                        WatchdogParameters{.stall_after_s = config.control.stall_after_s, .check_period_s = 0.02});
+  SafetySupervisor supervisor(SupervisorParameters{.stall_after_s = config.control.stall_after_s,
+                                                   .recover_after_s = config.control.recover_after_s});
   ConditionReader conditions(config);
   telemetry::StreamSample sample;
   telemetry::EventDetector events;

@@ -7,11 +7,10 @@ RuntimeCamera::RuntimeCamera(const CameraConfig& config, const hal::Clock& clock
 std::string RuntimeCamera::open(hal::PanServo& pan_servo) {
   switch (config_.source) {
     case CameraSource::v4l2: {
-      v4l2_ = std::make_unique<hal::V4l2Camera>(config_.device, clock_);
-      v4l2_->attach_pan_servo(pan_servo);
-      const std::string problem = v4l2_->open();
-      if (!problem.empty()) return problem;
-      active_ = v4l2_.get();
+      if (std::string problem = v4l2_.load(config_.device, clock_); !problem.empty()) return problem;
+      v4l2_.camera()->attach_pan_servo(pan_servo);
+      if (std::string problem = v4l2_.camera()->open(); !problem.empty()) return problem;
+      active_ = v4l2_.camera();
       return {};
     }
     case CameraSource::shared_frame:
@@ -34,15 +33,15 @@ Sample<CameraFrame> RuntimeCamera::read() noexcept {
 }
 
 std::string RuntimeCamera::problem() const {
-  if (v4l2_) return v4l2_->problem();
+  if (v4l2_.camera() != nullptr) return v4l2_.camera()->problem();
   if (shared_frame_) return shared_frame_->problem();
   return {};
 }
 
 std::string RuntimeCamera::report() const {
-  if (v4l2_) {
-    return "camera_frames=" + std::to_string(v4l2_->captured()) +
-           "\ncamera_unconvertible=" + std::to_string(v4l2_->unconvertible()) + "\n";
+  if (v4l2_.camera() != nullptr) {
+    return "camera_frames=" + std::to_string(v4l2_.camera()->captured()) +
+           "\ncamera_unconvertible=" + std::to_string(v4l2_.camera()->unconvertible()) + "\n";
   }
   if (shared_frame_) {
     const auto& counters = shared_frame_->counters();

@@ -8,7 +8,7 @@
 #include "hal/camera.hpp"
 #include "hal/clock.hpp"
 #include "hal/linux/shared_frame_camera.hpp"
-#include "hal/linux/v4l2_camera.hpp"
+#include "hal/linux/v4l2_camera_module.hpp"
 #include "hal/pan_servo.hpp"
 #include "host/runtime/runtime_config.hpp"
 #include "host/runtime/synthetic_camera.hpp"
@@ -30,7 +30,7 @@ class RuntimeCamera final : public hal::Camera {
  private:
   CameraConfig config_;
   const hal::Clock& clock_;
-  std::unique_ptr<hal::V4l2Camera> v4l2_;
+  hal::LoadedV4l2Camera v4l2_;
   std::unique_ptr<hal::SharedFrameCamera> shared_frame_;
   std::unique_ptr<SyntheticCamera> synthetic_;
   hal::Camera* active_ = nullptr;

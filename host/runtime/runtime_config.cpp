@@ -87,13 +87,20 @@ void read_camera(const Field& field, CameraConfig& out) {
 }
 
 void read_control(const Field& field, ControlConfig& out) {
-  const Mapping control(field, {"rate_hz", "realtime_priority", "lock_memory", "check_timeout_s", "teaching"});
+  const Mapping control(field, {"rate_hz", "realtime_priority", "lock_memory", "check_timeout_s", "stall_after_s",
+                                "recover_after_s", "teaching"});
   optional_within(control, "rate_hz", 1.0F, 200.0F, out.rate_hz);
   if (const auto priority = control.optional("realtime_priority")) {
     out.realtime_priority = static_cast<int>(config::read_integer(*priority, 0, 99));
   }
   optional_bool(control, "lock_memory", out.lock_memory);
   optional_within(control, "check_timeout_s", 0.1F, 60.0F, out.check_timeout_s);
+  optional_within(control, "stall_after_s", 0.02F, 5.0F, out.stall_after_s);
+  if (out.stall_after_s <= 1.0 / out.rate_hz) {
+    reject(control.optional("stall_after_s").value_or(field),
+           "must be longer than one control period (" + number_text(static_cast<float>(1.0 / out.rate_hz)) + " s)");
+  }
+  optional_within(control, "recover_after_s", 0.0F, 10.0F, out.recover_after_s);
   optional_bool(control, "teaching", out.teaching);
 }
 

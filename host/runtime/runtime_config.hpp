@@ -30,6 +30,10 @@ struct ControlConfig {
   int realtime_priority = 50;       ///< SCHED_FIFO priority of the control thread; 0: do not ask for it
   bool lock_memory = true;          ///< mlockall(MCL_CURRENT | MCL_FUTURE)
   double check_timeout_s = 3.0;     ///< every device's first sample must be ok within this
+  /// A loop this late is stalled: the watchdog stops the motors and the supervisor latches (SafetySupervisor).
+  double stall_after_s = 0.15;
+  /// Sensors (and a lost joystick) good again this long before the supervisor lets the robot drive.
+  double recover_after_s = 0.5;
   /// Teaching session: the teacher's joystick is required, and losing it stops the robot (SafetySupervisor).
   bool teaching = false;
 };

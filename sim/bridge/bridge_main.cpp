@@ -38,6 +38,8 @@ struct Options {
   std::string scenario = "circuit";
   int rounds = 1;
   double max_s = 0.0;
+  /// Goes on this long after the rounds (or until SIGTERM), so the controller side's shutdown is seen on the bus.
+  double linger_s = 0.0;
   double loop_period_s = 0.001;
   bridge::CanBridgeParameters bridge;
 };
@@ -85,8 +87,12 @@ void write_report(std::FILE* out, const bridge::CanBridge& sim_bridge, const can
                1e3 * loop.max_s);
   for (leash::WheelSide side : {leash::WheelSide::left, leash::WheelSide::right}) {
     const auto& axis = sim_bridge.axis(side).counters();
-    std::fprintf(out, "%s_axis_commands=%llu\n", side == leash::WheelSide::left ? "left" : "right",
-                 count{axis.commands});
+    const char* name = side == leash::WheelSide::left ? "left" : "right";
+    std::fprintf(out, "%s_axis_commands=%llu\n", name, count{axis.commands});
+    // The axis as the controller side left it: a stopped robot has set point 0 and state 1 (idle).
+    const auto& device = sim_bridge.axis(side);
+    std::fprintf(out, "%s_axis_state=%u\n%s_axis_setpoint_revps=%.3f\n", name,
+                 static_cast<unsigned>(device.state()), name, static_cast<double>(device.velocity_setpoint_revps()));
   }
   const auto& io = sim_bridge.io_node();
   std::fprintf(out, "io_heartbeats=%llu\ncompass_frames=%llu\nultrasonic_frames=%llu\npan_status_frames=%llu\n",
@@ -122,9 +128,14 @@ int run(const Options& options, const leash::sim::WorldDescription& world) {
   std::size_t rounds_printed = 0;
   LoopTimes loop;
   double now_s = start_s;
-  while (g_stop == 0 && sim_bridge.rounds().size() < static_cast<std::size_t>(options.rounds)) {
+  double rounds_done_s = -1.0;  ///< when the last round was completed
+  while (g_stop == 0) {
     now_s = clock.now_s();
     if (options.max_s > 0.0 && now_s - start_s >= options.max_s) break;
+    if (sim_bridge.rounds().size() >= static_cast<std::size_t>(options.rounds)) {
+      if (rounds_done_s < 0.0) rounds_done_s = now_s;
+      if (now_s - rounds_done_s >= options.linger_s) break;
+    }
     bus.poll(now_s);
     sim_bridge.step(now_s);
     const double loop_s = clock.now_s() - now_s;
@@ -167,6 +178,9 @@ int main(int argc, char** argv) {
   app.add_option("--report", options.report, "also write the report (key=value lines) to this file");
   app.add_option("--rounds", options.rounds, "stop after this many completed laps (default 1)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--linger-s", options.linger_s,
+                 "after the rounds, go on this long or until SIGTERM, then report the axes' last state (default 0)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--max-s", options.max_s, "stop after this much wall time; 0: no limit (default)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--radius-m", parameters.circuit.radius_m, "circuit radius around the room's centre (default 1.2)")

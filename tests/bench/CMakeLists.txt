@@ -31,3 +31,8 @@ target_include_directories(bench_telemetry PRIVATE ${LEASH_SOURCE_ROOT})
 add_test(NAME bench_telemetry COMMAND bench_telemetry --dds-config ${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml
   --domain-id 120 --seconds-at-20hz 5)
 set_tests_properties(bench_telemetry PROPERTIES LABELS bench TIMEOUT 120)
+
+# leash_runtime's control-loop period jitter over 60 s at 20 Hz with telemetry on (in-memory devices): printed.
+add_test(NAME bench_runtime_jitter COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_runtime_jitter.sh
+  $<TARGET_FILE:leash_runtime> ${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml 60 50)
+set_tests_properties(bench_runtime_jitter PROPERTIES LABELS bench TIMEOUT 150)

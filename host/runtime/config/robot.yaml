@@ -21,6 +21,8 @@ control:
   realtime_priority: 50 # SCHED_FIFO; 0: do not ask
   lock_memory: true
   check_timeout_s: 3
+  stall_after_s: 0.15   # a loop this late: the watchdog stops the motors, the supervisor latches until SIGUSR2
+  recover_after_s: 0.5  # sensors good this long before driving again
   teaching: false       # true while a teacher teaches: losing the joystick then stops the robot
 
 controller:

@@ -1,0 +1,143 @@
+#!/bin/sh
+# leash_runtime on vcan0 against leash_sim_bridge (docs/runtime.md), in two tests of the same boot, this one script
+# registered twice (its name says which phase it is):
+#   runtime_teach      the simulated teacher teaches one lap of the circuit; SIGTERM stops the motors (the
+#                      bridge's axes are left idle at zero velocity as the runtime exits) and saves the memory
+#   runtime_reproduce  leash_runtime restarts with the memory it saved, loads it, and the robot goes round the
+#                      circuit again from it; the teacher still watches and corrects where the robot strays, and
+#                      the corrections of both laps are printed
+# Two tests, not one: a lap is about 28 s at real time, and two do not fit in the guest's 60 s per test. Bounded:
+# the bridge's --max-s 45, the waits below, the guest's cap.
+dir=/tmp/runtime
+frames=/tmp/leash-camera-runtime
+mkdir -p "$dir"
+
+fail() {
+  echo "FAIL: $*"
+  for file in "$dir"/bridge_out.txt "$dir"/runtime_out.txt; do
+    [ -f "$file" ] && { echo "--- $file"; cat "$file"; }
+  done
+  [ -n "$runtime" ] && kill -KILL "$runtime" 2> /dev/null
+  [ -n "$bridge" ] && kill -KILL "$bridge" 2> /dev/null
+  exit 1
+}
+value() {  # value FILE KEY: the number after KEY= in FILE
+  sed -n "s/^$2=//p" "$1" | head -1
+}
+expect() {  # expect FILE KEY VALUE
+  v=$(value "$1" "$2")
+  [ "$v" = "$3" ] || fail "$2=$v in $1, expected $3"
+}
+at_least() {  # at_least FILE KEY MIN
+  v=$(value "$1" "$2")
+  [ -n "$v" ] || fail "$2 missing from $1"
+  awk -v v="$v" -v m="$3" 'BEGIN { exit !(v + 0 >= m + 0) }' || fail "$2=$v, expected at least $3"
+}
+wait_for() {  # wait_for FILE TEXT SECONDS PID: until TEXT is in FILE, the process PID ends, or SECONDS pass
+  i=0
+  while [ "$i" -lt $(($3 * 10)) ]; do
+    grep -q "$2" "$1" 2> /dev/null && return 0
+    kill -0 "$4" 2> /dev/null || return 1
+    sleep 0.1
+    i=$((i + 1))
+  done
+  return 1
+}
+
+# The robot's config, with the bridge's frame file for a camera. No SCHED_FIFO: the VM has one vCPU, and the bridge
+# (the robot's hardware here) must not wait behind the controller. stall_after_s 1.0: on that one vCPU the bridge's
+# renderer holds the runtime off for up to 0.4 s (docs/can/bridge.md), which would latch loop_stalled.
+cat > "$dir/robot.yaml" << EOF2
+version: 1
+devices: can
+can:
+  interface: vcan0
+camera:
+  source: shared_frame
+  frame_file: $frames
+control:
+  rate_hz: 20
+  realtime_priority: 0
+  lock_memory: false
+  check_timeout_s: 10
+  stall_after_s: 1.0
+memory:
+  file: $dir/memory.leash
+  autosave_period_s: 5
+EOF2
+
+# start_pair LINGER_S: the bridge (one lap of the 0.6 m circuit, at most 45 s), then the runtime once the frame
+# file is there.
+start_pair() {
+  rm -f "$frames"
+  leash_sim_bridge --interface vcan0 --frames "$frames" --rounds 1 --radius-m 0.6 --max-s 45 --linger-s "$1" \
+    --report "$dir/bridge_report.txt" > "$dir/bridge_out.txt" 2>&1 &
+  bridge=$!
+  wait_for "$dir/bridge_out.txt" "frames in" 10 "$bridge" || fail "the bridge did not start"
+  leash_runtime run --config "$dir/robot.yaml" > "$dir/runtime_out.txt" 2>&1 &
+  runtime=$!
+  wait_for "$dir/runtime_out.txt" "running at" 15 "$runtime" || fail "the runtime did not start"
+}
+
+# stop_pair: SIGTERM to the runtime, which must exit 0; then to the bridge, whose report then shows what the
+# runtime last told the axes.
+stop_pair() {
+  kill -TERM "$runtime"
+  wait "$runtime"
+  runtime_rc=$?
+  runtime=
+  kill -TERM "$bridge" 2> /dev/null
+  wait "$bridge"
+  bridge_rc=$?
+  bridge=
+  cat "$dir/bridge_out.txt" "$dir/runtime_out.txt"
+  [ "$runtime_rc" = 0 ] || fail "runtime exit code $runtime_rc"
+  [ "$bridge_rc" = 0 ] || fail "bridge exit code $bridge_rc: no lap within --max-s"
+}
+
+teach() {
+  rm -f "$dir/memory.leash"
+
+  start_pair 20
+  grep -q "starting with an empty memory" "$dir/runtime_out.txt" || fail "the runtime did not start empty"
+  wait_for "$dir/bridge_out.txt" "round 1 (object none) completed" 45 "$bridge" || fail "no lap within 45 s"
+  stop_pair
+
+  # The lap was taught, and the runtime's last word to both axes was zero velocity, then idle (AxisState 1).
+  at_least "$dir/bridge_report.txt" rounds_completed 1
+  at_least "$dir/bridge_report.txt" corrections 1
+  for side in left right; do
+    expect "$dir/bridge_report.txt" ${side}_axis_state 1
+    expect "$dir/bridge_report.txt" ${side}_axis_setpoint_revps 0.000
+  done
+  at_least "$dir/runtime_out.txt" place_cells 1
+  expect "$dir/runtime_out.txt" save_failures 0
+  [ "$(value "$dir/runtime_out.txt" bus_rx_decode_errors)" = 0 ] || fail "the runtime refused frames"
+  stopped=$(grep -n "motors stopped (zero velocity, then idle)" "$dir/runtime_out.txt" | cut -d: -f1)
+  saved=$(grep -n "memory: saved" "$dir/runtime_out.txt" | cut -d: -f1)
+  [ -n "$stopped" ] && [ -n "$saved" ] && [ "$stopped" -lt "$saved" ] || fail "the motors were not stopped before the save"
+  value "$dir/runtime_out.txt" place_cells > "$dir/taught_place_cells"
+  value "$dir/bridge_report.txt" corrections > "$dir/taught_corrections"
+  echo "runtime_teach: ok: $(cat "$dir/taught_place_cells") place cells, $(cat "$dir/taught_corrections") corrections"
+}
+
+reproduce() {
+  [ -s "$dir/memory.leash" ] || fail "no memory saved by runtime_teach"
+  taught=$(cat "$dir/taught_place_cells")
+
+  start_pair 0
+  grep -q "memory: loaded $dir/memory.leash: $taught place cells" "$dir/runtime_out.txt" ||
+    fail "the runtime did not load the $taught place cells saved"
+  wait_for "$dir/bridge_out.txt" "round 1 (object none) completed" 45 "$bridge" || fail "no lap within 45 s"
+  stop_pair
+  at_least "$dir/bridge_report.txt" rounds_completed 1
+  at_least "$dir/runtime_out.txt" place_cells "$taught"
+  echo "runtime_reproduce: ok: lap with $(value "$dir/bridge_report.txt" corrections) corrections" \
+    "(teaching: $(cat "$dir/taught_corrections")), place cells $taught -> $(value "$dir/runtime_out.txt" place_cells)"
+}
+
+case "$(basename "$0")" in
+  runtime_teach) teach ;;
+  runtime_reproduce) reproduce ;;
+  *) fail "run as runtime_teach or runtime_reproduce, not $0" ;;
+esac
