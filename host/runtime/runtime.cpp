@@ -30,6 +30,7 @@ void say(std::FILE* out, const std::string& line) {
 /// What the loop counted, for the exit report.
 struct LoopCounters {
   std::uint64_t steps = 0;
+  std::uint64_t taught_steps = 0;  ///< the teacher was correcting (the controller's own view of the joystick)
   std::array<std::uint64_t, 6> supervisor_steps{};  ///< per SupervisorState
   std::uint64_t saves_requested = 0;
   std::uint64_t telemetry_dropped = 0;
@@ -139,7 +140,7 @@ void print_report(const LoopCounters& loop, const LoopTimer& timer, const Runtim
   }
   const auto& network = controller.navigator().network();
   std::printf("place_cells=%zu\ncontexts=%zu\n", network.place_cells.size(), network.contexts.size());
-  std::printf("corrections=%u\n", controller.navigator().state().counters.corrections);
+  std::printf("taught_steps=%llu\n", count{loop.taught_steps});
   std::printf("autosaves=%llu\nsave_failures=%llu\ntelemetry_dropped=%llu\n", count{saver.saves()},
               count{saver.failures()}, count{loop.telemetry_dropped});
   std::printf("%s", devices.report().c_str());
@@ -207,6 +208,7 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
     last_step_s = clock.now_s();
     ++loop.steps;
     ++loop.supervisor_steps[static_cast<std::size_t>(verdict.state)];
+    if (controller->navigator().state().interaction) ++loop.taught_steps;
 
     if (publisher) {
       telemetry::fill_stream_sample(controller->navigator(), snapshot, command, config.controller.drive, sample);

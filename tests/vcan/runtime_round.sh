@@ -47,6 +47,8 @@ wait_for() {  # wait_for FILE TEXT SECONDS PID: until TEXT is in FILE, the proce
 # The robot's config, with the bridge's frame file for a camera. No SCHED_FIFO: the VM has one vCPU, and the bridge
 # (the robot's hardware here) must not wait behind the controller. stall_after_s 1.0: on that one vCPU the bridge's
 # renderer holds the runtime off for up to 0.4 s (docs/can/bridge.md), which would latch loop_stalled.
+# recover_after_s 0.1: there too, about one step in six finds a compass or wheel frame late (stale), and the
+# default 0.5 s of good samples before driving again left the robot standing half the time (a lap not done in 45 s).
 cat > "$dir/robot.yaml" << EOF2
 version: 1
 devices: can
@@ -61,6 +63,7 @@ control:
   lock_memory: false
   check_timeout_s: 10
   stall_after_s: 1.0
+  recover_after_s: 0.1
 memory:
   file: $dir/memory.leash
   autosave_period_s: 5
@@ -69,7 +72,9 @@ EOF2
 # start_pair LINGER_S: the bridge (one lap of the 0.6 m circuit, at most 45 s), then the runtime once the frame
 # file is there.
 start_pair() {
-  rm -f "$frames"
+  # The last run's outputs go first: a background job truncates its file only once it runs, and the waits below
+  # must not read the previous run's lines.
+  rm -f "$frames" "$dir/bridge_out.txt" "$dir/runtime_out.txt" "$dir/bridge_report.txt"
   leash_sim_bridge --interface vcan0 --frames "$frames" --rounds 1 --radius-m 0.6 --max-s 45 --linger-s "$1" \
     --report "$dir/bridge_report.txt" > "$dir/bridge_out.txt" 2>&1 &
   bridge=$!
@@ -111,6 +116,7 @@ teach() {
     expect "$dir/bridge_report.txt" ${side}_axis_setpoint_revps 0.000
   done
   at_least "$dir/runtime_out.txt" place_cells 1
+  at_least "$dir/runtime_out.txt" taught_steps 1
   expect "$dir/runtime_out.txt" save_failures 0
   [ "$(value "$dir/runtime_out.txt" bus_rx_decode_errors)" = 0 ] || fail "the runtime refused frames"
   stopped=$(grep -n "motors stopped (zero velocity, then idle)" "$dir/runtime_out.txt" | cut -d: -f1)
