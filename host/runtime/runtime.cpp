@@ -1,5 +1,6 @@
 #include "host/runtime/runtime.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -31,6 +32,8 @@ void say(std::FILE* out, const std::string& line) {
 struct LoopCounters {
   std::uint64_t steps = 0;
   std::uint64_t taught_steps = 0;  ///< the teacher was correcting (the controller's own view of the joystick)
+  double total_step_s = 0.0;        ///< read, step, apply and flush, summed: the work, not the sleep
+  double max_step_s = 0.0;
   std::array<std::uint64_t, 6> supervisor_steps{};  ///< per SupervisorState
   std::uint64_t saves_requested = 0;
   std::uint64_t telemetry_dropped = 0;
@@ -132,6 +135,8 @@ void print_report(const LoopCounters& loop, const LoopTimer& timer, const Runtim
   using count = unsigned long long;
   const PeriodStatistics periods = timer.statistics();
   std::printf("steps=%llu\noverruns=%llu\n", count{loop.steps}, count{timer.overruns()});
+  std::printf("step_mean_ms=%.3f\nstep_max_ms=%.3f\n",
+              loop.steps == 0 ? 0.0 : 1e3 * loop.total_step_s / static_cast<double>(loop.steps), 1e3 * loop.max_step_s);
   std::printf("period_median_ms=%.3f\nperiod_p99_ms=%.3f\nperiod_max_ms=%.3f\nperiod_min_ms=%.3f\n",
               1e3 * periods.median_s, 1e3 * periods.p99_s, 1e3 * periods.max_s, 1e3 * periods.min_s);
   for (std::size_t state = 0; state < loop.supervisor_steps.size(); ++state) {
@@ -206,6 +211,8 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
     devices->poll(clock.now_s());  // the commands go on the wire now, not at the next step
     watchdog.kick();
     last_step_s = clock.now_s();
+    loop.total_step_s += last_step_s - now_s;
+    loop.max_step_s = std::max(loop.max_step_s, last_step_s - now_s);
     ++loop.steps;
     ++loop.supervisor_steps[static_cast<std::size_t>(verdict.state)];
     if (controller->navigator().state().interaction) ++loop.taught_steps;

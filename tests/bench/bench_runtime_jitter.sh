@@ -34,5 +34,6 @@ value() { sed -n "s/^$1=//p" "$dir/out.txt"; }
 grep "realtime:" "$dir/out.txt"
 echo "bench_runtime_jitter: ${seconds} s at 20 Hz, telemetry on: $(value steps) steps, period median" \
   "$(value period_median_ms) ms, p99 $(value period_p99_ms) ms, max $(value period_max_ms) ms," \
-  "min $(value period_min_ms) ms, overruns $(value overruns), telemetry drops $(value telemetry_dropped)," \
+  "min $(value period_min_ms) ms, overruns $(value overruns); step mean $(value step_mean_ms) ms, max" \
+  "$(value step_max_ms) ms; telemetry drops $(value telemetry_dropped)," \
   "autosaves $(value autosaves)"
