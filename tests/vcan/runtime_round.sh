@@ -103,8 +103,21 @@ stop_pair() {
 teach() {
   rm -f "$dir/memory.leash"
 
+  # A missing interface is named, and nothing starts.
+  sed 's/interface: vcan0/interface: can7/' "$dir/robot.yaml" > "$dir/missing.yaml"
+  leash_runtime run --config "$dir/missing.yaml" > "$dir/missing_out.txt" 2>&1
+  rc=$?
+  [ "$rc" = 1 ] || fail "leash_runtime on a missing interface: exit code $rc, expected 1"
+  grep -q "configure: can can7" "$dir/missing_out.txt" || fail "missing interface: $(cat "$dir/missing_out.txt")"
+
   start_pair 20
   grep -q "starting with an empty memory" "$dir/runtime_out.txt" || fail "the runtime did not start empty"
+  # check beside the running runtime (it only listens): every device of the bus and the camera ok.
+  leash_runtime check --config "$dir/robot.yaml" > "$dir/check_out.txt" 2>&1 || fail "check: $(cat "$dir/check_out.txt")"
+  cat "$dir/check_out.txt"
+  for device in io_node compass pan_servo ultrasonic gripper wheels joystick camera; do
+    grep -q "^$device  *ok " "$dir/check_out.txt" || fail "check: $device not ok"
+  done
   wait_for "$dir/bridge_out.txt" "round 1 (object none) completed" 45 "$bridge" || fail "no lap within 45 s"
   stop_pair
 
