@@ -9,3 +9,4 @@ leash_add_test(test_memory_store LABEL unit SOURCES test_memory_store.cpp LIBRAR
 leash_add_test(test_runtime_process LABEL unit SOURCES test_runtime_process.cpp LIBRARIES leash_runtime_lib)
 target_compile_definitions(test_runtime_process PRIVATE LEASH_RUNTIME_EXE="$<TARGET_FILE:leash_runtime>")
 add_dependencies(test_runtime_process leash_runtime)
+leash_add_test(test_loop_timer LABEL unit SOURCES test_loop_timer.cpp LIBRARIES leash_runtime_lib)

@@ -29,6 +29,7 @@ namespace {
 struct ConfigOptions {
   std::string camera = "  source: synthetic\n";
   double autosave_period_s = 0.02;
+  bool teaching = false;
 };
 
 std::filesystem::path write_config(const TemporaryDirectory& directory, const ConfigOptions& options = {}) {
@@ -36,6 +37,7 @@ std::filesystem::path write_config(const TemporaryDirectory& directory, const Co
   std::ofstream out(path);
   out << "version: 1\ndevices: in_memory\ncamera:\n" << options.camera
       << "control:\n  rate_hz: 50\n  realtime_priority: 0\n  lock_memory: false\n  check_timeout_s: 2\n"
+      << "  teaching: " << (options.teaching ? "true" : "false") << "\n"
       << "memory:\n  file: " << (directory / "memory.leash").string()
       << "\n  autosave_period_s: " << options.autosave_period_s << "\n";
   return path;
@@ -145,6 +147,28 @@ TEST_CASE("SIGTERM stops the motors, zero velocity then idle, before the memory 
   CHECK(index_of(rest, "wheels_stops=0") < 0);
   auto loaded = std::make_unique<runtime::RuntimeNetwork>();
   CHECK(load_network(directory / "memory.leash", *loaded).ok());
+}
+
+TEST_CASE("The supervisor's verdict reaches the report: teaching without a joystick never drives") {
+  TemporaryDirectory directory;
+  for (const bool teaching : {false, true}) {
+    auto child = start_runtime("run", write_config(directory, {.autosave_period_s = 3600.0, .teaching = teaching}));
+    std::vector<std::string> lines;
+    REQUIRE(read_until(*child, "running at", lines, 10.0));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    REQUIRE(::kill(child->pid(), SIGTERM) == 0);
+    const std::vector<std::string> rest = read_all(*child, 10.0);
+    CHECK(child->wait(5.0) == 0);
+    INFO(joined(rest));
+    // The in-memory joystick is unplugged: fine without a teaching session, teacher_lost in one.
+    if (teaching) {
+      CHECK(index_of(rest, "supervisor_running_steps=0") >= 0);
+      CHECK(index_of(rest, "supervisor_teacher_lost_steps=0") < 0);
+    } else {
+      CHECK(index_of(rest, "supervisor_running_steps=0") < 0);
+      CHECK(index_of(rest, "supervisor_teacher_lost_steps=0") >= 0);
+    }
+  }
 }
 
 TEST_CASE("SIGUSR1 saves the memory at once") {
