@@ -1,7 +1,7 @@
 # Linux drivers of hal/ devices that are not on CAN. The bridge's camera frame file (shared_frame*): its writer is
 # the CAN bridge (sim/bridge), its reader a hal::Camera of the controller side; no Bullet, so the runtime links it.
-# And the loader of the V4L2 camera module (below).
-add_library(leash_hal_linux STATIC shared_frame.cpp shared_frame_camera.cpp v4l2_camera_module.cpp)
+# And the loader of the V4L2 camera module (below), and a host gamepad (evdev) as the teaching joystick.
+add_library(leash_hal_linux STATIC shared_frame.cpp shared_frame_camera.cpp v4l2_camera_module.cpp evdev_joystick.cpp)
 target_include_directories(leash_hal_linux PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_hal_linux PUBLIC leash_hal leash_firmware ${CMAKE_DL_LIBS} PRIVATE leash_warnings)
 

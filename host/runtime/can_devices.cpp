@@ -9,11 +9,21 @@ CanDevices::CanDevices(const RuntimeConfig& config, hal::Clock& clock)
       clock_(clock),
       camera_(config.camera, clock),
       robot_(bus_, clock, camera_, config.node_ids),
+      joystick_(config.joystick, clock, robot_.joystick),
+      io_{.clock = clock,
+          .compass = robot_.compass,
+          .pan_servo = robot_.pan_servo,
+          .ultrasonic = robot_.ultrasonic,
+          .gripper = robot_.gripper,
+          .wheels = robot_.wheels,
+          .joystick = joystick_.joystick(),
+          .camera = camera_},
       readings_(config.controller.safety.camera_timeout_s) {}
 
 std::string CanDevices::configure() {
   const hal::can::OpenResult opened = bus_.open(interface_.c_str());
   if (!opened.ok()) return "can " + interface_ + ": " + opened.message;
+  if (std::string problem = joystick_.open(); !problem.empty()) return problem;
   return camera_.open(robot_.pan_servo);
 }
 
@@ -21,7 +31,7 @@ std::vector<ProbeReading> CanDevices::probe(double now_s) {
   const SampleStatus node = robot_.heartbeat.status(now_s);
   readings_.record_extra("io_node", node, "uptime " + std::to_string(robot_.heartbeat.uptime_ms()) + " ms",
                          node == SampleStatus::stale ? -1.0 : 0.0);
-  return readings_.record(robot_.io.read_snapshot(), camera_.problem());
+  return readings_.record(io_.read_snapshot(), camera_.problem());
 }
 
 bool CanDevices::motor_error() const noexcept {

@@ -11,6 +11,7 @@
 #include "host/runtime/device_readings.hpp"
 #include "host/runtime/robot_devices.hpp"
 #include "host/runtime/runtime_camera.hpp"
+#include "host/runtime/runtime_joystick.hpp"
 
 namespace leash::runtime {
 
@@ -26,7 +27,7 @@ class CanDevices final : public RobotDevices {
   void hold_motors() noexcept override { robot_.wheels.command(0.0F, 0.0F); }
   bool motor_error() const noexcept override;
   void flush(double timeout_s) noexcept override;
-  hal::RobotIo& io() noexcept override { return robot_.io; }
+  hal::RobotIo& io() noexcept override { return io_; }
   std::string report() const override;
 
  private:
@@ -35,6 +36,8 @@ class CanDevices final : public RobotDevices {
   hal::can::SocketCanTransport bus_;
   RuntimeCamera camera_;
   hal::can::CanRobot robot_;
+  RuntimeJoystick joystick_;
+  hal::RobotIo io_;  ///< CanRobot's, with the joystick the config names
   DeviceReadings readings_;
 };
 

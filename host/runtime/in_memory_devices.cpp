@@ -11,6 +11,7 @@ InMemoryDevices::InMemoryDevices(const RuntimeConfig& config, hal::Clock& clock)
       gripper_(clock, GripperState{.width_m = config.controller.gripper.open_width_m, .holding = false}),
       wheels_(clock, WheelState{}),
       joystick_(clock, JoystickState{}),
+      teacher_joystick_(config.joystick, clock, joystick_),
       camera_(config.camera, clock),
       io_{.clock = clock,
           .compass = compass_,
@@ -18,9 +19,14 @@ InMemoryDevices::InMemoryDevices(const RuntimeConfig& config, hal::Clock& clock)
           .ultrasonic = ultrasonic_,
           .gripper = gripper_,
           .wheels = wheels_,
-          .joystick = joystick_,
+          .joystick = teacher_joystick_.joystick(),
           .camera = camera_},
       readings_(config.controller.safety.camera_timeout_s) {}
+
+std::string InMemoryDevices::configure() {
+  if (std::string problem = teacher_joystick_.open(); !problem.empty()) return problem;
+  return camera_.open(pan_servo_);
+}
 
 std::vector<ProbeReading> InMemoryDevices::probe(double /*now_s*/) {
   return readings_.record(io_.read_snapshot(), camera_.problem());

@@ -17,6 +17,7 @@
 #include "host/runtime/device_readings.hpp"
 #include "host/runtime/robot_devices.hpp"
 #include "host/runtime/runtime_camera.hpp"
+#include "host/runtime/runtime_joystick.hpp"
 
 namespace leash::runtime {
 
@@ -72,7 +73,7 @@ class InMemoryDevices final : public RobotDevices {
  public:
   InMemoryDevices(const RuntimeConfig& config, hal::Clock& clock);
 
-  std::string configure() override { return camera_.open(pan_servo_); }
+  std::string configure() override;
   void poll(double /*now_s*/) noexcept override {}
   std::vector<ProbeReading> probe(double now_s) override;
   void activate() noexcept override { wheels_.command(0.0F, 0.0F); }
@@ -91,6 +92,7 @@ class InMemoryDevices final : public RobotDevices {
   InMemoryGripper gripper_;
   InMemoryWheels wheels_;
   StillSensor<hal::Joystick, JoystickState> joystick_;
+  RuntimeJoystick teacher_joystick_;  ///< joystick_, or a gamepad through evdev
   RuntimeCamera camera_;
   hal::RobotIo io_;
   DeviceReadings readings_;

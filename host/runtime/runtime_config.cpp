@@ -3,6 +3,7 @@
 #include <exception>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "host/config/yaml_fields.hpp"
 #include "host/memory_file/read_file.hpp"
@@ -86,6 +87,36 @@ void read_camera(const Field& field, CameraConfig& out) {
   }
 }
 
+void read_joystick(const Field& field, JoystickConfig& out) {
+  const Mapping joystick(field, {"source", "device", "turn_axis_code", "invert_turn", "button_codes"});
+  const Field source = joystick.required("source");
+  const std::string name = config::read_text(source);
+  if (name == "can") {
+    out.source = JoystickSource::can;
+    for (const char* key : {"device", "turn_axis_code", "invert_turn", "button_codes"}) {
+      if (const auto unused = joystick.optional(key)) reject(*unused, "only for source evdev");
+    }
+    return;
+  }
+  if (name != "evdev") reject(source, "expected can or evdev, found '" + name + "'");
+  out.source = JoystickSource::evdev;
+  out.device = config::read_text(joystick.required("device"));
+  if (const auto code = joystick.optional("turn_axis_code")) {
+    out.evdev.turn_axis_code = static_cast<int>(config::read_integer(*code, 0, ABS_MAX));
+  }
+  optional_bool(joystick, "invert_turn", out.evdev.invert_turn);
+  if (const auto codes = joystick.optional("button_codes")) {
+    const std::vector<Field> elements = config::read_sequence(*codes);
+    if (elements.size() != out.evdev.button_codes.size()) {
+      reject(*codes, "expected 3 key codes (buttons 0, 1, 2: close small, close big, open), found " +
+                         std::to_string(elements.size()));
+    }
+    for (std::size_t i = 0; i < elements.size(); ++i) {
+      out.evdev.button_codes[i] = static_cast<int>(config::read_integer(elements[i], 0, KEY_MAX));
+    }
+  }
+}
+
 void read_control(const Field& field, ControlConfig& out) {
   const Mapping control(field, {"rate_hz", "realtime_priority", "lock_memory", "check_timeout_s", "stall_after_s",
                                 "recover_after_s", "teaching"});
@@ -145,7 +176,8 @@ void read_telemetry(const Field& field, TelemetryConfig& out) {
 
 RuntimeConfig read_runtime_config(const YAML::Node& root, const std::string& path) {
   const Mapping top({root, "", config::line_of(root, 1)},
-                    {"version", "devices", "can", "camera", "control", "controller", "memory", "telemetry"});
+                    {"version", "devices", "can", "camera", "joystick", "control", "controller", "memory",
+                     "telemetry"});
   const Field version = top.required("version");
   if (config::read_integer(version, 0, 1000) != kFormatVersion) {
     reject(version, "this runtime reads version " + std::to_string(kFormatVersion));
@@ -169,6 +201,7 @@ RuntimeConfig read_runtime_config(const YAML::Node& root, const std::string& pat
     read_can(*can, out);
   }
   read_camera(top.required("camera"), out.camera);
+  if (const auto joystick = top.optional("joystick")) read_joystick(*joystick, out.joystick);
   if (const auto control = top.optional("control")) read_control(*control, out.control);
   if (const auto controller = top.optional("controller")) read_controller(*controller, out.controller);
   read_memory(top.required("memory"), out.memory);
@@ -207,6 +240,8 @@ ConfigLoad load_config(const std::string& path) {
 }
 
 const char* to_string(DeviceBackend backend) { return backend == DeviceBackend::can ? "can" : "in_memory"; }
+const char* to_string(JoystickSource source) { return source == JoystickSource::can ? "can" : "evdev"; }
+
 const char* to_string(CameraSource source) {
   switch (source) {
     case CameraSource::v4l2: return "v4l2";

@@ -9,6 +9,7 @@
 
 #include "firmware/control/controller.hpp"
 #include "hal/can/codec/node_ids.hpp"
+#include "hal/linux/evdev_joystick.hpp"
 
 namespace leash::runtime {
 
@@ -23,6 +24,15 @@ struct CameraConfig {
   CameraSource source = CameraSource::v4l2;
   std::string device = "/dev/video0";               ///< v4l2
   std::string frame_file = "/dev/shm/leash-camera";  ///< shared_frame
+};
+
+/// The teacher's joystick: the IO node's (on CAN), or a host gamepad through evdev (hal/linux/evdev_joystick.hpp).
+enum class JoystickSource : std::uint8_t { can, evdev };
+
+struct JoystickConfig {
+  JoystickSource source = JoystickSource::can;
+  std::string device;  ///< evdev: /dev/input/eventN or /dev/input/by-id/...-event-joystick
+  hal::EvdevJoystickParameters evdev;
 };
 
 struct ControlConfig {
@@ -55,6 +65,7 @@ struct RuntimeConfig {
   std::string can_interface = "can0";
   hal::can::CanNodeIds node_ids;
   CameraConfig camera;
+  JoystickConfig joystick;
   ControlConfig control;
   /// The parameters a user tunes (the controller's own defaults otherwise); see parse_config for the keys.
   ControllerParameters controller;
@@ -75,5 +86,6 @@ ConfigLoad load_config(const std::string& path);
 
 const char* to_string(DeviceBackend backend);
 const char* to_string(CameraSource source);
+const char* to_string(JoystickSource source);
 
 }  // namespace leash::runtime

@@ -16,6 +16,14 @@ camera:
   source: v4l2          # v4l2, shared_frame (the CAN bridge's frame file) or synthetic
   device: /dev/video0
 
+joystick:
+  source: can           # the IO node's; evdev: a host gamepad, then give device (and optionally the codes below)
+  # source: evdev
+  # device: /dev/input/by-id/usb-Logitech_Gamepad-event-joystick
+  # turn_axis_code: 0   # ABS_X
+  # invert_turn: true   # stick left turns counter-clockwise
+  # button_codes: [304, 305, 308]   # buttons 0, 1, 2 (close small, close big, open): BTN_SOUTH, BTN_EAST, BTN_WEST
+
 control:
   rate_hz: 20
   realtime_priority: 50 # SCHED_FIFO; 0: do not ask

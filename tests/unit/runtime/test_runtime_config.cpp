@@ -3,6 +3,7 @@
 // and the key.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <string>
 
 #include "host/runtime/runtime_config.hpp"
@@ -163,6 +164,32 @@ TEST_CASE("With in-memory devices the can section may be left out") {
   REQUIRE(load.ok());
   CHECK(load.config.devices == DeviceBackend::in_memory);
   CHECK(error_of("version: 1\ndevices: ram\n") == "robot.yaml:2: devices: expected can or in_memory, found 'ram'");
+}
+
+TEST_CASE("A host gamepad through evdev is configured, and its keys belong to evdev only") {
+  const ConfigLoad load = parse_config(std::string(kMinimal) + R"(joystick:
+  source: evdev
+  device: /dev/input/event3
+  turn_axis_code: 3
+  invert_turn: false
+  button_codes: [304, 305, 307]
+)",
+                                       "robot.yaml");
+  INFO(load.error);
+  REQUIRE(load.ok());
+  CHECK(load.config.joystick.source == JoystickSource::evdev);
+  CHECK(load.config.joystick.device == "/dev/input/event3");
+  CHECK(load.config.joystick.evdev.turn_axis_code == 3);
+  CHECK_FALSE(load.config.joystick.evdev.invert_turn);
+  CHECK(load.config.joystick.evdev.button_codes == std::array<int, 3>{304, 305, 307});
+  CHECK(parse_config(kMinimal, "robot.yaml").config.joystick.source == JoystickSource::can);
+  CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: can\n  device: /dev/input/event3\n") ==
+        "robot.yaml:11: joystick.device: only for source evdev");
+  CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: evdev\n  device: d\n  button_codes: [304]\n") ==
+        "robot.yaml:12: joystick.button_codes: expected 3 key codes (buttons 0, 1, 2: close small, close big, open), "
+        "found 1");
+  CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: evdev\n") ==
+        "robot.yaml:9: joystick.device: missing required key");
 }
 
 TEST_CASE("A missing config file is an error naming it") {

@@ -28,6 +28,7 @@ namespace {
 
 struct ConfigOptions {
   std::string camera = "  source: synthetic\n";
+  std::string joystick{};  ///< the joystick section's lines, if any
   double autosave_period_s = 0.02;
   bool teaching = false;
 };
@@ -35,7 +36,9 @@ struct ConfigOptions {
 std::filesystem::path write_config(const TemporaryDirectory& directory, const ConfigOptions& options = {}) {
   const std::filesystem::path path = directory / "robot.yaml";
   std::ofstream out(path);
-  out << "version: 1\ndevices: in_memory\ncamera:\n" << options.camera
+  out << "version: 1\ndevices: in_memory\ncamera:\n" << options.camera;
+  if (!options.joystick.empty()) out << "joystick:\n" << options.joystick;
+  out
       << "control:\n  rate_hz: 50\n  realtime_priority: 0\n  lock_memory: false\n  check_timeout_s: 2\n"
       << "  teaching: " << (options.teaching ? "true" : "false") << "\n"
       << "memory:\n  file: " << (directory / "memory.leash").string()
@@ -234,6 +237,17 @@ TEST_CASE("check prints a status table of every device and exits 0 when all are 
     CHECK(lines[static_cast<std::size_t>(row)].find(" ok ") != std::string::npos);
   }
   CHECK(index_of(lines, "1.000 rad") > header);  // the in-memory compass's heading
+}
+
+TEST_CASE("A missing evdev gamepad is named and the robot does not start") {
+  TemporaryDirectory directory;
+  const std::filesystem::path config =
+      write_config(directory, {.joystick = "  source: evdev\n  device: /dev/input/event-leash-missing\n"});
+  auto child = start_runtime("run", config);
+  const std::vector<std::string> lines = read_all(*child, 10.0);
+  CHECK(child->wait(5.0) == 1);
+  INFO(joined(lines));
+  CHECK(index_of(lines, "configure: joystick /dev/input/event-leash-missing: no such device") >= 0);
 }
 
 TEST_CASE("check and run name a missing camera device and exit 1") {
