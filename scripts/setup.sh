@@ -18,7 +18,8 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-videoio-dev
   # Telemetry (host/telemetry, docs/telemetry.md): Cyclone DDS's C library and its IDL compiler idlc.
   cyclonedds-dev cyclonedds-tools
-  python3 python3-matplotlib python3-numpy python3-venv
+  # The figures (host/plots): matplotlib and numpy; yaml for the world file when plotting from a recording.
+  python3 python3-matplotlib python3-numpy python3-venv python3-yaml
   # The vcan VM (tests/vcan/vm, docs/vcan.md): the emulator, the guest's userland, can-utils for the guest and
   # for debugging, cpio to read the initramfs back in the harness's tests. The kernel itself is fetched by the
   # harness with apt-get download, into the build folder.

@@ -65,6 +65,7 @@ struct NavigatorState {
   GripperWidthClass gripper = GripperWidthClass::open;  ///< GS
   EvaluationResult evaluation;
   int recruited_place_cell = kNone;    ///< the couple recruited this step
+  std::uint32_t inhibited_in_active = 0;  ///< how many place cells the active context inhibits (0: none active)
   bool panorama_updated = false;
   RecruitmentCounters counters;
   Motion motion;
@@ -119,6 +120,10 @@ class Navigator {
 
     if (teacher.interaction && recruitment_wanted()) recruit_couple(heading_rad);
     network_.couples.follow_heading(heading_rad, interaction_ended);
+    const int active = state_.evaluation.context.active;
+    state_.inhibited_in_active =
+        active == kNone ? 0U
+                        : static_cast<std::uint32_t>(network_.inhibition.inhibited_count(static_cast<std::size_t>(active)));
 
     state_.motion.forward_mps = obstacle_limited_speed(in.range_m, parameters_.heading);
     if (teacher.interaction) {

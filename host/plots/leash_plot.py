@@ -1,7 +1,10 @@
 #!/usr/bin/python3
-"""Draw the paper's figures (Fig. 5, 6, 7 and a place field) from one SIL run's data file.
+"""Draw the paper's figures (Fig. 5, 6, 7 and a place field) from one SIL run's data file, or Fig. 5 and 6 from
+a telemetry recording of a simulated run (host/plots/recording.py says how it is read).
 
     /usr/bin/python3 host/plots/leash_plot.py RUN_DATA.json --out DIR
+    /usr/bin/python3 host/plots/leash_plot.py --recording REC.jsonl --world WORLD.yaml --scenario S \
+        [--reproduction-after-s T] --out DIR
 
 The input format is documented field by field in docs/figures.md. The tool checks the whole file before it
 draws anything, so a simulator bug shows up as one message naming the offending key (exit code 2) and no
@@ -27,6 +30,8 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon, Rectangle
 from matplotlib.ticker import MaxNLocator
+
+from recording import RecordingError, run_data_from_recording
 
 # Headless: CI and the simulator's host have no display. Figures are built without pyplot, so nothing above has
 # picked a backend yet.
@@ -585,13 +590,28 @@ def write_figures(figures: dict[str, Figure], out_dir: Path) -> list[Path]:
 
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="leash_plot",
-                                     description="Draw the paper's figures from a SIL run's data file.")
-    parser.add_argument("run_data", type=Path, help="the run's data file (JSON, see docs/figures.md)")
+                                     description="Draw the paper's figures from a SIL run's data file or from a "
+                                                 "telemetry recording.")
+    parser.add_argument("run_data", type=Path, nargs="?", help="the run's data file (JSON, see docs/figures.md)")
+    parser.add_argument("--recording", type=Path, help="a leash_telemetry record file instead of a run's data file")
+    parser.add_argument("--world", type=Path, help="with --recording: the world file the simulator ran")
+    parser.add_argument("--scenario", choices=SCENARIOS, help="with --recording: the scenario it ran")
+    parser.add_argument("--seed", type=int, default=0, help="with --recording: its seed, for the titles")
+    parser.add_argument("--reproduction-after-s", type=float,
+                        help="with --recording: simulated time at which reproduction started (none: all learning)")
     parser.add_argument("--out", type=Path, required=True, help="folder for the PNG figures (created if missing)")
     args = parser.parse_args(argv)
+    if (args.run_data is None) == (args.recording is None):
+        parser.error("give either a run's data file or --recording")
+    if args.recording is not None and (args.world is None or args.scenario is None):
+        parser.error("--recording needs --world and --scenario")
     try:
-        run = load_run_data(args.run_data)
-    except RunDataError as error:
+        if args.recording is not None:
+            run = parse_run_data(run_data_from_recording(args.recording, args.world, args.scenario, args.seed,
+                                                         args.reproduction_after_s))
+        else:
+            run = load_run_data(args.run_data)
+    except (RunDataError, RecordingError) as error:
         print(f"leash_plot: error: {error}", file=sys.stderr)
         return 2
     try:

@@ -25,6 +25,7 @@ void fill_stream_sample(const NavigatorState& state, std::span<const float> acti
   model.heading_rad = state.heading_rad;
   model.active_context = state.evaluation.context.active;
   model.recognised_context = state.evaluation.context.recognised;
+  model.active_context_inhibits = state.inhibited_in_active;
   model.interaction = state.interaction;
   model.obstacle_ahead = state.obstacle_ahead;
   model.gripper = static_cast<std::uint8_t>(state.gripper);

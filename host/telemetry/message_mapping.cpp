@@ -44,6 +44,7 @@ void map_stream(StreamSample& sample, char* frame_id, const RangeSensorInfo& ran
   m.heading = model.heading_rad;
   m.active_context = model.active_context;
   m.recognised_context = model.recognised_context;
+  m.active_context_inhibits = model.active_context_inhibits;
   m.interaction = model.interaction;
   m.obstacle_ahead = model.obstacle_ahead;
   m.gripper = model.gripper;

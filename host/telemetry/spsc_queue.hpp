@@ -35,6 +35,10 @@ class SpscQueue {
   }
 
   bool empty() const { return head_.load(std::memory_order_acquire) == tail_.load(std::memory_order_acquire); }
+  /// Producer side: the next try_push would fail.
+  bool full() const {
+    return head_.load(std::memory_order_relaxed) - tail_.load(std::memory_order_acquire) == Capacity;
+  }
   static constexpr std::size_t capacity() { return Capacity; }
 
  private:

@@ -67,6 +67,9 @@ class TelemetryPublisher {
   PublisherStats stats() const;
   /// How many readers the writer of `topic` has matched (for tests and tools that wait for subscribers).
   std::uint32_t matched_readers(Topic topic) const;
+  /// Control thread: the stream ring is full, so publish(stream) would drop. A producer that owns its clock (the
+  /// simulator) may wait for room instead; a robot's control loop never does.
+  bool streams_full() const { return streams_->full(); }
   /// Blocks until `publish()`ed samples have all been written, or timeout_s passes; true when drained.
   bool wait_until_drained(double timeout_s) const;
 

@@ -40,6 +40,7 @@ struct ModelSample {
   float heading_rad = 0.0F;
   std::int32_t active_context = kNoIndex;
   std::int32_t recognised_context = kNoIndex;
+  std::uint32_t active_context_inhibits = 0;
   bool interaction = false;
   bool obstacle_ahead = false;
   std::uint8_t gripper = 0;  ///< GripperWidthClass: 0 open, 1 small, 2 big

@@ -6,7 +6,8 @@
 // reproduces it for --reproduce rounds, then writes out/result.json and out/run-data.json (plot it with
 // host/plots/leash_plot.py), with the attraction basins (--basins) and a place-field measurement (--place-field).
 // --telemetry publishes every control step and the learning events over DDS (--domain-id, --dds-config;
-// docs/telemetry.md).
+// docs/telemetry.md); faster than real time it waits for the publisher rather than drop a sample, and
+// --wait-for-subscribers S lets a recorder started beside it join before the first step.
 // Exit code: 0 learned and reproduced without a correction, 1 not, 2 bad arguments or world file.
 
 #include <CLI/CLI.hpp>
@@ -45,6 +46,7 @@ struct Options {
   std::string trace;
   bool telemetry = false;
   leash::telemetry::ParticipantParameters dds;
+  double wait_for_subscribers_s = 0.0;
 };
 
 /// Learning ends when the last `clean` rounds of every object kind seen needed no correction.
@@ -107,6 +109,9 @@ int main(int argc, char** argv) {
   app.add_option("--domain-id", options.dds.domain_id, "DDS domain id of --telemetry")->check(CLI::Range(0, 232));
   app.add_option("--dds-config", options.dds.config_file, "Cyclone DDS config file of --telemetry (host/telemetry/cyclonedds-loopback.xml: this machine only)")
       ->check(CLI::ExistingFile);
+  app.add_option("--wait-for-subscribers", options.wait_for_subscribers_s,
+                 "with --telemetry: wait up to S seconds for a subscriber on every topic before the run starts")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
 
   const WorldLoad world = load_world_file(options.world);
@@ -148,9 +153,15 @@ int main(int argc, char** argv) {
   std::unique_ptr<SilTelemetry> telemetry;
   if (options.telemetry) {
     try {
-      leash::telemetry::PublisherParameters publisher;
-      publisher.participant = options.dds;
-      telemetry = std::make_unique<SilTelemetry>(publisher);
+      SilTelemetryParameters telemetry_parameters;
+      telemetry_parameters.publisher.participant = options.dds;
+      telemetry_parameters.lossless = !options.realtime;
+      telemetry_parameters.wait_for_subscribers_s = options.wait_for_subscribers_s;
+      telemetry = std::make_unique<SilTelemetry>(telemetry_parameters);
+      if (options.wait_for_subscribers_s > 0.0 && !telemetry->subscribers_found()) {
+        std::fprintf(stderr, "leash_sil: telemetry: no subscriber on every topic within %.1f s; running anyway\n",
+                     options.wait_for_subscribers_s);
+      }
     } catch (const std::exception& failure) {
       std::fprintf(stderr, "leash_sil: telemetry: %s\n", failure.what());
       return 2;

@@ -1,6 +1,34 @@
 #include "sim/apps/sil_telemetry.hpp"
 
+#include <chrono>
+#include <thread>
+
 namespace leash::sim {
+
+namespace {
+
+/// How long a lossless step waits for the publisher thread at most: it drains every 2 ms, so only a stuck DDS
+/// write takes this long, and the sample is then dropped (and counted) rather than the run hung.
+constexpr double kMaxRoomWait_s = 1.0;
+
+bool every_topic_matched(const telemetry::TelemetryPublisher& publisher) {
+  for (const telemetry::TopicInfo& info : telemetry::topics()) {
+    if (publisher.matched_readers(info.topic) == 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+SilTelemetry::SilTelemetry(const SilTelemetryParameters& parameters)
+    : parameters_(parameters), publisher_(parameters.publisher) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(parameters.wait_for_subscribers_s);
+  while (parameters.wait_for_subscribers_s > 0.0 && !subscribers_found_) {
+    subscribers_found_ = every_topic_matched(publisher_);
+    if (std::chrono::steady_clock::now() >= deadline) break;
+    if (!subscribers_found_) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
 
 void SilTelemetry::on_step(const Simulation& simulation) {
   // One sample per control step: 20 Hz of simulated time (real time with --realtime).
@@ -14,6 +42,12 @@ void SilTelemetry::on_step(const Simulation& simulation) {
   sample_.true_heading_rad = pose.heading_rad;
   const telemetry::StepEvents events = events_.detect(navigator.state());
   for (std::size_t i = 0; i < events.count; ++i) publisher_.publish(events.events[i]);
+  if (parameters_.lossless && publisher_.streams_full()) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kMaxRoomWait_s);
+    while (publisher_.streams_full() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  }
   publisher_.publish(sample_);
 }
 

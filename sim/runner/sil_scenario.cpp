@@ -40,12 +40,8 @@ void SilScenario::step() {
   record();
   if (observer_ != nullptr) observer_->on_step(simulation_);
   if (trace_ != nullptr) {
-    const auto& navigator = simulation_.controller().navigator();
-    const int active = navigator.state().evaluation.context.active;
-    const std::size_t inhibited =
-        active == kNone ? 0U : navigator.network().inhibition.inhibited_count(static_cast<std::size_t>(active));
     trace_->write(simulation_.pose(), {rounds_, guidance.desired_heading_rad, axis}, simulation_.command(),
-                  navigator.state(), inhibited);
+                  simulation_.controller().navigator().state());
   }
 }
 

@@ -10,7 +10,7 @@ StepTrace::StepTrace(std::ostream& out) : out_(out) {
 }
 
 void StepTrace::write(const Pose2D& pose, const TraceTeacher& teacher, const ControllerCommand& command,
-                      const NavigatorState& state, std::size_t inhibited_in_active) {
+                      const NavigatorState& state) {
   const EvaluationResult& evaluation = state.evaluation;
   const ContextUpdate& context = evaluation.context;
   out_ << state.time_s << ',' << teacher.round << ',' << to_string(command.safety_stop) << ',' << pose.x_m << ',' << pose.y_m << ',' << pose.heading_rad << ','
@@ -19,7 +19,7 @@ void StepTrace::write(const Pose2D& pose, const TraceTeacher& teacher, const Con
        << state.raw_winner_activity << ',' << state.competition.winner << ',' << state.competition.winner_activity
        << ',' << state.competition.desired_orientation_rad << ',' << context.best << ',' << context.best_activity
        << ',' << context.recognised << ',' << context.active << ',' << context.recruited << ','
-       << inhibited_in_active << ',' << evaluation.wrong_winner << ',' << evaluation.new_correction << ','
+       << state.inhibited_in_active << ',' << evaluation.wrong_winner << ',' << evaluation.new_correction << ','
        << evaluation.vigilance << ',' << evaluation.recruit_couple << ',' << state.recruited_place_cell << '\n';
 }
 

@@ -21,10 +21,9 @@ class StepTrace {
   /// Writes the header line.
   explicit StepTrace(std::ostream& out);
 
-  /// `inhibited_in_active` is how many couples the active context inhibits (0 without one).
   /// A step that ended in a safety stop leaves `state` as the last step that ran the navigator.
   void write(const Pose2D& pose, const TraceTeacher& teacher, const ControllerCommand& command,
-             const NavigatorState& state, std::size_t inhibited_in_active);
+             const NavigatorState& state);
 
  private:
   std::ostream& out_;

@@ -17,3 +17,10 @@ target_compile_definitions(test_sil_telemetry PRIVATE
   LEASH_WORLD="${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml"
   LEASH_SIL_OUT="${CMAKE_CURRENT_BINARY_DIR}/sil-telemetry-out"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+
+# Record then plot (domain id 120): leash_sil publishes, leash_telemetry records in another process, leash_plot
+# draws from the recording; what it rebuilds must be what the run wrote to run-data.json.
+add_test(NAME test_record_then_plot COMMAND /usr/bin/python3 -m unittest -v test_record_then_plot
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(test_record_then_plot PROPERTIES LABELS dds TIMEOUT 300 ENVIRONMENT
+  "LEASH_SIL=$<TARGET_FILE:leash_sil>;LEASH_TELEMETRY_TOOL=$<TARGET_FILE:leash_telemetry_tool>;LEASH_PLOT=${LEASH_SOURCE_ROOT}/host/plots/leash_plot.py;LEASH_WORLD=${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml;LEASH_DDS_LOOPBACK_CONFIG=${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")

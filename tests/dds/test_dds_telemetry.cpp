@@ -45,6 +45,7 @@ StreamSample sample_for(int k) {
   sample.model.winner = k + 1;
   sample.model.theta_d_rad = 0.25F;
   sample.model.active_context = 3;
+  sample.model.active_context_inhibits = static_cast<std::uint32_t>(k % 3);
   sample.model.vigilance = 0.5F;
   sample.model.interaction = k % 2 == 0;
   sample.counts.place_cells = static_cast<std::uint32_t>(k / 4);
@@ -129,6 +130,7 @@ TEST_CASE("A subscriber in another process receives every stream and event with 
     CHECK(model["place_cell_count"] == k % 5);
     CHECK(model["place_cell_activities"].size() == static_cast<std::size_t>(k % 5));
     CHECK(model["interaction"] == (k % 2 == 0));
+    CHECK(model["active_context_inhibits"] == k % 3);
     CHECK(model["header"]["frame_id"] == "leash");
     CHECK(model["header"]["stamp"]["sec"] == 10 + (k * 5) / 100);
   }

@@ -190,6 +190,8 @@ TEST_CASE("a correction in one context inhibits the wrong couple there and only 
   std::size_t checked = 0;
   std::size_t leaks = 0;
   std::size_t unlearned = 0;
+  std::size_t wrong_counts = 0;
+  std::size_t steps_inhibiting = 0;
   std::vector<float> before;
   for (int lap = 0; lap < 4; ++lap) {
     scenario->run_lap(GripperWidthClass::open, [&](const TestNavigator& navigator) {
@@ -220,12 +222,21 @@ TEST_CASE("a correction in one context inhibits the wrong couple there and only 
           ++unlearned;
         }
       }
+      // The state reports how many cells the active context inhibits, as the weights say.
+      std::uint32_t inhibited = 0;
+      for (std::size_t i = 0; context != kNone && i < ScenarioCapacity::place_cells; ++i) {
+        inhibited += network.inhibition.weight(i, static_cast<std::size_t>(context)) > 0.5F ? 1U : 0U;
+      }
+      if (inhibited != state.inhibited_in_active) ++wrong_counts;
+      if (inhibited > 0) ++steps_inhibiting;
       before = std::move(now);
     });
   }
   CHECK(checked > 0);
   CHECK(unlearned == 0);
   CHECK(leaks == 0);
+  CHECK(steps_inhibiting > 0);
+  CHECK(wrong_counts == 0);
 }
 
 TEST_CASE("capacity exhaustion is reported and handled: the robot keeps driving on what it has") {

@@ -11,6 +11,7 @@ float32 theta_d                  # desired orientation of the winner, rad
 float32 heading                  # theta_cur, compass frame, rad
 int32 active_context             # C^a, -1 none
 int32 recognised_context         # the context known before recruitment, -1 none
+uint32 active_context_inhibits   # place cells the active context inhibits, 0 without one
 bool interaction                 # the teacher is correcting
 bool obstacle_ahead
 uint8 gripper                    # 0 open, 1 small object, 2 big object

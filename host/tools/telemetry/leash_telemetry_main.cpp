@@ -113,6 +113,7 @@ std::size_t take_all(const std::vector<Subscription>& subscriptions, std::ostrea
         if (!infos[i].valid_data) continue;
         nlohmann::json line{{"topic", subscription.info->name},
                             {"type", subscription.info->descriptor->m_typename},
+                            {"source_time_ns", infos[i].source_timestamp},
                             {"data", message_json(subscription.info->topic, samples[i])}};
         out << line.dump() << '\n';
         ++taken;

@@ -37,6 +37,7 @@ json model_state(const leash_msgs_msg_dds__ModelState_& m) {
           {"heading", number(m.heading)},
           {"active_context", m.active_context},
           {"recognised_context", m.recognised_context},
+          {"active_context_inhibits", m.active_context_inhibits},
           {"interaction", m.interaction},
           {"obstacle_ahead", m.obstacle_ahead},
           {"gripper", m.gripper},

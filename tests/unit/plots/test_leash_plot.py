@@ -88,6 +88,7 @@ def png_size_px(path: Path) -> tuple[int, int]:
 
 def load_tool_module():
     """The tool as a module, to test the paper's marker code directly rather than through pixels."""
+    sys.path.insert(0, str(TOOL.parent))  # where a script finds its sibling modules (recording.py)
     spec = importlib.util.spec_from_file_location("leash_plot", TOOL)
     module = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = module  # dataclasses look their module up there while the file executes

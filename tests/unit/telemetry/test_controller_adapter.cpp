@@ -33,6 +33,7 @@ TEST_CASE("The adapter copies the model state, sensors and the command's body mo
   state.evaluation.any_wrong = true;
   state.evaluation.context.active = 7;
   state.evaluation.context.recognised = 6;
+  state.inhibited_in_active = 4;
   state.evaluation.new_correction = true;
   state.evaluation.vigilance = 0.3F;
   state.counters.place_cells = 3;
@@ -63,6 +64,7 @@ TEST_CASE("The adapter copies the model state, sensors and the command's body mo
   CHECK(sample.model.theta_d_rad == -1.25F);
   CHECK(sample.model.active_context == 7);
   CHECK(sample.model.recognised_context == 6);
+  CHECK(sample.model.active_context_inhibits == 4);
   CHECK(sample.model.gripper == 2);
   CHECK(sample.model.wrong_action == 0.6F);
   CHECK(sample.model.vigilance == 0.3F);
