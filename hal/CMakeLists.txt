@@ -5,3 +5,4 @@ target_include_directories(leash_hal PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_hal PUBLIC leash_firmware PRIVATE leash_warnings)
 
 add_subdirectory(can)
+add_subdirectory(linux)

@@ -16,6 +16,10 @@ packages=(
   libcli11-dev
   # Telemetry (host/telemetry, docs/telemetry.md): Cyclone DDS's C library and its IDL compiler idlc.
   cyclonedds-dev cyclonedds-tools
+  # Remote teaching over DDS Security: libddsc0debian holds Cyclone's authentication, access-control and crypto
+  # plugins (libdds_security_*.so; cyclonedds-dev depends on it, named here because we load them); openssl makes
+  # the credentials (host/telemetry/security/make-credentials.sh).
+  libddsc0debian openssl
   python3 python3-matplotlib python3-numpy python3-venv
   # The vcan VM (tests/vcan/vm, docs/vcan.md): the emulator, the guest's userland, can-utils for the guest and
   # for debugging, cpio to read the initramfs back in the harness's tests. The kernel itself is fetched by the

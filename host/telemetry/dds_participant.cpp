@@ -35,11 +35,26 @@ Participant::Participant(const ParticipantParameters& parameters) {
       throw std::runtime_error(dds_error(("cannot create DDS domain from " + parameters.config_file).c_str(), domain_));
     }
   }
-  participant_ = dds_create_participant(domain_id, nullptr, nullptr);
+  dds_qos_t* qos = nullptr;
+  try {
+    if (parameters.security) {
+      qos = dds_create_qos();
+      set_security_properties(qos, *parameters.security);
+    }
+  } catch (...) {
+    dds_delete_qos(qos);
+    if (domain_ > 0) dds_delete(domain_);
+    throw;
+  }
+  participant_ = dds_create_participant(domain_id, qos, nullptr);
+  dds_delete_qos(qos);
   if (participant_ < 0) {
     const dds_return_t code = participant_;
     if (domain_ > 0) dds_delete(domain_);
-    throw std::runtime_error(dds_error("cannot create DDS participant", code));
+    throw std::runtime_error(dds_error(parameters.security ? "cannot create the secure DDS participant (Cyclone's log "
+                                                             "on stderr says why)"
+                                                           : "cannot create DDS participant",
+                                       code));
   }
 }
 

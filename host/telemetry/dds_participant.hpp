@@ -2,9 +2,12 @@
 // A Cyclone DDS domain and participant, configured from a file, owned for the object's lifetime.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <dds/dds.h>
+
+#include "host/telemetry/dds_security.hpp"
 
 namespace leash::telemetry {
 
@@ -14,11 +17,15 @@ struct ParticipantParameters {
   /// Cyclone config file (e.g. host/telemetry/cyclonedds-loopback.xml); empty: Cyclone's default, or
   /// $CYCLONEDDS_URI when set.
   std::string config_file;
+  /// DDS Security credentials; none: a plain participant (all telemetry). Remote teaching always has them.
+  std::optional<SecurityFiles> security;
 };
 
 class Participant {
  public:
-  /// Throws std::runtime_error with Cyclone's reason when the config cannot be read or the domain not made.
+  /// Throws std::runtime_error with Cyclone's reason when the config or a credential cannot be read, or the domain
+  /// or participant not made (with security: a certificate not signed by the CA, a bad signature, permissions
+  /// out of their validity).
   explicit Participant(const ParticipantParameters& parameters);
   ~Participant();
   Participant(const Participant&) = delete;

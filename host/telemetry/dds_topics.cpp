@@ -23,6 +23,8 @@ const std::array<TopicInfo, kTopicCount>& topics() {
   return table;
 }
 
+const dds_topic_descriptor_t* remote_joy_descriptor() { return &sensor_msgs_msg_dds__Joy__desc; }
+
 const TopicInfo& topic_info(Topic topic) { return topics()[static_cast<std::size_t>(topic)]; }
 
 dds_qos_t* create_qos(TopicQos qos) {

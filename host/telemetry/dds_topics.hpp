@@ -33,6 +33,17 @@ inline constexpr std::size_t kTopicCount = 10;
 const std::array<TopicInfo, kTopicCount>& topics();
 const TopicInfo& topic_info(Topic topic);
 
+/// Remote teaching (docs/telemetry.md): the teaching host publishes sensor_msgs/Joy here and the robot reads it,
+/// both on DDS Security participants only (governance protects this topic). Not in topics(): that table is what
+/// the robot publishes (the publisher writes every entry and the tools echo them), and this is a command to it.
+/// Stream QoS: best-effort, keep-last 1, volatile. The sender repeats the whole pad state at 20 Hz, so a lost
+/// sample is replaced 50 ms later and the robot's 200 ms age limit survives three lost in a row; a retransmitted
+/// one would arrive late, be worth less than the next, and hold up the ones behind it.
+inline constexpr std::string_view kRemoteJoyTopic = "rt/leash/remote_joy";
+inline constexpr TopicQos kRemoteJoyQos = TopicQos::stream;
+/// sensor_msgs/Joy
+const dds_topic_descriptor_t* remote_joy_descriptor();
+
 /// A reader that records or echoes keeps this many samples per topic, so a subscriber descheduled for a while
 /// (a loaded host: 12 s at 20 Hz) loses none: history depth is a reader's own choice, and depth 1 would let
 /// a second sample overwrite the first before the reader takes it.

@@ -93,7 +93,8 @@ void report(const char* what, std::vector<double>& samples_us) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ParticipantParameters dds{120, ""};
+  ParticipantParameters dds;
+  dds.domain_id = 120;
   bool subscriber = false;
   double seconds_at_20hz = 5.0;
   for (int i = 1; i < argc; ++i) {

@@ -17,3 +17,17 @@ target_compile_definitions(test_sil_telemetry PRIVATE
   LEASH_WORLD="${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml"
   LEASH_SIL_OUT="${CMAKE_CURRENT_BINARY_DIR}/sil-telemetry-out"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+
+# Remote teaching over DDS Security (domain ids 140-144): the robot's RemoteJoystick here, senders in other
+# processes (leash_telemetry teach, and remote_joy_sender for scripted commands with or without credentials).
+# Every test makes fresh credentials into the build folder with host/telemetry/security/make-credentials.sh.
+add_executable(remote_joy_sender remote_joy_sender.cpp)
+target_link_libraries(remote_joy_sender PRIVATE leash_telemetry leash_warnings)
+leash_add_test(test_remote_teaching LABEL dds SOURCES test_remote_teaching.cpp LIBRARIES leash_telemetry)
+add_dependencies(test_remote_teaching leash_telemetry_tool remote_joy_sender)
+target_compile_definitions(test_remote_teaching PRIVATE
+  LEASH_TELEMETRY_TOOL="$<TARGET_FILE:leash_telemetry_tool>"
+  LEASH_REMOTE_JOY_SENDER="$<TARGET_FILE:remote_joy_sender>"
+  LEASH_MAKE_CREDENTIALS="${LEASH_SOURCE_ROOT}/host/telemetry/security/make-credentials.sh"
+  LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/remote-teaching"
+  LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")

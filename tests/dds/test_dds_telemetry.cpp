@@ -25,7 +25,8 @@ constexpr double kDiscoveryTimeout_s = 15.0;
 
 PublisherParameters parameters(std::uint32_t domain_id) {
   PublisherParameters result;
-  result.participant = {domain_id, LEASH_DDS_LOOPBACK_CONFIG};
+  result.participant.domain_id = domain_id;
+  result.participant.config_file = LEASH_DDS_LOOPBACK_CONFIG;
   result.stats_period_s = 0.2;
   return result;
 }

@@ -3,10 +3,13 @@
 //   leash_telemetry list   [--domain-id N] [--dds-config FILE] [--wait S]      the topics being published
 //   leash_telemetry echo   [--topics rt/leash/a,rt/leash/b] [--timeout S]             every sample, a JSON line each
 //   leash_telemetry record --out FILE [--topics ...] [--timeout S]           the same lines, into FILE
+//   leash_telemetry teach  --device /dev/input/eventN --credentials DIR [--rate 20] [--timeout S]
+//                                                     remote teaching: the gamepad over DDS Security
 //
 // echo and record run until --timeout (0: until interrupted), until stdin closes (--until-stdin-closes), or
 // Ctrl-C. --ready prints {"ready":true} once every reader has matched a writer (for scripts and tests).
-// Exit code: 0 done, 1 no writer matched within --timeout with --ready, 2 bad arguments or DDS set-up.
+// Exit code: 0 done, 1 no writer matched within --timeout with --ready (teach: the gamepad was unplugged),
+// 2 bad arguments, a missing device or credential, or DDS set-up.
 
 #include <CLI/CLI.hpp>
 #include <poll.h>
@@ -26,6 +29,7 @@
 #include "host/telemetry/dds_participant.hpp"
 #include "host/telemetry/dds_topics.hpp"
 #include "host/tools/telemetry/message_json.hpp"
+#include "host/tools/telemetry/teach.hpp"
 
 namespace {
 
@@ -207,12 +211,33 @@ int main(int argc, char** argv) {
   CLI::App* record_command = app.add_subcommand("record", "write every sample as a JSON line to a file");
   add_reading(record_command);
   record_command->add_option("--out", options.out, "the recording (JSON lines)")->required();
+  TeachOptions teaching;
+  CLI::App* teach_command = app.add_subcommand("teach", "remote teaching: publish a gamepad over DDS Security");
+  add_dds(teach_command);
+  teach_command->add_option("--device", teaching.device, "the gamepad, /dev/input/eventN")->required();
+  teach_command->add_option("--credentials", teaching.credentials_dir,
+                            "the folder host/telemetry/security/make-credentials.sh made")->required()
+      ->check(CLI::ExistingDirectory);
+  teach_command->add_option("--identity", teaching.identity, "whose credentials in that folder");
+  teach_command->add_option("--rate", teaching.rate_hz, "commands per second")->check(CLI::Range(1.0, 200.0));
+  teach_command->add_option("--timeout", options.timeout_s, "stop after this many seconds (0: run until interrupted)")
+      ->check(CLI::NonNegativeNumber);
+  teach_command->add_flag("--until-stdin-closes", options.until_stdin_closes, "stop when stdin reaches end of file");
+  teach_command->add_flag("--ready", options.ready, "print {\"ready\":true} once the robot's reader matched");
   CLI11_PARSE(app, argc, argv);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
     if (list_command->parsed()) return list(options);
+    if (teach_command->parsed()) {
+      teaching.dds = options.dds;
+      teaching.timeout_s = options.timeout_s;
+      teaching.ready = options.ready;
+      return teach(teaching, [&options] {
+        return interrupted != 0 || (options.until_stdin_closes && stdin_closed());
+      });
+    }
     return echo(options);
   } catch (const std::exception& failure) {
     std::fprintf(stderr, "leash_telemetry: %s\n", failure.what());

@@ -1,5 +1,6 @@
 leash_add_test(test_telemetry LABEL unit
-  SOURCES test_spsc_queue.cpp test_controller_adapter.cpp test_message_mapping.cpp
+  SOURCES test_spsc_queue.cpp test_controller_adapter.cpp test_message_mapping.cpp test_remote_command.cpp
+    test_latest_value.cpp
   LIBRARIES leash_telemetry)
 
 # The ROS 2 .msg files say what the IDL says.

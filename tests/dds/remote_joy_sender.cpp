@@ -1,0 +1,89 @@
+// A test's remote-teaching sender (tests/dds/test_remote_teaching.cpp): writes scripted Joy commands on
+// rt/leash/remote_joy, with or without credentials, with any axes (out of range, NaN) and any stamp age, which a
+// gamepad through leash_telemetry teach cannot produce.
+//
+//   remote_joy_sender --domain-id N --dds-config FILE [--credentials DIR [--identity teacher]]
+//                     [--wait-match S] --send AXES@AGE_S*COUNT [--send ...] [--period S]
+//
+// AXES is four comma-separated floats ("nan" allowed); each command is stamped AGE_S before the wall clock at
+// sending. It first waits up to --wait-match for a matched reader (a sender the robot does not accept never
+// gets one: it waits the whole time, then sends anyway), prints {"matched":true|false}, then sends.
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "hal/linux/realtime_clock.hpp"
+#include "host/telemetry/remote_joy_writer.hpp"
+
+namespace {
+
+struct Phase {
+  leash::JoystickState state;
+  double age_s = 0.0;
+  int count = 0;
+};
+
+Phase parse_phase(const std::string& text) {
+  const std::size_t at = text.find('@');
+  const std::size_t times = text.find('*');
+  if (at == std::string::npos || times == std::string::npos || times < at) {
+    throw std::runtime_error("--send wants AXES@AGE_S*COUNT, not " + text);
+  }
+  Phase phase;
+  std::stringstream axes(text.substr(0, at));
+  std::string axis;
+  for (std::size_t i = 0; i < phase.state.axes.size() && std::getline(axes, axis, ','); ++i) {
+    phase.state.axes[i] = std::stof(axis);
+  }
+  phase.age_s = std::stod(text.substr(at + 1, times - at - 1));
+  phase.count = std::stoi(text.substr(times + 1));
+  return phase;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  leash::telemetry::ParticipantParameters participant;
+  std::string credentials;
+  std::string identity = "teacher";
+  double wait_match_s = 0.0;
+  double period_s = 0.05;
+  try {
+    std::vector<Phase> phases;
+    for (int i = 1; i + 1 < argc; i += 2) {
+      const std::string option = argv[i];
+      const std::string value = argv[i + 1];
+      if (option == "--domain-id") participant.domain_id = static_cast<std::uint32_t>(std::stoul(value));
+      else if (option == "--dds-config") participant.config_file = value;
+      else if (option == "--credentials") credentials = value;
+      else if (option == "--identity") identity = value;
+      else if (option == "--wait-match") wait_match_s = std::stod(value);
+      else if (option == "--period") period_s = std::stod(value);
+      else if (option == "--send") phases.push_back(parse_phase(value));
+      else throw std::runtime_error("unknown option " + option);
+    }
+    if (argc % 2 == 0) throw std::runtime_error("every option takes a value");
+    if (!credentials.empty()) participant.security = leash::telemetry::credentials_in(credentials, identity);
+    leash::telemetry::RemoteJoyWriter writer(participant, "leash_test_sender");
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_match_s);
+    while (writer.matched_readers() == 0 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    std::cout << "{\"matched\":" << (writer.matched_readers() > 0 ? "true" : "false") << "}" << std::endl;
+    for (const Phase& phase : phases) {
+      for (int k = 0; k < phase.count; ++k) {
+        writer.write(phase.state, leash::hal::realtime_now_s() - phase.age_s);
+        std::this_thread::sleep_for(std::chrono::duration<double>(period_s));
+      }
+    }
+  } catch (const std::exception& failure) {
+    std::fprintf(stderr, "remote_joy_sender: %s\n", failure.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,294 @@
+// Remote teaching over DDS Security on loopback (docs/telemetry.md, "Remote teaching"): the robot's
+// RemoteJoystick in this process, the senders in other processes. Each test makes fresh credentials and has its
+// own domain id (140-144); every wait is bounded.
+
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <linux/input.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "firmware/control/teaching.hpp"
+#include "hal/linux/monotonic_clock.hpp"
+#include "host/telemetry/remote_joystick.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/support/percentiles.hpp"
+
+using namespace leash;
+using namespace leash::telemetry;
+using leash::test::ChildProcess;
+
+namespace {
+
+constexpr double kHandshakeTimeout_s = 20.0;
+constexpr double kProcessTimeout_s = 30.0;
+
+/// Fresh credentials (a new CA) in the build folder.
+std::string make_credentials(const std::string& name) {
+  const std::string dir = std::string(LEASH_TEST_OUT) + "/" + name;
+  std::filesystem::remove_all(dir);
+  ChildProcess script({"/bin/bash", LEASH_MAKE_CREDENTIALS, dir});
+  REQUIRE(script.wait(kProcessTimeout_s) == 0);
+  return dir;
+}
+
+RemoteJoystickParameters robot(std::uint32_t domain_id, const std::string& credentials) {
+  RemoteJoystickParameters parameters;
+  parameters.participant = {domain_id, LEASH_DDS_LOOPBACK_CONFIG, credentials_in(credentials, "robot")};
+  return parameters;
+}
+
+/// remote_joy_sender's command line; credentials empty: a plain participant.
+std::vector<std::string> sender(std::uint32_t domain_id, const std::string& credentials, double wait_match_s,
+                                const std::vector<std::string>& sends) {
+  std::vector<std::string> command{LEASH_REMOTE_JOY_SENDER, "--domain-id", std::to_string(domain_id), "--dds-config",
+                                   LEASH_DDS_LOOPBACK_CONFIG, "--wait-match", std::to_string(wait_match_s)};
+  if (!credentials.empty()) {
+    command.push_back("--credentials");
+    command.push_back(credentials);
+  }
+  for (const std::string& send : sends) {
+    command.push_back("--send");
+    command.push_back(send);
+  }
+  return command;
+}
+
+/// Reads the joystick every 2 ms, handing each sample to `observe`, until it returns true or timeout_s passes;
+/// the seconds it took, or -1 on timeout.
+template <class Observe>
+double read_until(RemoteJoystick& joystick, double timeout_s, Observe observe) {
+  const auto start = std::chrono::steady_clock::now();
+  while (true) {
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (observe(joystick.read())) return elapsed_s;
+    if (elapsed_s > timeout_s) return -1.0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+bool reads(const Sample<JoystickState>& sample, float turn_axis) {
+  return sample.ok() && sample.value.axes[JoystickState::kTurnAxis] == turn_axis;
+}
+
+/// Whether the controller turns on this sample's account (firmware/control/controller.hpp's rule).
+bool turns_the_robot(const Sample<JoystickState>& sample) {
+  return sample.ok() && sample.value.connected &&
+         teacher_turn(sample.value.axes[JoystickState::kTurnAxis], TeachingParameters{}).interaction;
+}
+
+}  // namespace
+
+TEST_CASE("Senders without credentials get no command accepted, the teacher with them does") {
+  constexpr std::uint32_t kDomain = 140;
+  const std::string credentials = make_credentials("credentials-140");
+  const std::string other_ca = make_credentials("credentials-140-other-ca");
+  const hal::MonotonicClock clock;
+  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+
+  {
+    // 3 s of valid, fresh commands each: a plain participant, and a teacher certified by another CA.
+    ChildProcess plain(sender(kDomain, "", 0.0, {"0.5,0,0,0@0*60"}));
+    ChildProcess stranger(sender(kDomain, other_ca, 0.0, {"0.5,0,0,0@0*60"}));
+    bool any_ok = false;
+    read_until(joystick, 3.5, [&](const Sample<JoystickState>& sample) {
+      any_ok = any_ok || sample.ok();
+      return false;
+    });
+    CHECK(plain.wait(kProcessTimeout_s) == 0);
+    CHECK(stranger.wait(kProcessTimeout_s) == 0);
+    CHECK_FALSE(any_ok);
+    CHECK(joystick.matched_writers() == 0);
+    CHECK(joystick.counters().received == 0);
+    CHECK(joystick.read().status == SampleStatus::stale);
+  }
+
+  // The same commands from the teacher's credentials are accepted: the refusals above were the credentials.
+  const auto start = std::chrono::steady_clock::now();
+  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s, {"0.5,0,0,0@0*100"}));
+  std::string line;
+  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
+  CHECK(line == "{\"matched\":true}");
+  const double matched_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double accepted_s = read_until(joystick, kHandshakeTimeout_s,
+                                       [](const Sample<JoystickState>& sample) { return reads(sample, 0.5F); });
+  REQUIRE(accepted_s >= 0.0);
+  CHECK(joystick.counters().accepted > 0);
+  CHECK(joystick.matched_writers() == 1);
+  std::printf("remote teaching: sender started to matched %.3f s, to first accepted command %.3f s\n", matched_s,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+TEST_CASE("Out-of-range commands are refused and counted, and the last good value is kept") {
+  constexpr std::uint32_t kDomain = 141;
+  const std::string credentials = make_credentials("credentials-141");
+  const hal::MonotonicClock clock;
+  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+  // A lead-in of good commands, then 10 each: turn axis 1.5, turn axis NaN, an unused axis at -1.01.
+  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s,
+                              {"0.5,0,0,0@0*30", "1.5,0,0,0@0*10", "nan,0,0,0@0*10", "0.5,0,0,-1.01@0*10"}));
+  std::string line;
+  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
+  REQUIRE(line == "{\"matched\":true}");
+  REQUIRE(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return reads(s, 0.5F); }) >= 0.0);
+
+  int out_of_range_reads = 0;
+  bool other_value_read = false;
+  read_until(joystick, 3.0, [&](const Sample<JoystickState>& sample) {
+    if (sample.status == SampleStatus::out_of_range) {
+      ++out_of_range_reads;
+      other_value_read = other_value_read || sample.value.axes[JoystickState::kTurnAxis] != 0.5F ||
+                         sample.value.axes[3] != 0.0F;
+    }
+    if (sample.ok()) other_value_read = other_value_read || sample.value.axes[JoystickState::kTurnAxis] != 0.5F;
+    return false;
+  });
+  CHECK(teacher.wait(kProcessTimeout_s) == 0);
+  CHECK(out_of_range_reads > 0);
+  CHECK_FALSE(other_value_read);
+  CHECK(joystick.counters().refused_out_of_range == 30);
+  CHECK(joystick.read().value.axes[JoystickState::kTurnAxis] == 0.5F);
+}
+
+TEST_CASE("A command stamped 300 ms ago is ignored and counted, and the joystick reads stale") {
+  constexpr std::uint32_t kDomain = 142;
+  const std::string credentials = make_credentials("credentials-142");
+  const hal::MonotonicClock clock;
+  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s, {"0,0,0,0@0*30", "0.8,0,0,0@0.3*20"}));
+  std::string line;
+  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
+  REQUIRE(line == "{\"matched\":true}");
+  REQUIRE(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return reads(s, 0.0F); }) >= 0.0);
+
+  bool old_command_read = false;
+  bool turned = false;
+  read_until(joystick, 3.0, [&](const Sample<JoystickState>& sample) {
+    old_command_read = old_command_read || sample.value.axes[JoystickState::kTurnAxis] == 0.8F;
+    turned = turned || turns_the_robot(sample);
+    return false;
+  });
+  CHECK(teacher.wait(kProcessTimeout_s) == 0);
+  CHECK_FALSE(old_command_read);
+  CHECK_FALSE(turned);
+  const RemoteJoystickCounters counters = joystick.counters();
+  // Every old command read() took was ignored; one that a newer replaced before read() looked is not counted.
+  CHECK(counters.ignored_stale > 0);
+  CHECK(counters.ignored_stale <= 20);
+  CHECK(joystick.read().status == SampleStatus::stale);
+  std::printf("remote teaching: %llu of 20 commands stamped 300 ms ago ignored (the rest replaced before a read)\n",
+              static_cast<unsigned long long>(counters.ignored_stale));
+}
+
+TEST_CASE("After a fresh command and silence the joystick stops turning the robot within 200 ms") {
+  constexpr std::uint32_t kDomain = 143;
+  const std::string credentials = make_credentials("credentials-143");
+  const hal::MonotonicClock clock;
+  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s, {"0.8,0,0,0@0*40"}));
+  std::string line;
+  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
+  REQUIRE(line == "{\"matched\":true}");
+  REQUIRE(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return turns_the_robot(s); }) >= 0.0);
+
+  // Until the sender falls silent and after: no sample that turns the robot is older than 200 ms.
+  double oldest_turning_age_s = 0.0;
+  double stopped_after_s = -1.0;
+  const double silent_s = read_until(joystick, 5.0, [&](const Sample<JoystickState>& sample) {
+    const double age_s = clock.now_s() - sample.stamp_s;
+    if (turns_the_robot(sample)) oldest_turning_age_s = std::max(oldest_turning_age_s, age_s);
+    if (sample.status == SampleStatus::stale) stopped_after_s = age_s;
+    return sample.status == SampleStatus::stale;
+  });
+  REQUIRE(silent_s >= 0.0);
+  CHECK(teacher.wait(kProcessTimeout_s) == 0);
+  CHECK(oldest_turning_age_s <= 0.2 + 1e-3);  // the two clocks are read a few microseconds apart
+  CHECK(stopped_after_s > 0.2);
+  CHECK_FALSE(turns_the_robot(joystick.read()));
+  CHECK(joystick.read().value.axes[JoystickState::kTurnAxis] == 0.8F);  // stale keeps the last value
+  std::printf("remote teaching: stopped turning %.1f ms after the last command's stamp\n", stopped_after_s * 1e3);
+}
+
+TEST_CASE("leash_telemetry teach sends an evdev gamepad to the robot over DDS Security") {
+  constexpr std::uint32_t kDomain = 144;
+  const std::string credentials = make_credentials("credentials-144");
+  const std::string pad = std::string(LEASH_TEST_OUT) + "/pad-144.fifo";
+  std::filesystem::remove(pad);
+  REQUIRE(::mkfifo(pad.c_str(), 0600) == 0);
+  const hal::MonotonicClock clock;
+  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+  ChildProcess teach({LEASH_TELEMETRY_TOOL, "teach", "--device", pad, "--credentials", credentials, "--domain-id",
+                      std::to_string(kDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--ready", "--timeout", "60",
+                      "--until-stdin-closes"});
+  std::string line;
+  REQUIRE(teach.read_line(line, kHandshakeTimeout_s));
+  REQUIRE(line == "{\"ready\":true}");
+
+  // teach opened the FIFO for reading, so opening it for writing succeeds at once.
+  const int fd = ::open(pad.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+  REQUIRE(fd >= 0);
+  const auto send = [fd](std::uint16_t type, std::uint16_t code, std::int32_t value) {
+    input_event event{};
+    event.type = type;
+    event.code = code;
+    event.value = value;
+    REQUIRE(::write(fd, &event, sizeof event) == static_cast<ssize_t>(sizeof event));
+  };
+  // Stick full left (the pipe has no absinfo: the 16-bit range applies) and the south button: turn +1, bit 0.
+  send(EV_ABS, ABS_X, -32768);
+  send(EV_KEY, BTN_SOUTH, 1);
+  send(EV_SYN, SYN_REPORT, 0);
+  std::vector<double> ages_s;
+  double previous_stamp_s = 0.0;
+  const double pressed_s = read_until(joystick, 5.0, [&](const Sample<JoystickState>& sample) {
+    return reads(sample, 1.0F) && sample.value.buttons == 1U;
+  });
+  REQUIRE(pressed_s >= 0.0);
+  // Commands keep coming at 20 Hz: their age when read() first sees each is the latency, sender to control loop.
+  read_until(joystick, 3.0, [&](const Sample<JoystickState>& sample) {
+    if (sample.ok() && sample.stamp_s != previous_stamp_s) {
+      ages_s.push_back(clock.now_s() - sample.stamp_s);
+      previous_stamp_s = sample.stamp_s;
+    }
+    return false;
+  });
+  send(EV_ABS, ABS_X, 32767);
+  send(EV_KEY, BTN_SOUTH, 0);
+  send(EV_SYN, SYN_REPORT, 0);
+  CHECK(read_until(joystick, 5.0, [](const Sample<JoystickState>& s) { return reads(s, -1.0F) && s.value.buttons == 0U; }) >= 0.0);
+  ::close(fd);
+  teach.close_stdin();
+  CHECK(teach.wait(kProcessTimeout_s) == 0);
+
+  // 3 s at 20 Hz is 60 commands; a loaded machine may let a few be replaced before a read.
+  REQUIRE(ages_s.size() >= 40);
+  const test::Percentiles latency = test::percentiles(ages_s);
+  std::printf("remote teaching: %zu commands, latency sender stamp to read(): median %.2f ms, p99 %.2f ms, max %.2f ms\n",
+              ages_s.size(), latency.median * 1e3, latency.p99 * 1e3, latency.max * 1e3);
+}
+
+TEST_CASE("Remote teaching refuses to run without its credentials or its gamepad") {
+  const hal::MonotonicClock clock;
+  RemoteJoystickParameters plain;
+  plain.participant.domain_id = 145;
+  plain.participant.config_file = LEASH_DDS_LOOPBACK_CONFIG;
+  CHECK_THROWS_WITH(RemoteJoystick(plain, clock), Catch::Contains("needs DDS Security credentials"));
+
+  const std::string empty = std::string(LEASH_TEST_OUT) + "/no-credentials";
+  std::filesystem::create_directories(empty);
+  CHECK_THROWS_WITH(RemoteJoystick(robot(145, empty), clock), Catch::Contains("identity CA " + empty + "/ca.pem"));
+
+  const std::string credentials = make_credentials("credentials-145");
+  ChildProcess no_pad({LEASH_TELEMETRY_TOOL, "teach", "--device", "/dev/input/leash-no-such-pad", "--credentials",
+                       credentials, "--domain-id", "145", "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--timeout", "5"});
+  CHECK(no_pad.wait(kProcessTimeout_s) == 2);
+}
