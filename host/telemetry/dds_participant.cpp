@@ -31,6 +31,13 @@ Participant::Participant(const ParticipantParameters& parameters) {
     // The file's text, not a file:// URI: a missing file is then our clear error rather than Cyclone's.
     const std::string config = read_config(parameters.config_file);
     domain_ = dds_create_domain(domain_id, config.c_str());
+    if (domain_ == DDS_RETCODE_PRECONDITION_NOT_MET) {
+      // Cyclone has one domain instance per id and process. Sharing it would not do either: a plain participant
+      // beside a DDS Security one in one domain instance delivered nothing to a remote plain reader (0.10.2).
+      throw std::runtime_error("DDS domain " + std::to_string(parameters.domain_id) +
+                               " is already open in this process: give each participant its own domain id (remote "
+                               "teaching and telemetry too, docs/telemetry.md)");
+    }
     if (domain_ < 0) {
       throw std::runtime_error(dds_error(("cannot create DDS domain from " + parameters.config_file).c_str(), domain_));
     }

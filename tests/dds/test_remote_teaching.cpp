@@ -1,6 +1,6 @@
 // Remote teaching over DDS Security on loopback (docs/telemetry.md, "Remote teaching"): the robot's
 // RemoteJoystick in this process, the senders in other processes. Each test makes fresh credentials and has its
-// own domain id (140-144); every wait is bounded.
+// own domain ids (140-147); every wait is bounded.
 
 #include <catch2/catch.hpp>
 
@@ -20,6 +20,7 @@
 #include "firmware/control/teaching.hpp"
 #include "hal/linux/monotonic_clock.hpp"
 #include "host/telemetry/remote_joystick.hpp"
+#include "host/telemetry/telemetry_publisher.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/percentiles.hpp"
 
@@ -291,4 +292,33 @@ TEST_CASE("Remote teaching refuses to run without its credentials or its gamepad
   ChildProcess no_pad({LEASH_TELEMETRY_TOOL, "teach", "--device", "/dev/input/leash-no-such-pad", "--credentials",
                        credentials, "--domain-id", "145", "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--timeout", "5"});
   CHECK(no_pad.wait(kProcessTimeout_s) == 2);
+}
+
+TEST_CASE("Telemetry and remote teaching run in one process on two domains and never on one") {
+  constexpr std::uint32_t kTelemetryDomain = 146;
+  constexpr std::uint32_t kTeachingDomain = 147;
+  const std::string credentials = make_credentials("credentials-147");
+  const hal::MonotonicClock clock;
+  PublisherParameters telemetry;
+  telemetry.participant.domain_id = kTelemetryDomain;
+  telemetry.participant.config_file = LEASH_DDS_LOOPBACK_CONFIG;
+  telemetry.stats_period_s = 0.1;
+  TelemetryPublisher publisher(telemetry);
+  CHECK_THROWS_WITH(RemoteJoystick(robot(kTelemetryDomain, credentials), clock),
+                    Catch::Contains("DDS domain 146 is already open in this process"));
+  RemoteJoystick joystick(robot(kTeachingDomain, credentials), clock);
+
+  ChildProcess echo({LEASH_TELEMETRY_TOOL, "echo", "--topics", "rt/leash/telemetry_stats", "--domain-id",
+                     std::to_string(kTelemetryDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--ready",
+                     "--timeout", "30", "--until-stdin-closes"});
+  ChildProcess teacher(sender(kTeachingDomain, credentials, kHandshakeTimeout_s, {"0.5,0,0,0@0*40"}));
+  std::string line;
+  REQUIRE(echo.read_line(line, kHandshakeTimeout_s));
+  CHECK(line == "{\"ready\":true}");
+  REQUIRE(echo.read_line(line, kHandshakeTimeout_s));  // a stats sample from the plain participant
+  CHECK(line.find("rt/leash/telemetry_stats") != std::string::npos);
+  CHECK(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return reads(s, 0.5F); }) >= 0.0);
+  echo.close_stdin();
+  CHECK(echo.wait(kProcessTimeout_s) == 0);
+  CHECK(teacher.wait(kProcessTimeout_s) == 0);
 }
