@@ -1,6 +1,6 @@
 // Remote teaching over DDS Security on loopback (docs/telemetry.md, "Remote teaching"): the robot's
 // RemoteJoystick in this process, the senders in other processes. Each test makes fresh credentials and has its
-// own domain ids (140-147); every wait is bounded.
+// own domain ids (140-149); every wait is bounded.
 
 #include <catch2/catch.hpp>
 
@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -21,12 +22,14 @@
 #include "hal/linux/monotonic_clock.hpp"
 #include "host/telemetry/remote_joystick.hpp"
 #include "host/telemetry/telemetry_publisher.hpp"
+#include "tests/dds/loopback_capture.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/percentiles.hpp"
 
 using namespace leash;
 using namespace leash::telemetry;
 using leash::test::ChildProcess;
+using leash::test::LoopbackCapture;
 
 namespace {
 
@@ -321,4 +324,65 @@ TEST_CASE("Telemetry and remote teaching run in one process on two domains and n
   echo.close_stdin();
   CHECK(echo.wait(kProcessTimeout_s) == 0);
   CHECK(teacher.wait(kProcessTimeout_s) == 0);
+}
+
+TEST_CASE("The teaching commands are encrypted on the wire while plain telemetry is not") {
+  constexpr std::uint32_t kTeachingDomain = 148;
+  constexpr std::uint32_t kTelemetryDomain = 149;
+  // A turn axis whose 4 bytes are unlikely anywhere else on lo.
+  constexpr float kMarker = 0.3183099F;
+  std::vector<std::uint8_t> marker(sizeof kMarker);
+  std::memcpy(marker.data(), &kMarker, sizeof kMarker);
+  const std::string credentials = make_credentials("credentials-148");
+  const hal::MonotonicClock clock;
+
+  LoopbackCapture teaching_wire(marker);
+  {
+    RemoteJoystick joystick(robot(kTeachingDomain, credentials), clock);
+    ChildProcess teacher(sender(kTeachingDomain, credentials, kHandshakeTimeout_s, {"0.3183099,0,0,0@0*20"}));
+    std::string line;
+    REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
+    REQUIRE(line == "{\"matched\":true}");
+    CHECK(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return reads(s, kMarker); }) >= 0.0);
+    CHECK(teacher.wait(kProcessTimeout_s) == 0);  // all 20 sent
+    CHECK(joystick.counters().accepted > 0);
+  }
+  teaching_wire.stop();
+  CHECK(teaching_wire.drops() == 0);
+  CHECK(teaching_wire.packets() > 0);
+  CHECK(teaching_wire.matches() == 0);
+
+  // The control: the same value as the plain telemetry's joystick axis is there to be seen.
+  LoopbackCapture telemetry_wire(marker);
+  {
+    PublisherParameters telemetry;
+    telemetry.participant.domain_id = kTelemetryDomain;
+    telemetry.participant.config_file = LEASH_DDS_LOOPBACK_CONFIG;
+    TelemetryPublisher publisher(telemetry);
+    ChildProcess echo({LEASH_TELEMETRY_TOOL, "echo", "--topics", "rt/leash/joy", "--domain-id",
+                       std::to_string(kTelemetryDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--ready",
+                       "--timeout", "30", "--until-stdin-closes"});
+    std::string line;
+    REQUIRE(echo.read_line(line, kHandshakeTimeout_s));
+    REQUIRE(line == "{\"ready\":true}");
+    StreamSample sample;
+    sample.joystick_axes = {kMarker, 0.0F, 0.0F, 0.0F};
+    REQUIRE(publisher.publish(sample));
+    REQUIRE(publisher.wait_until_drained(2.0));
+    REQUIRE(echo.read_line(line, kHandshakeTimeout_s));
+    CHECK(line.find("rt/leash/joy") != std::string::npos);
+    echo.close_stdin();
+    CHECK(echo.wait(kProcessTimeout_s) == 0);
+  }
+  telemetry_wire.stop();
+  CHECK(telemetry_wire.drops() == 0);
+  CHECK(telemetry_wire.matches() > 0);
+  std::printf("remote teaching: marker in %llu of %llu packets on lo while teaching, in %llu of %llu with plain "
+              "telemetry (drops %llu, %llu)\n",
+              static_cast<unsigned long long>(teaching_wire.matches()),
+              static_cast<unsigned long long>(teaching_wire.packets()),
+              static_cast<unsigned long long>(telemetry_wire.matches()),
+              static_cast<unsigned long long>(telemetry_wire.packets()),
+              static_cast<unsigned long long>(teaching_wire.drops()),
+              static_cast<unsigned long long>(telemetry_wire.drops()));
 }
