@@ -14,16 +14,15 @@ EvdevGamepad::EvdevGamepad(const std::string& path, const Clock& clock, const Ev
     : clock_(clock), decoder_(parameters.mapping) {
   fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) throw std::runtime_error("cannot open the gamepad " + path + ": " + std::strerror(errno));
+  int version = 0;
+  is_device_ = ::ioctl(fd_, EVIOCGVERSION, &version) == 0;
   const auto& axes = parameters.mapping.axes;
-  is_device_ = true;
   for (std::size_t i = 0; i < axes.size(); ++i) {
+    // A pad without this axis never reports it, so the fallback range is as good as any there.
     input_absinfo info{};
-    if (::ioctl(fd_, EVIOCGABS(axes[i].code), &info) == 0) {
-      decoder_.set_range(static_cast<int>(i), {info.minimum, info.maximum, info.flat});
-    } else {
-      is_device_ = false;
-      decoder_.set_range(static_cast<int>(i), parameters.fallback_range);
-    }
+    const bool known = is_device_ && ::ioctl(fd_, EVIOCGABS(axes[i].code), &info) == 0;
+    decoder_.set_range(static_cast<int>(i), known ? AbsRange{info.minimum, info.maximum, info.flat}
+                                                  : parameters.fallback_range);
   }
   if (is_device_) resync();
   last_ = {JoystickState{}, clock_.now_s(), SampleStatus::ok};

@@ -6,7 +6,7 @@
 // last complete report, so it never waits. Axis ranges come from the device (EVIOCGABS); a stream that is not an
 // evdev device (a pipe or a file of struct input_event, for tests and recordings) uses EvdevParameters's
 // fallback_range. evdev reports changes only: a pad nobody touches is ok, and its stamp is when the state was
-// last confirmed (the last read() that found the device healthy).
+// last confirmed (the last read() that found the device healthy). Axes the pad does not have read 0.
 //
 // Status: ok while the device is open (connected = true); unplugged (ENODEV) reads ok with connected = false and
 // neutral axes, as hal/joystick.hpp says; another read error is a fault keeping the last value.
@@ -44,7 +44,8 @@ class EvdevGamepad final : public Joystick {
 
   Sample<JoystickState> read() noexcept override;
 
-  /// True when the axis ranges came from the device, false when fallback_range applies.
+  /// True for an evdev device (EVIOCGVERSION answers): its axis ranges come from it. False for a pipe or a file,
+  /// where fallback_range applies.
   bool is_evdev_device() const { return is_device_; }
   const EvdevDecoder& decoder() const { return decoder_; }
   EvdevCounters counters() const;
