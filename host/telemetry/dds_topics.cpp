@@ -1,5 +1,9 @@
 #include "host/telemetry/dds_topics.hpp"
 
+#include <stdexcept>
+#include <string>
+
+#include "host/telemetry/dds_participant.hpp"
 #include "leash_types.h"
 
 namespace leash::telemetry {
@@ -23,7 +27,12 @@ const std::array<TopicInfo, kTopicCount>& topics() {
   return table;
 }
 
-const dds_topic_descriptor_t* remote_joy_descriptor() { return &sensor_msgs_msg_dds__Joy__desc; }
+dds_entity_t create_remote_joy_topic(dds_entity_t participant) {
+  const std::string name(kRemoteJoyTopic);
+  const dds_entity_t topic = dds_create_topic(participant, &sensor_msgs_msg_dds__Joy__desc, name.c_str(), nullptr, nullptr);
+  if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
+  return topic;
+}
 
 const TopicInfo& topic_info(Topic topic) { return topics()[static_cast<std::size_t>(topic)]; }
 

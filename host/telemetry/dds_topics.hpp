@@ -41,8 +41,9 @@ const TopicInfo& topic_info(Topic topic);
 /// one would arrive late, be worth less than the next, and hold up the ones behind it.
 inline constexpr std::string_view kRemoteJoyTopic = "rt/leash/remote_joy";
 inline constexpr TopicQos kRemoteJoyQos = TopicQos::stream;
-/// sensor_msgs/Joy
-const dds_topic_descriptor_t* remote_joy_descriptor();
+/// The remote-teaching topic (sensor_msgs/Joy) on `participant`, for its writer and its reader. Throws
+/// std::runtime_error with Cyclone's reason.
+dds_entity_t create_remote_joy_topic(dds_entity_t participant);
 
 /// A reader that records or echoes keeps this many samples per topic, so a subscriber descheduled for a while
 /// (a loaded host: 12 s at 20 Hz) loses none: history depth is a reader's own choice, and depth 1 would let

@@ -12,14 +12,11 @@ namespace leash::telemetry {
 
 RemoteJoyWriter::RemoteJoyWriter(const ParticipantParameters& participant, std::string frame_id)
     : frame_id_(std::move(frame_id)), participant_(participant) {
-  const std::string name(kRemoteJoyTopic);
-  const dds_entity_t topic = dds_create_topic(participant_.handle(), remote_joy_descriptor(), name.c_str(), nullptr,
-                                              nullptr);
-  if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
+  const dds_entity_t topic = create_remote_joy_topic(participant_.handle());
   dds_qos_t* qos = create_qos(kRemoteJoyQos);
   writer_ = dds_create_writer(participant_.handle(), topic, qos, nullptr);
   dds_delete_qos(qos);
-  if (writer_ < 0) throw std::runtime_error(dds_error(("cannot write " + name).c_str(), writer_));
+  if (writer_ < 0) throw std::runtime_error(dds_error("cannot write rt/leash/remote_joy", writer_));
 }
 
 bool RemoteJoyWriter::write(const JoystickState& state, double stamp_wall_s) {

@@ -1,7 +1,6 @@
 #include "host/telemetry/remote_joystick.hpp"
 
 #include <stdexcept>
-#include <string>
 
 #include "hal/linux/realtime_clock.hpp"
 #include "host/telemetry/dds_topics.hpp"
@@ -19,17 +18,14 @@ const ParticipantParameters& with_credentials(const ParticipantParameters& parti
 
 RemoteJoystick::RemoteJoystick(const RemoteJoystickParameters& parameters, const hal::Clock& control_clock)
     : control_clock_(control_clock), gate_(parameters.limits), participant_(with_credentials(parameters.participant)) {
-  const std::string name(kRemoteJoyTopic);
-  const dds_entity_t topic = dds_create_topic(participant_.handle(), remote_joy_descriptor(), name.c_str(), nullptr,
-                                              nullptr);
-  if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
+  const dds_entity_t topic = create_remote_joy_topic(participant_.handle());
   dds_qos_t* qos = create_qos(kRemoteJoyQos);
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_data_available(listener, &RemoteJoystick::on_data_available);
   reader_ = dds_create_reader(participant_.handle(), topic, qos, listener);
   dds_delete_listener(listener);
   dds_delete_qos(qos);
-  if (reader_ < 0) throw std::runtime_error(dds_error(("cannot read " + name).c_str(), reader_));
+  if (reader_ < 0) throw std::runtime_error(dds_error("cannot read rt/leash/remote_joy", reader_));
 }
 
 void RemoteJoystick::on_data_available(dds_entity_t reader, void* self) {
