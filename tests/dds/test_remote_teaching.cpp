@@ -252,6 +252,7 @@ TEST_CASE("leash_telemetry teach sends an evdev gamepad to the robot over DDS Se
   send(EV_KEY, BTN_SOUTH, 1);
   send(EV_SYN, SYN_REPORT, 0);
   std::vector<double> ages_s;
+  std::vector<double> read_costs_s;
   double previous_stamp_s = 0.0;
   const double pressed_s = read_until(joystick, 5.0, [&](const Sample<JoystickState>& sample) {
     return reads(sample, 1.0F) && sample.value.buttons == 1U;
@@ -263,6 +264,9 @@ TEST_CASE("leash_telemetry teach sends an evdev gamepad to the robot over DDS Se
       ages_s.push_back(clock.now_s() - sample.stamp_s);
       previous_stamp_s = sample.stamp_s;
     }
+    const double before_s = clock.now_s();
+    static_cast<void>(joystick.read());
+    read_costs_s.push_back(clock.now_s() - before_s);
     return false;
   });
   send(EV_ABS, ABS_X, 32767);
@@ -276,8 +280,11 @@ TEST_CASE("leash_telemetry teach sends an evdev gamepad to the robot over DDS Se
   // 3 s at 20 Hz is 60 commands; a loaded machine may let a few be replaced before a read.
   REQUIRE(ages_s.size() >= 40);
   const test::Percentiles latency = test::percentiles(ages_s);
+  const test::Percentiles read_cost = test::percentiles(read_costs_s);
   std::printf("remote teaching: %zu commands, latency sender stamp to read(): median %.2f ms, p99 %.2f ms, max %.2f ms\n",
               ages_s.size(), latency.median * 1e3, latency.p99 * 1e3, latency.max * 1e3);
+  std::printf("remote teaching: read() on the control thread: median %.3f us, p99 %.3f us, max %.1f us (%zu reads)\n",
+              read_cost.median * 1e6, read_cost.p99 * 1e6, read_cost.max * 1e6, read_costs_s.size());
 }
 
 TEST_CASE("Remote teaching refuses to run without its credentials or its gamepad") {
