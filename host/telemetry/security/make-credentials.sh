@@ -29,7 +29,7 @@ umask 077
 cd "$out"
 
 # ECDSA P-256: Cyclone's authentication plugin takes it (and RSA 2048); its handshake signatures are cheaper.
-new_key() { openssl genpkey -algorithm EC -pkeyopt ec_paramgen_curve:prime256v1 -out "$1" 2>/dev/null; }
+new_key() { openssl genpkey -algorithm EC -pkeyopt ec_paramgen_curve:prime256v1 -out "$1"; }
 
 new_key ca.key
 openssl req -x509 -new -key ca.key -sha256 -days "$days" -subj "/O=leash/CN=leash CA $(date -u +%Y%m%dT%H%M%S)-$$" \
@@ -42,7 +42,7 @@ for who in robot teacher; do
   openssl req -new -key "$who.key" -sha256 -subj "/O=leash/CN=leash $who" -out "$who.csr"
   openssl x509 -req -in "$who.csr" -CA ca.pem -CAkey ca.key -CAcreateserial -sha256 -days "$days" \
     -extfile <(printf 'basicConstraints=critical,CA:FALSE\nkeyUsage=critical,digitalSignature\n') \
-    -out "$who.pem" 2>/dev/null
+    -out "$who.pem"
   rm "$who.csr"
 done
 rm -f ca.srl
