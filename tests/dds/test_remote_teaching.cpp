@@ -204,18 +204,22 @@ TEST_CASE("After a fresh command and silence the joystick stops turning the robo
   REQUIRE(line == "{\"matched\":true}");
   REQUIRE(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return turns_the_robot(s); }) >= 0.0);
 
-  // Until the sender falls silent and after: no sample that turns the robot is older than 200 ms.
+  // Until the sender falls silent and after: no sample that turns the robot is older than 200 ms. Ages are taken
+  // against the clock read just before read() (after it, a descheduled test would see an older sample than
+  // read() judged) and, for the stop, just after it.
   double oldest_turning_age_s = 0.0;
   double stopped_after_s = -1.0;
-  const double silent_s = read_until(joystick, 5.0, [&](const Sample<JoystickState>& sample) {
-    const double age_s = clock.now_s() - sample.stamp_s;
-    if (turns_the_robot(sample)) oldest_turning_age_s = std::max(oldest_turning_age_s, age_s);
-    if (sample.status == SampleStatus::stale) stopped_after_s = age_s;
-    return sample.status == SampleStatus::stale;
-  });
-  REQUIRE(silent_s >= 0.0);
+  const auto silence_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (stopped_after_s < 0.0 && std::chrono::steady_clock::now() < silence_deadline) {
+    const double before_s = clock.now_s();
+    const Sample<JoystickState> sample = joystick.read();
+    if (turns_the_robot(sample)) oldest_turning_age_s = std::max(oldest_turning_age_s, before_s - sample.stamp_s);
+    if (sample.status == SampleStatus::stale) stopped_after_s = clock.now_s() - sample.stamp_s;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  REQUIRE(stopped_after_s >= 0.0);
   CHECK(teacher.wait(kProcessTimeout_s) == 0);
-  CHECK(oldest_turning_age_s <= 0.2 + 1e-3);  // the two clocks are read a few microseconds apart
+  CHECK(oldest_turning_age_s <= 0.2 + 1e-3);  // read() takes the wall clock and the control clock microseconds apart
   CHECK(stopped_after_s > 0.2);
   CHECK_FALSE(turns_the_robot(joystick.read()));
   CHECK(joystick.read().value.axes[JoystickState::kTurnAxis] == 0.8F);  // stale keeps the last value
