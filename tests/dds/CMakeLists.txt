@@ -18,7 +18,7 @@ target_compile_definitions(test_sil_telemetry PRIVATE
   LEASH_SIL_OUT="${CMAKE_CURRENT_BINARY_DIR}/sil-telemetry-out"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
 
-# Remote teaching over DDS Security (domain ids 140-149): the robot's RemoteJoystick here, senders in other
+# Remote teaching over DDS Security (domain ids 140-150): the robot's RemoteJoystick here, senders in other
 # processes (leash_telemetry teach, and remote_joy_sender for scripted commands with or without credentials).
 # Every test makes fresh credentials into the build folder with host/telemetry/security/make-credentials.sh.
 add_executable(remote_joy_sender remote_joy_sender.cpp)

@@ -1,6 +1,6 @@
 // Remote teaching over DDS Security on loopback (docs/telemetry.md, "Remote teaching"): the robot's
 // RemoteJoystick in this process, the senders in other processes. Each test makes fresh credentials and has its
-// own domain ids (140-149); every wait is bounded.
+// own domain ids (140-150); every wait is bounded.
 
 #include <catch2/catch.hpp>
 
@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -396,4 +397,34 @@ TEST_CASE("The teaching commands are encrypted on the wire while plain telemetry
               static_cast<unsigned long long>(telemetry_wire.packets()),
               static_cast<unsigned long long>(teaching_wire.drops()),
               static_cast<unsigned long long>(telemetry_wire.drops()));
+}
+
+TEST_CASE("leash_telemetry teach-listen prints what the robot accepts and refuses") {
+  constexpr std::uint32_t kDomain = 150;
+  const std::string credentials = make_credentials("credentials-150");
+  ChildProcess listen({LEASH_TELEMETRY_TOOL, "teach-listen", "--credentials", credentials, "--domain-id",
+                       std::to_string(kDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--timeout", "30",
+                       "--until-stdin-closes"});
+  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s,
+                              {"0.25,0,0,0@0*20", "2,0,0,0@0*5", "0.5,0,0,0@0.3*5"}));
+  std::string line;
+  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
+  REQUIRE(line == "{\"matched\":true}");
+  CHECK(teacher.wait(kProcessTimeout_s) == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  listen.close_stdin();
+  std::vector<std::string> lines;
+  while (listen.read_line(line, 10.0)) lines.push_back(line);
+  CHECK(listen.wait(kProcessTimeout_s) == 0);
+  REQUIRE(lines.size() >= 4);
+  CHECK(lines.front() == "{\"status\":\"stale\",\"axes\":[0.0000,0.0000,0.0000,0.0000],\"buttons\":0,\"age_ms\":null}");
+  const auto has = [&](const std::string& text) {
+    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+  };
+  CHECK(has("{\"status\":\"ok\",\"axes\":[0.2500,0.0000,0.0000,0.0000]"));
+  CHECK(has("{\"status\":\"out_of_range\",\"axes\":[0.2500,0.0000,0.0000,0.0000]"));
+  CHECK(lines[lines.size() - 2].find("{\"status\":\"stale\",\"axes\":[0.2500,") == 0);
+  // The 5 refused follow 20 good ones, so none of them is lost to the handshake's last steps.
+  CHECK(lines.back().find("{\"received\":") == 0);
+  CHECK(lines.back().find(",\"refused_out_of_range\":5,") != std::string::npos);
 }

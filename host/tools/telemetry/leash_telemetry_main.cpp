@@ -5,6 +5,7 @@
 //   leash_telemetry record --out FILE [--topics ...] [--timeout S]           the same lines, into FILE
 //   leash_telemetry teach  --device /dev/input/eventN --credentials DIR [--rate 20] [--timeout S]
 //                                                     remote teaching: the gamepad over DDS Security
+//   leash_telemetry teach-listen --credentials DIR [--timeout S]   the robot's end of it, printed
 //
 // echo and record run until --timeout (0: until interrupted), until stdin closes (--until-stdin-closes), or
 // Ctrl-C. --ready prints {"ready":true} once every reader has matched a writer (for scripts and tests).
@@ -224,19 +225,34 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   teach_command->add_flag("--until-stdin-closes", options.until_stdin_closes, "stop when stdin reaches end of file");
   teach_command->add_flag("--ready", options.ready, "print {\"ready\":true} once the robot's reader matched");
+  ListenOptions listening;
+  CLI::App* listen_command = app.add_subcommand("teach-listen", "the robot's end of remote teaching, printed");
+  add_dds(listen_command);
+  listen_command->add_option("--credentials", listening.credentials_dir,
+                             "the folder host/telemetry/security/make-credentials.sh made")->required()
+      ->check(CLI::ExistingDirectory);
+  listen_command->add_option("--identity", listening.identity, "whose credentials in that folder");
+  listen_command->add_option("--rate", listening.rate_hz, "reads per second")->check(CLI::Range(1.0, 1000.0));
+  listen_command->add_option("--timeout", options.timeout_s, "stop after this many seconds (0: run until interrupted)")
+      ->check(CLI::NonNegativeNumber);
+  listen_command->add_flag("--until-stdin-closes", options.until_stdin_closes, "stop when stdin reaches end of file");
   CLI11_PARSE(app, argc, argv);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
     if (list_command->parsed()) return list(options);
+    const auto stop = [&options] { return interrupted != 0 || (options.until_stdin_closes && stdin_closed()); };
+    if (listen_command->parsed()) {
+      listening.dds = options.dds;
+      listening.timeout_s = options.timeout_s;
+      return listen(listening, stop);
+    }
     if (teach_command->parsed()) {
       teaching.dds = options.dds;
       teaching.timeout_s = options.timeout_s;
       teaching.ready = options.ready;
-      return teach(teaching, [&options] {
-        return interrupted != 0 || (options.until_stdin_closes && stdin_closed());
-      });
+      return teach(teaching, stop);
     }
     return echo(options);
   } catch (const std::exception& failure) {

@@ -10,6 +10,7 @@
 #include "hal/linux/realtime_clock.hpp"
 #include "host/telemetry/dds_security.hpp"
 #include "host/telemetry/remote_joy_writer.hpp"
+#include "host/telemetry/remote_joystick.hpp"
 
 namespace leash::telemetry {
 
@@ -61,6 +62,48 @@ int teach(const TeachOptions& options, const std::function<bool()>& stop) {
                static_cast<unsigned long long>(sent), static_cast<unsigned long long>(write_errors),
                static_cast<unsigned long long>(pad.counters().events));
   return code;
+}
+
+int listen(const ListenOptions& options, const std::function<bool()>& stop) {
+  const hal::MonotonicClock clock;
+  RemoteJoystickParameters parameters;
+  parameters.participant = options.dds;
+  parameters.participant.security = credentials_in(options.credentials_dir, options.identity);
+  RemoteJoystick joystick(parameters, clock);
+
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.rate_hz));
+  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
+  auto next = start;
+  bool printed = false;
+  Sample<JoystickState> previous;
+  while (!stop() && (options.timeout_s <= 0.0 || Clock::now() < deadline)) {
+    const Sample<JoystickState> sample = joystick.read();
+    const bool changed = !printed || sample.status != previous.status || sample.value.axes != previous.value.axes ||
+                         sample.value.buttons != previous.value.buttons;
+    if (changed) {
+      const auto& axes = sample.value.axes;
+      // The age of the last accepted command; none before the first (connected is set by acceptance only).
+      char age_ms[32] = "null";
+      if (sample.value.connected) std::snprintf(age_ms, sizeof age_ms, "%.1f", (clock.now_s() - sample.stamp_s) * 1e3);
+      std::printf("{\"status\":\"%s\",\"axes\":[%.4f,%.4f,%.4f,%.4f],\"buttons\":%u,\"age_ms\":%s}\n",
+                  to_string(sample.status), static_cast<double>(axes[0]), static_cast<double>(axes[1]),
+                  static_cast<double>(axes[2]), static_cast<double>(axes[3]), sample.value.buttons, age_ms);
+      std::fflush(stdout);
+      previous = sample;
+      printed = true;
+    }
+    next += period;
+    if (next < Clock::now()) next = Clock::now();
+    std::this_thread::sleep_until(next);
+  }
+  const RemoteJoystickCounters counters = joystick.counters();
+  std::printf("{\"received\":%llu,\"refused_out_of_range\":%llu,\"accepted\":%llu,\"ignored_stale\":%llu}\n",
+              static_cast<unsigned long long>(counters.received),
+              static_cast<unsigned long long>(counters.refused_out_of_range),
+              static_cast<unsigned long long>(counters.accepted), static_cast<unsigned long long>(counters.ignored_stale));
+  return 0;
 }
 
 }  // namespace leash::telemetry
