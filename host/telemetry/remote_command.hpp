@@ -37,6 +37,15 @@ struct RemoteCommand {
 
 RemoteCommand command_from_joy(const sensor_msgs_msg_dds__Joy_& joy);
 
+/// RemoteJoystick's counts (also on rt/leash/telemetry_stats when the publisher is given them).
+struct RemoteJoystickCounters {
+  std::uint64_t received = 0;              ///< Joy samples the reader delivered
+  std::uint64_t refused_out_of_range = 0;  ///< of those: an axis not finite or outside [-1, 1], or no axes
+  std::uint64_t accepted = 0;              ///< read() found them valid and fresh
+  std::uint64_t ignored_stale = 0;         ///< read() found them older than max_age_s (or too far ahead)
+  // A command replaced by a newer one before read() looked is neither accepted nor ignored.
+};
+
 enum class CommandVerdict { accepted, refused, stale };
 
 /// The judgement of the control thread's read(); not thread-safe (one reader).

@@ -27,14 +27,6 @@ struct RemoteJoystickParameters {
   RemoteCommandLimits limits;
 };
 
-struct RemoteJoystickCounters {
-  std::uint64_t received = 0;              ///< Joy samples the reader delivered
-  std::uint64_t refused_out_of_range = 0;  ///< of those: an axis not finite or outside [-1, 1], or no axes
-  std::uint64_t accepted = 0;              ///< read() found them valid and fresh
-  std::uint64_t ignored_stale = 0;         ///< read() found them older than max_age_s (or too far ahead)
-  // A command replaced by a newer one before read() looked is neither accepted nor ignored.
-};
-
 class RemoteJoystick final : public hal::Joystick {
  public:
   /// Stamps are moved to `control_clock` (the loop's), ages are judged on the wall clock. Throws

@@ -164,9 +164,12 @@ void TelemetryPublisher::write_event(const TelemetryEvent& event) {
 
 void TelemetryPublisher::write_stats(double time_s) {
   const PublisherStats stats = this->stats();
+  const RemoteJoystickCounters remote =
+      parameters_.remote_teaching_counters ? parameters_.remote_teaching_counters() : RemoteJoystickCounters{};
   leash_msgs_msg_dds__TelemetryStats_ message{{to_time(time_s), parameters_.frame_id.data()},
                                               stats.streams_queued, stats.streams_dropped, stats.events_queued,
-                                              stats.events_dropped, stats.write_errors};
+                                              stats.events_dropped, stats.write_errors, remote.received,
+                                              remote.refused_out_of_range, remote.accepted, remote.ignored_stale};
   write(Topic::telemetry_stats, &message);
 }
 

@@ -16,6 +16,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -23,6 +24,7 @@
 
 #include "host/telemetry/dds_participant.hpp"
 #include "host/telemetry/dds_topics.hpp"
+#include "host/telemetry/remote_command.hpp"
 #include "host/telemetry/spsc_queue.hpp"
 #include "host/telemetry/telemetry_snapshot.hpp"
 
@@ -36,6 +38,9 @@ struct PublisherParameters {
   double stats_period_s = 1.0;
   /// How often the publisher thread looks into the rings, s (at most this much latency is added).
   double poll_period_s = 0.002;
+  /// Remote teaching's counters for the stats (RemoteJoystick::counters, thread-safe; called on the publisher
+  /// thread); empty while remote teaching is off: zeros.
+  std::function<RemoteJoystickCounters()> remote_teaching_counters;
 };
 
 struct PublisherStats {

@@ -23,7 +23,8 @@ target_compile_definitions(test_sil_telemetry PRIVATE
 # Every test makes fresh credentials into the build folder with host/telemetry/security/make-credentials.sh.
 add_executable(remote_joy_sender remote_joy_sender.cpp)
 target_link_libraries(remote_joy_sender PRIVATE leash_telemetry leash_warnings)
-leash_add_test(test_remote_teaching LABEL dds SOURCES test_remote_teaching.cpp LIBRARIES leash_telemetry)
+leash_add_test(test_remote_teaching LABEL dds SOURCES test_remote_teaching.cpp
+  LIBRARIES leash_telemetry nlohmann_json::nlohmann_json)
 add_dependencies(test_remote_teaching leash_telemetry_tool remote_joy_sender)
 target_compile_definitions(test_remote_teaching PRIVATE
   LEASH_TELEMETRY_TOOL="$<TARGET_FILE:leash_telemetry_tool>"

@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "firmware/control/teaching.hpp"
 #include "hal/linux/monotonic_clock.hpp"
 #include "host/telemetry/remote_joystick.hpp"
@@ -314,14 +316,15 @@ TEST_CASE("Telemetry and remote teaching run in one process on two domains and n
   constexpr std::uint32_t kTeachingDomain = 147;
   const std::string credentials = make_credentials("credentials-147");
   const hal::MonotonicClock clock;
+  RemoteJoystick joystick(robot(kTeachingDomain, credentials), clock);
   PublisherParameters telemetry;
   telemetry.participant.domain_id = kTelemetryDomain;
   telemetry.participant.config_file = LEASH_DDS_LOOPBACK_CONFIG;
   telemetry.stats_period_s = 0.1;
+  telemetry.remote_teaching_counters = [&joystick] { return joystick.counters(); };
   TelemetryPublisher publisher(telemetry);
   CHECK_THROWS_WITH(RemoteJoystick(robot(kTelemetryDomain, credentials), clock),
                     Catch::Contains("DDS domain 146 is already open in this process"));
-  RemoteJoystick joystick(robot(kTeachingDomain, credentials), clock);
 
   ChildProcess echo({LEASH_TELEMETRY_TOOL, "echo", "--topics", "rt/leash/telemetry_stats", "--domain-id",
                      std::to_string(kTelemetryDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--ready",
@@ -330,9 +333,18 @@ TEST_CASE("Telemetry and remote teaching run in one process on two domains and n
   std::string line;
   REQUIRE(echo.read_line(line, kHandshakeTimeout_s));
   CHECK(line == "{\"ready\":true}");
-  REQUIRE(echo.read_line(line, kHandshakeTimeout_s));  // a stats sample from the plain participant
-  CHECK(line.find("rt/leash/telemetry_stats") != std::string::npos);
   CHECK(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return reads(s, 0.5F); }) >= 0.0);
+  // The plain telemetry carries the counts of the secure joystick.
+  std::uint64_t accepted_in_stats = 0;
+  while (accepted_in_stats == 0 && echo.read_line(line, kHandshakeTimeout_s)) {
+    const nlohmann::json message = nlohmann::json::parse(line, nullptr, false);
+    if (message.is_object() && message.contains("data")) {
+      accepted_in_stats = message["data"]["remote_accepted"].get<std::uint64_t>();
+      CHECK(message["data"]["remote_refused_out_of_range"] == 0);
+    }
+  }
+  CHECK(accepted_in_stats > 0);
+  CHECK(accepted_in_stats <= joystick.counters().accepted);
   echo.close_stdin();
   CHECK(echo.wait(kProcessTimeout_s) == 0);
   CHECK(teacher.wait(kProcessTimeout_s) == 0);

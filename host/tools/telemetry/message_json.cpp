@@ -96,7 +96,9 @@ json correction_phase(const leash_msgs_msg_dds__CorrectionPhase_& m) {
 json telemetry_stats(const leash_msgs_msg_dds__TelemetryStats_& m) {
   return {{"header", header_json(m.header)},     {"streams_queued", m.streams_queued},
           {"streams_dropped", m.streams_dropped}, {"events_queued", m.events_queued},
-          {"events_dropped", m.events_dropped},   {"write_errors", m.write_errors}};
+          {"events_dropped", m.events_dropped},   {"write_errors", m.write_errors},
+          {"remote_received", m.remote_received}, {"remote_refused_out_of_range", m.remote_refused_out_of_range},
+          {"remote_accepted", m.remote_accepted}, {"remote_ignored_stale", m.remote_ignored_stale}};
 }
 
 template <class Message>
