@@ -18,6 +18,10 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-videoio-dev
   # Telemetry (host/telemetry, docs/telemetry.md): Cyclone DDS's C library and its IDL compiler idlc.
   cyclonedds-dev cyclonedds-tools
+  # Remote teaching over DDS Security: libddsc0debian holds Cyclone's authentication, access-control and crypto
+  # plugins (libdds_security_*.so; cyclonedds-dev depends on it, named here because we load them); openssl makes
+  # the credentials (host/telemetry/security/make-credentials.sh).
+  libddsc0debian openssl
   # The figures (host/plots): matplotlib and numpy; yaml for the world file when plotting from a recording.
   python3 python3-matplotlib python3-numpy python3-venv python3-yaml
   # The vcan VM (tests/vcan/vm, docs/vcan.md): the emulator, the guest's userland, can-utils for the guest and

@@ -27,3 +27,8 @@ add_library(leash_v4l2_camera MODULE v4l2_camera_factory.cpp)
 set_target_properties(leash_v4l2_camera PROPERTIES PREFIX "lib" OUTPUT_NAME leash_v4l2_camera
   CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(leash_v4l2_camera PRIVATE leash_hal_v4l2 leash_warnings)
+
+# The evdev gamepad of remote teaching (EvdevDecoder, EvdevGamepad). MERGE IN PROGRESS: it and evdev_joystick
+# above are two versions of one idea and are being folded into one; never link both into one program.
+add_library(leash_hal_evdev STATIC evdev_decoder.cpp evdev_gamepad.cpp)
+target_link_libraries(leash_hal_evdev PUBLIC leash_hal PRIVATE leash_warnings)

@@ -31,15 +31,37 @@ Participant::Participant(const ParticipantParameters& parameters) {
     // The file's text, not a file:// URI: a missing file is then our clear error rather than Cyclone's.
     const std::string config = read_config(parameters.config_file);
     domain_ = dds_create_domain(domain_id, config.c_str());
+    if (domain_ == DDS_RETCODE_PRECONDITION_NOT_MET) {
+      // Cyclone has one domain instance per id and process. Sharing it would not do either: a plain participant
+      // beside a DDS Security one in one domain instance delivered nothing to a remote plain reader (0.10.2).
+      throw std::runtime_error("DDS domain " + std::to_string(parameters.domain_id) +
+                               " is already open in this process: give each participant its own domain id (remote "
+                               "teaching and telemetry too, docs/telemetry.md)");
+    }
     if (domain_ < 0) {
       throw std::runtime_error(dds_error(("cannot create DDS domain from " + parameters.config_file).c_str(), domain_));
     }
   }
-  participant_ = dds_create_participant(domain_id, nullptr, nullptr);
+  dds_qos_t* qos = nullptr;
+  try {
+    if (parameters.security) {
+      qos = dds_create_qos();
+      set_security_properties(qos, *parameters.security);
+    }
+  } catch (...) {
+    dds_delete_qos(qos);
+    if (domain_ > 0) dds_delete(domain_);
+    throw;
+  }
+  participant_ = dds_create_participant(domain_id, qos, nullptr);
+  dds_delete_qos(qos);
   if (participant_ < 0) {
     const dds_return_t code = participant_;
     if (domain_ > 0) dds_delete(domain_);
-    throw std::runtime_error(dds_error("cannot create DDS participant", code));
+    throw std::runtime_error(dds_error(parameters.security ? "cannot create the secure DDS participant (Cyclone's log "
+                                                             "on stderr says why)"
+                                                           : "cannot create DDS participant",
+                                       code));
   }
 }
 

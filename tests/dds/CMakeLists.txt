@@ -24,3 +24,18 @@ add_test(NAME test_record_then_plot COMMAND /usr/bin/python3 -m unittest -v test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(test_record_then_plot PROPERTIES LABELS dds TIMEOUT 300 ENVIRONMENT
   "LEASH_SIL=$<TARGET_FILE:leash_sil>;LEASH_TELEMETRY_TOOL=$<TARGET_FILE:leash_telemetry_tool>;LEASH_PLOT=${LEASH_SOURCE_ROOT}/host/plots/leash_plot.py;LEASH_WORLD=${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml;LEASH_DDS_LOOPBACK_CONFIG=${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+
+# Remote teaching over DDS Security (domain ids 140-150): the robot's RemoteJoystick here, senders in other
+# processes (leash_telemetry teach, and remote_joy_sender for scripted commands with or without credentials).
+# Every test makes fresh credentials into the build folder with host/telemetry/security/make-credentials.sh.
+add_executable(remote_joy_sender remote_joy_sender.cpp)
+target_link_libraries(remote_joy_sender PRIVATE leash_telemetry leash_warnings)
+leash_add_test(test_remote_teaching LABEL dds SOURCES test_remote_teaching.cpp
+  LIBRARIES leash_telemetry nlohmann_json::nlohmann_json)
+add_dependencies(test_remote_teaching leash_telemetry_tool remote_joy_sender)
+target_compile_definitions(test_remote_teaching PRIVATE
+  LEASH_TELEMETRY_TOOL="$<TARGET_FILE:leash_telemetry_tool>"
+  LEASH_REMOTE_JOY_SENDER="$<TARGET_FILE:remote_joy_sender>"
+  LEASH_MAKE_CREDENTIALS="${LEASH_SOURCE_ROOT}/host/telemetry/security/make-credentials.sh"
+  LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/remote-teaching"
+  LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
