@@ -39,3 +39,10 @@ target_compile_definitions(test_remote_teaching PRIVATE
   LEASH_MAKE_CREDENTIALS="${LEASH_SOURCE_ROOT}/host/telemetry/security/make-credentials.sh"
   LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/remote-teaching"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+
+# The onboard runtime publishes (domain id 121): leash_runtime on in-memory devices, leash_telemetry echo in
+# another process.
+add_test(NAME test_runtime_telemetry COMMAND /usr/bin/python3 -m unittest -v test_runtime_telemetry
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(test_runtime_telemetry PROPERTIES LABELS dds TIMEOUT 120 ENVIRONMENT
+  "LEASH_RUNTIME=$<TARGET_FILE:leash_runtime>;LEASH_TELEMETRY_TOOL=$<TARGET_FILE:leash_telemetry_tool>;LEASH_DDS_LOOPBACK_CONFIG=${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
