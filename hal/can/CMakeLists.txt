@@ -9,6 +9,7 @@ target_link_libraries(leash_can_codec PRIVATE leash_warnings)
 
 # The SocketCAN transport (docs/can/drivers.md): a raw socket, its filters, error frames, TX deadlines, counters.
 add_library(leash_can_transport STATIC
+  transport/bound_can_socket.cpp
   transport/error_frames.cpp
   transport/frame_dispatcher.cpp
   transport/socketcan_transport.cpp
@@ -26,7 +27,8 @@ add_library(leash_can_drivers STATIC
   drivers/can_ultrasonic.cpp
   drivers/can_wheel_motors.cpp
   drivers/io_node_heartbeat.cpp
-  drivers/odrive_axis.cpp)
+  drivers/odrive_axis.cpp
+  drivers/odrive_emergency_stop.cpp)
 target_include_directories(leash_can_drivers PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_can_drivers PUBLIC leash_can_transport leash_hal PRIVATE leash_warnings)
 

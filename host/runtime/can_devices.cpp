@@ -9,6 +9,7 @@ CanDevices::CanDevices(const RuntimeConfig& config, hal::Clock& clock)
       clock_(clock),
       camera_(config.camera, clock),
       robot_(bus_, clock, camera_, config.node_ids),
+      node_ids_(config.node_ids),
       joystick_(config.joystick, clock, robot_.joystick),
       io_{.clock = clock,
           .compass = robot_.compass,
@@ -23,6 +24,8 @@ CanDevices::CanDevices(const RuntimeConfig& config, hal::Clock& clock)
 std::string CanDevices::configure() {
   const hal::can::OpenResult opened = bus_.open(interface_.c_str());
   if (!opened.ok()) return "can " + interface_ + ": " + opened.message;
+  const hal::can::OpenResult stop = emergency_stop_.open(interface_.c_str(), node_ids_);
+  if (!stop.ok()) return "can " + interface_ + " (the watchdog's emergency stop): " + stop.message;
   if (std::string problem = joystick_.open(); !problem.empty()) return problem;
   return camera_.open(robot_.pan_servo);
 }
@@ -53,7 +56,9 @@ std::string CanDevices::report() const {
   return camera_.report() + "io_node_restarts=" + std::to_string(robot_.heartbeat.restarts()) +
          "\nbus_rx_frames=" + std::to_string(bus.rx.frames) + "\nbus_rx_decode_errors=" +
          std::to_string(bus.rx.decode_errors) + "\nbus_tx_sent=" + std::to_string(bus.tx.sent) +
-         "\nbus_tx_dropped=" + std::to_string(bus.tx.dropped_deadline + bus.tx.dropped_queue_full) + "\n";
+         "\nbus_tx_dropped=" + std::to_string(bus.tx.dropped_deadline + bus.tx.dropped_queue_full) +
+         "\nemergency_stops=" + std::to_string(emergency_stop_.sends()) +
+         "\nemergency_stop_failures=" + std::to_string(emergency_stop_.failures()) + "\n";
 }
 
 }  // namespace leash::runtime

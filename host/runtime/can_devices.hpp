@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hal/can/drivers/can_robot.hpp"
+#include "hal/can/drivers/odrive_emergency_stop.hpp"
 #include "hal/can/transport/socketcan_transport.hpp"
 #include "host/runtime/device_readings.hpp"
 #include "host/runtime/robot_devices.hpp"
@@ -24,6 +25,7 @@ class CanDevices final : public RobotDevices {
   std::vector<ProbeReading> probe(double now_s) override;
   void activate() noexcept override { robot_.wheels.start(); }
   void stop_motors() noexcept override { robot_.wheels.stop(); }
+  void emergency_stop() noexcept override { emergency_stop_.send(); }
   void hold_motors() noexcept override { robot_.wheels.command(0.0F, 0.0F); }
   bool motor_error() const noexcept override;
   void flush(double timeout_s) noexcept override;
@@ -36,6 +38,8 @@ class CanDevices final : public RobotDevices {
   hal::can::SocketCanTransport bus_;
   RuntimeCamera camera_;
   hal::can::CanRobot robot_;
+  hal::can::CanNodeIds node_ids_;
+  hal::can::OdriveEmergencyStop emergency_stop_;
   RuntimeJoystick joystick_;
   hal::RobotIo io_;  ///< CanRobot's, with the joystick the config names
   DeviceReadings readings_;

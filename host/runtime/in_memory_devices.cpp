@@ -33,11 +33,13 @@ std::vector<ProbeReading> InMemoryDevices::probe(double /*now_s*/) {
 }
 
 std::string InMemoryDevices::report() const {
-  char text[160];
-  std::snprintf(text, sizeof text, "wheels_idle=%d\nwheels_left_radps=%.3f\nwheels_right_radps=%.3f\nwheels_stops=%llu\n",
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "wheels_idle=%d\nwheels_left_radps=%.3f\nwheels_right_radps=%.3f\nwheels_stops=%llu\nemergency_stops=%llu\n",
                 wheels_.idle() ? 1 : 0, static_cast<double>(wheels_.state().velocity_radps[0]),
                 static_cast<double>(wheels_.state().velocity_radps[1]),
-                static_cast<unsigned long long>(wheels_.stops()));
+                static_cast<unsigned long long>(wheels_.stops()),
+                static_cast<unsigned long long>(emergency_stops_.load()));
   return camera_.report() + text;
 }
 

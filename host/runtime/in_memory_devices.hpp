@@ -4,6 +4,7 @@
 // stop) and remember whether they were stopped and idled, so a test can see the shutdown order in the report. The
 // robot does not move: the compass and the range stay constant.
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -78,6 +79,8 @@ class InMemoryDevices final : public RobotDevices {
   std::vector<ProbeReading> probe(double now_s) override;
   void activate() noexcept override { wheels_.command(0.0F, 0.0F); }
   void stop_motors() noexcept override { wheels_.stop(); }
+  /// Counted only: the in-memory wheels belong to the loop thread (the wheels of a stalled loop stand still anyway).
+  void emergency_stop() noexcept override { emergency_stops_.fetch_add(1); }
   void hold_motors() noexcept override { wheels_.command(0.0F, 0.0F); }
   bool motor_error() const noexcept override { return false; }
   void flush(double /*timeout_s*/) noexcept override {}
@@ -96,6 +99,7 @@ class InMemoryDevices final : public RobotDevices {
   RuntimeCamera camera_;
   hal::RobotIo io_;
   DeviceReadings readings_;
+  std::atomic<std::uint64_t> emergency_stops_{0};
 };
 
 }  // namespace leash::runtime

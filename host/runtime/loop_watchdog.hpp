@@ -3,8 +3,9 @@
 // loop kicks it once per step; when no kick has come for stall_after_s, the watchdog calls the stop action itself,
 // from its own thread, once per stall (it re-arms on the next kick). It checks every check_period_s, so a stall is
 // acted on within stall_after_s + check_period_s of the last kick: 0.15 + 0.02 s by default, inside the 200 ms the
-// issue asks for. The stop action must be safe to call from another thread than the loop's (the CAN wheel driver's
-// stop only queues frames on the transport's fixed ring).
+// issue asks for. The stop action must be safe to call from another thread than the loop's and must not need the
+// loop to get on the wire: the runtime gives it RobotDevices::emergency_stop(), which on CAN writes the stop frames
+// on a socket of its own (hal/can/drivers/odrive_emergency_stop.hpp).
 
 #include <atomic>
 #include <chrono>

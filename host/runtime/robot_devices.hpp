@@ -40,8 +40,11 @@ class RobotDevices {
   /// Reads every device once and records each reading (for probes()).
   virtual std::vector<ProbeReading> probe(double now_s) = 0;
   virtual void activate() noexcept = 0;
-  /// Zero velocity to both wheels, then idle. Safe from the watchdog's thread (it only queues frames).
+  /// Zero velocity to both wheels, then idle, through the loop's own drivers (the loop thread only).
   virtual void stop_motors() noexcept = 0;
+  /// The same stop, from any thread and at once: the watchdog's, when the loop has stalled and will not poll the
+  /// bus (hal/can/drivers/odrive_emergency_stop.hpp).
+  virtual void emergency_stop() noexcept = 0;
   /// Zero velocity, axes kept in closed loop (the supervisor's hold_zero).
   virtual void hold_motors() noexcept = 0;
   virtual bool motor_error() const noexcept = 0;

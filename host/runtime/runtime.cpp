@@ -174,7 +174,7 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
   say(log, enter_realtime(config.control.realtime_priority, config.control.lock_memory).message);
 
   devices->activate();
-  LoopWatchdog watchdog([&devices] { devices->stop_motors(); },
+  LoopWatchdog watchdog([&devices] { devices->emergency_stop(); },
                         WatchdogParameters{.stall_after_s = config.control.stall_after_s, .check_period_s = 0.02});
   SafetySupervisor supervisor(SupervisorParameters{.stall_after_s = config.control.stall_after_s,
                                                    .recover_after_s = config.control.recover_after_s});

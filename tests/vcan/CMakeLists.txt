@@ -17,6 +17,9 @@ leash_add_vcan_test(test_can_transport SOURCES test_can_transport.cpp
   LIBRARIES leash_can_drivers leash_can_emulator_devices leash_vcan_socket)
 leash_add_vcan_test(test_can_drivers_vcan SOURCES test_can_drivers_vcan.cpp
   LIBRARIES leash_can_drivers leash_can_emulator_devices leash_vcan_socket)
+# The runtime's watchdog stopping the axes on the wire while the loop is stalled (OdriveEmergencyStop).
+leash_add_vcan_test(test_emergency_stop_vcan SOURCES test_emergency_stop_vcan.cpp
+  LIBRARIES leash_can_drivers leash_runtime_safety leash_vcan_socket)
 leash_add_vcan_test(bench_can_latency SOURCES bench_can_latency.cpp
   LIBRARIES leash_can_drivers leash_can_emulator_devices leash_vcan_socket)
 leash_add_vcan_program(leash_can_emulator)

@@ -21,11 +21,6 @@ namespace {
 /// 11 bits happen to match.
 constexpr canid_t kNodeMask = 0x7E0U | CAN_EFF_FLAG | CAN_RTR_FLAG;
 
-OpenResult failure(OpenError error, const std::string& what) {
-  const int saved = errno;
-  return {error, saved, what + ": " + std::strerror(saved)};
-}
-
 bool transient(int error) noexcept {
   return error == EAGAIN || error == EWOULDBLOCK || error == ENOBUFS || error == ENETDOWN;
 }
@@ -38,27 +33,13 @@ SocketCanTransport::~SocketCanTransport() {
 
 OpenResult SocketCanTransport::open(const char* interface_name) {
   if (descriptor_ >= 0) return {OpenError::already_open, 0, "the transport is already open"};
-  if (std::strlen(interface_name) >= IFNAMSIZ) {
-    return {OpenError::no_such_interface, ENAMETOOLONG, std::string("interface name too long: ") + interface_name};
-  }
-  const int descriptor = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
-  if (descriptor < 0) return failure(OpenError::socket_failed, "socket(PF_CAN, SOCK_RAW, CAN_RAW)");
+  int descriptor = -1;
+  if (OpenResult bound = open_bound_can_socket(interface_name, descriptor); !bound.ok()) return bound;
   const auto give_up = [descriptor](OpenError error, const std::string& what) {
-    OpenResult result = failure(error, what);
+    OpenResult result = open_failure(error, what);
     close(descriptor);
     return result;
   };
-  const unsigned int index = if_nametoindex(interface_name);
-  if (index == 0) {
-    return give_up(OpenError::no_such_interface,
-                   std::string("no CAN interface named ") + interface_name + " (if_nametoindex)");
-  }
-  sockaddr_can address{};
-  address.can_family = AF_CAN;
-  address.can_ifindex = static_cast<int>(index);
-  if (bind(descriptor, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) != 0) {
-    return give_up(OpenError::bind_failed, std::string("bind to ") + interface_name);
-  }
   const can_err_mask_t error_mask = parameters_.error_mask;
   if (setsockopt(descriptor, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &error_mask, sizeof(error_mask)) != 0) {
     return give_up(OpenError::option_failed, "setsockopt(CAN_RAW_ERR_FILTER)");
@@ -108,10 +89,7 @@ bool SocketCanTransport::send(const CanFrame& frame, double deadline_s) noexcept
 
 WriteResult SocketCanTransport::write(const CanFrame& frame) noexcept {
   if (bus_off_) return WriteResult::retry;
-  can_frame raw{};
-  raw.can_id = frame.id & CAN_SFF_MASK;
-  raw.len = std::min<std::uint8_t>(frame.dlc, CAN_MAX_DLEN);
-  std::copy_n(frame.data.begin(), raw.len, raw.data);
+  const can_frame raw = to_raw_frame(frame);
   const ssize_t written = ::write(descriptor_, &raw, sizeof(raw));
   if (written == static_cast<ssize_t>(sizeof(raw))) return WriteResult::written;
   return written < 0 && transient(errno) ? WriteResult::retry : WriteResult::failed;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <string>
 
+#include "hal/can/transport/bound_can_socket.hpp"
 #include "hal/can/transport/can_bus.hpp"
 #include "hal/can/transport/frame_dispatcher.hpp"
 #include "hal/can/transport/transport_counters.hpp"
@@ -27,23 +28,6 @@ struct SocketCanParameters {
   std::uint32_t error_mask = 0x1FFFFFFFU;
 };
 
-enum class OpenError : std::uint8_t {
-  none,
-  already_open,
-  socket_failed,      ///< socket(PF_CAN): no CAN support in the kernel (can, can-raw modules)
-  no_such_interface,  ///< the name is not a network interface
-  bind_failed,
-  option_failed,      ///< a setsockopt (filters, error mask, overflow counter) was refused
-};
-
-/// The outcome of open(): set-up time, so the message is a string made once.
-struct OpenResult {
-  OpenError error = OpenError::none;
-  int errno_value = 0;
-  std::string message;  ///< e.g. "no CAN interface named can7 (if_nametoindex: No such device)"
-
-  bool ok() const noexcept { return error == OpenError::none; }
-};
 
 class SocketCanTransport final : public CanBus {
  public:
