@@ -1,7 +1,9 @@
 # Linux drivers of hal/ devices that are not on CAN. The bridge's camera frame file (shared_frame*): its writer is
 # the CAN bridge (sim/bridge), its reader a hal::Camera of the controller side; no Bullet, so the runtime links it.
-# And the loader of the V4L2 camera module (below), and a host gamepad (evdev) as the teaching joystick.
-add_library(leash_hal_linux STATIC shared_frame.cpp shared_frame_camera.cpp v4l2_camera_module.cpp evdev_joystick.cpp)
+# And the loader of the V4L2 camera module (below), and a host gamepad (evdev: EvdevDecoder, EvdevGamepad), the
+# runtime's local teaching joystick and leash_telemetry teach's pad.
+add_library(leash_hal_linux STATIC shared_frame.cpp shared_frame_camera.cpp v4l2_camera_module.cpp evdev_decoder.cpp
+  evdev_gamepad.cpp)
 target_include_directories(leash_hal_linux PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_hal_linux PUBLIC leash_hal leash_firmware ${CMAKE_DL_LIBS} PRIVATE leash_warnings)
 
@@ -27,8 +29,3 @@ add_library(leash_v4l2_camera MODULE v4l2_camera_factory.cpp)
 set_target_properties(leash_v4l2_camera PROPERTIES PREFIX "lib" OUTPUT_NAME leash_v4l2_camera
   CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(leash_v4l2_camera PRIVATE leash_hal_v4l2 leash_warnings)
-
-# The evdev gamepad of remote teaching (EvdevDecoder, EvdevGamepad). MERGE IN PROGRESS: it and evdev_joystick
-# above are two versions of one idea and are being folded into one; never link both into one program.
-add_library(leash_hal_evdev STATIC evdev_decoder.cpp evdev_gamepad.cpp)
-target_link_libraries(leash_hal_evdev PUBLIC leash_hal PRIVATE leash_warnings)

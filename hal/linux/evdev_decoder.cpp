@@ -51,6 +51,13 @@ bool EvdevDecoder::apply(const input_event& event) {
   return false;
 }
 
+void EvdevDecoder::reset() {
+  state_ = {};
+  pending_ = {};
+  discarding_ = false;
+  needs_resync_ = false;
+}
+
 void EvdevDecoder::resync(const std::array<std::int32_t, JoystickState::kAxisCount>& axis_values,
                           std::uint32_t buttons) {
   for (std::size_t i = 0; i < axis_values.size(); ++i) {

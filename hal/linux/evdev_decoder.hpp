@@ -60,6 +60,10 @@ class EvdevDecoder {
   /// Sets the state from the device's current axis values and keys (what EVIOCGABS and EVIOCGKEY report).
   void resync(const std::array<std::int32_t, JoystickState::kAxisCount>& axis_values, std::uint32_t buttons);
 
+  /// Forgets the state and any report in progress (a new stream starts: the device was opened again); keeps the
+  /// mapping, the ranges and the counters.
+  void reset();
+
   /// The axes and buttons as of the last completed report; connected is left to the caller.
   const JoystickState& state() const { return state_; }
   std::uint64_t reports() const { return reports_; }

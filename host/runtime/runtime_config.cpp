@@ -20,6 +20,9 @@ using config::reject;
 constexpr std::int64_t kFormatVersion = 1;
 /// A config file is a page of text; anything larger is the wrong path.
 constexpr std::size_t kMaxConfigBytes = 1U << 20U;
+/// joystick.button_codes names buttons 0, 1, 2, TeachingParameters' close small, close big and open; the
+/// decoder's other buttons keep their default keys (the controller does not use them).
+constexpr std::size_t kTeachingButtons = 3;
 
 /// A finite number within [low, high].
 float read_within(const Field& field, float low, float high) {
@@ -88,12 +91,13 @@ void read_camera(const Field& field, CameraConfig& out) {
 }
 
 void read_joystick(const Field& field, JoystickConfig& out) {
-  const Mapping joystick(field, {"source", "device", "turn_axis_code", "invert_turn", "button_codes"});
+  constexpr const char* kEvdevKeys[] = {"device", "turn_axis_code", "invert_turn", "button_codes", "reopen_after_s"};
+  const Mapping joystick(field, {"source", "device", "turn_axis_code", "invert_turn", "button_codes", "reopen_after_s"});
   const Field source = joystick.required("source");
   const std::string name = config::read_text(source);
   if (name == "can") {
     out.source = JoystickSource::can;
-    for (const char* key : {"device", "turn_axis_code", "invert_turn", "button_codes"}) {
+    for (const char* key : kEvdevKeys) {
       if (const auto unused = joystick.optional(key)) reject(*unused, "only for source evdev");
     }
     return;
@@ -101,20 +105,22 @@ void read_joystick(const Field& field, JoystickConfig& out) {
   if (name != "evdev") reject(source, "expected can or evdev, found '" + name + "'");
   out.source = JoystickSource::evdev;
   out.device = config::read_text(joystick.required("device"));
+  hal::EvdevAxis& turn = out.evdev.mapping.axes[JoystickState::kTurnAxis];
   if (const auto code = joystick.optional("turn_axis_code")) {
-    out.evdev.turn_axis_code = static_cast<int>(config::read_integer(*code, 0, ABS_MAX));
+    turn.code = static_cast<std::uint16_t>(config::read_integer(*code, 0, ABS_MAX));
   }
-  optional_bool(joystick, "invert_turn", out.evdev.invert_turn);
+  optional_bool(joystick, "invert_turn", turn.inverted);
   if (const auto codes = joystick.optional("button_codes")) {
     const std::vector<Field> elements = config::read_sequence(*codes);
-    if (elements.size() != out.evdev.button_codes.size()) {
+    if (elements.size() != kTeachingButtons) {
       reject(*codes, "expected 3 key codes (buttons 0, 1, 2: close small, close big, open), found " +
                          std::to_string(elements.size()));
     }
     for (std::size_t i = 0; i < elements.size(); ++i) {
-      out.evdev.button_codes[i] = static_cast<int>(config::read_integer(elements[i], 0, KEY_MAX));
+      out.evdev.mapping.buttons[i] = static_cast<std::uint16_t>(config::read_integer(elements[i], 0, KEY_MAX));
     }
   }
+  optional_within(joystick, "reopen_after_s", 0.05F, 60.0F, out.evdev.reopen_after_s);
 }
 
 void read_control(const Field& field, ControlConfig& out) {

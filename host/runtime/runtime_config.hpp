@@ -9,7 +9,7 @@
 
 #include "firmware/control/controller.hpp"
 #include "hal/can/codec/node_ids.hpp"
-#include "hal/linux/evdev_joystick.hpp"
+#include "hal/linux/evdev_gamepad.hpp"
 
 namespace leash::runtime {
 
@@ -26,13 +26,15 @@ struct CameraConfig {
   std::string frame_file = "/dev/shm/leash-camera";  ///< shared_frame
 };
 
-/// The teacher's joystick: the IO node's (on CAN), or a host gamepad through evdev (hal/linux/evdev_joystick.hpp).
+/// The teacher's joystick: the IO node's (on CAN), or a host gamepad through evdev (hal/linux/evdev_gamepad.hpp).
 enum class JoystickSource : std::uint8_t { can, evdev };
 
 struct JoystickConfig {
   JoystickSource source = JoystickSource::can;
   std::string device;  ///< evdev: /dev/input/eventN or /dev/input/by-id/...-event-joystick
-  hal::EvdevJoystickParameters evdev;
+  /// evdev: the decoder's mapping (the config sets the turn axis and buttons 0-2), how often an unplugged pad is
+  /// looked for; a real input device only (accept_streams stays false).
+  hal::EvdevParameters evdev;
 };
 
 struct ControlConfig {

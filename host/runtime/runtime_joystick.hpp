@@ -7,7 +7,7 @@
 
 #include "hal/clock.hpp"
 #include "hal/joystick.hpp"
-#include "hal/linux/evdev_joystick.hpp"
+#include "hal/linux/evdev_gamepad.hpp"
 #include "host/runtime/runtime_config.hpp"
 
 namespace leash::runtime {
@@ -17,7 +17,7 @@ class RuntimeJoystick {
   /// `backend_joystick` is used unless the config asks for evdev; both must outlive this.
   RuntimeJoystick(const JoystickConfig& config, const hal::Clock& clock, hal::Joystick& backend_joystick)
       : evdev_(config.source == JoystickSource::evdev
-                   ? std::make_unique<hal::EvdevJoystick>(config.device, clock, config.evdev)
+                   ? std::make_unique<hal::EvdevGamepad>(config.device, clock, config.evdev)
                    : nullptr),
         joystick_(evdev_ ? static_cast<hal::Joystick&>(*evdev_) : backend_joystick) {}
 
@@ -26,7 +26,7 @@ class RuntimeJoystick {
   hal::Joystick& joystick() noexcept { return joystick_; }
 
  private:
-  std::unique_ptr<hal::EvdevJoystick> evdev_;
+  std::unique_ptr<hal::EvdevGamepad> evdev_;
   hal::Joystick& joystick_;
 };
 

@@ -22,7 +22,8 @@ joystick:
   # device: /dev/input/by-id/usb-Logitech_Gamepad-event-joystick
   # turn_axis_code: 0   # ABS_X
   # invert_turn: true   # stick left turns counter-clockwise
-  # button_codes: [304, 305, 308]   # buttons 0, 1, 2 (close small, close big, open): BTN_SOUTH, BTN_EAST, BTN_WEST
+  # button_codes: [304, 305, 307]   # buttons 0, 1, 2 (close small, close big, open): BTN_SOUTH, BTN_EAST, BTN_NORTH
+  # reopen_after_s: 1   # an unplugged pad is looked for again this often
 
 control:
   rate_hz: 20

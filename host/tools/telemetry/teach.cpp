@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <thread>
 
 #include "hal/linux/evdev_gamepad.hpp"
@@ -16,7 +17,10 @@ namespace leash::telemetry {
 
 int teach(const TeachOptions& options, const std::function<bool()>& stop) {
   const hal::MonotonicClock clock;
-  hal::EvdevGamepad pad(options.device, clock);
+  hal::EvdevParameters pad_parameters;
+  pad_parameters.accept_streams = true;  // a FIFO of input_events (tests, a recording) as well as a pad
+  hal::EvdevGamepad pad(options.device, clock, pad_parameters);
+  if (const std::string problem = pad.open(); !problem.empty()) throw std::runtime_error(problem);
   if (!pad.is_evdev_device()) {
     std::fprintf(stderr, "leash_telemetry teach: %s is not an evdev device; axes use the 16-bit range\n",
                  options.device.c_str());

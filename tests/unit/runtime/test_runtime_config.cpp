@@ -8,6 +8,7 @@
 
 #include "host/runtime/runtime_config.hpp"
 
+using namespace leash;
 using namespace leash::runtime;
 
 namespace {
@@ -172,22 +173,31 @@ TEST_CASE("A host gamepad through evdev is configured, and its keys belong to ev
   device: /dev/input/event3
   turn_axis_code: 3
   invert_turn: false
-  button_codes: [304, 305, 307]
+  button_codes: [304, 305, 308]
+  reopen_after_s: 2.5
 )",
                                        "robot.yaml");
   INFO(load.error);
   REQUIRE(load.ok());
   CHECK(load.config.joystick.source == JoystickSource::evdev);
   CHECK(load.config.joystick.device == "/dev/input/event3");
-  CHECK(load.config.joystick.evdev.turn_axis_code == 3);
-  CHECK_FALSE(load.config.joystick.evdev.invert_turn);
-  CHECK(load.config.joystick.evdev.button_codes == std::array<int, 3>{304, 305, 307});
+  const hal::EvdevMapping& mapping = load.config.joystick.evdev.mapping;
+  CHECK(mapping.axes[JoystickState::kTurnAxis].code == 3);
+  CHECK_FALSE(mapping.axes[JoystickState::kTurnAxis].inverted);
+  CHECK(mapping.axes[1].code == ABS_Y);  // the axes and buttons the config does not name keep the decoder's keys
+  CHECK(mapping.buttons == std::array<std::uint16_t, 8>{304, 305, 308, BTN_WEST, BTN_TL, BTN_TR, BTN_SELECT, BTN_START});
+  CHECK(load.config.joystick.evdev.reopen_after_s == 2.5);
+  CHECK_FALSE(load.config.joystick.evdev.accept_streams);  // the robot takes a real input device only
   CHECK(parse_config(kMinimal, "robot.yaml").config.joystick.source == JoystickSource::can);
   CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: can\n  device: /dev/input/event3\n") ==
         "robot.yaml:11: joystick.device: only for source evdev");
   CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: evdev\n  device: d\n  button_codes: [304]\n") ==
         "robot.yaml:12: joystick.button_codes: expected 3 key codes (buttons 0, 1, 2: close small, close big, open), "
         "found 1");
+  CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: can\n  reopen_after_s: 1\n") ==
+        "robot.yaml:11: joystick.reopen_after_s: only for source evdev");
+  CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: evdev\n  device: d\n  reopen_after_s: 0\n") ==
+        "robot.yaml:12: joystick.reopen_after_s: must be within 0.05..60, found 0");
   CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: evdev\n") ==
         "robot.yaml:9: joystick.device: missing required key");
 }
