@@ -16,7 +16,7 @@ CanDevices::CanDevices(const RuntimeConfig& config, hal::Clock& clock)
           .ultrasonic = robot_.ultrasonic,
           .gripper = robot_.gripper,
           .wheels = robot_.wheels,
-          .joystick = joystick_.joystick(),
+          .joystick = joystick_,
           .camera = camera_},
       readings_(config.controller.safety.camera_timeout_s) {}
 
@@ -50,7 +50,7 @@ void CanDevices::flush(double timeout_s) noexcept {
 
 std::string CanDevices::report() const {
   const hal::can::TransportCounters& bus = bus_.counters();
-  return camera_.report() + "io_node_restarts=" + std::to_string(robot_.heartbeat.restarts()) +
+  return camera_.report() + joystick_.report() + "io_node_restarts=" + std::to_string(robot_.heartbeat.restarts()) +
          "\nbus_rx_frames=" + std::to_string(bus.rx.frames) + "\nbus_rx_decode_errors=" +
          std::to_string(bus.rx.decode_errors) + "\nbus_tx_sent=" + std::to_string(bus.tx.sent) +
          "\nbus_tx_dropped=" + std::to_string(bus.tx.dropped_deadline + bus.tx.dropped_queue_full) + "\n";

@@ -19,7 +19,7 @@ InMemoryDevices::InMemoryDevices(const RuntimeConfig& config, hal::Clock& clock)
           .ultrasonic = ultrasonic_,
           .gripper = gripper_,
           .wheels = wheels_,
-          .joystick = teacher_joystick_.joystick(),
+          .joystick = teacher_joystick_,
           .camera = camera_},
       readings_(config.controller.safety.camera_timeout_s) {}
 
@@ -38,7 +38,7 @@ std::string InMemoryDevices::report() const {
                 wheels_.idle() ? 1 : 0, static_cast<double>(wheels_.state().velocity_radps[0]),
                 static_cast<double>(wheels_.state().velocity_radps[1]),
                 static_cast<unsigned long long>(wheels_.stops()));
-  return camera_.report() + text;
+  return camera_.report() + teacher_joystick_.report() + text;
 }
 
 }  // namespace leash::runtime

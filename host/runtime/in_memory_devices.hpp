@@ -82,6 +82,7 @@ class InMemoryDevices final : public RobotDevices {
   bool motor_error() const noexcept override { return false; }
   void flush(double /*timeout_s*/) noexcept override {}
   hal::RobotIo& io() noexcept override { return io_; }
+  const RuntimeJoystick& teacher_joystick() const noexcept override { return teacher_joystick_; }
   /// The wheels' last speeds and whether they are idle: wheels_idle=1 wheels_left_radps=0 ...
   std::string report() const override;
 
@@ -92,7 +93,7 @@ class InMemoryDevices final : public RobotDevices {
   InMemoryGripper gripper_;
   InMemoryWheels wheels_;
   StillSensor<hal::Joystick, JoystickState> joystick_;
-  RuntimeJoystick teacher_joystick_;  ///< joystick_, or a gamepad through evdev
+  RuntimeJoystick teacher_joystick_;  ///< joystick_, or a gamepad through evdev, or remote teaching
   RuntimeCamera camera_;
   hal::RobotIo io_;
   DeviceReadings readings_;

@@ -16,6 +16,7 @@
 #include "hal/clock.hpp"
 #include "hal/robot_io.hpp"
 #include "host/runtime/runtime_config.hpp"
+#include "host/runtime/runtime_joystick.hpp"
 
 namespace leash::runtime {
 
@@ -48,6 +49,8 @@ class RobotDevices {
   /// Tries to get queued commands onto the wire, at most timeout_s.
   virtual void flush(double timeout_s) noexcept = 0;
   virtual hal::RobotIo& io() noexcept = 0;
+  /// The joystick io() reads, for remote teaching's counters.
+  virtual const RuntimeJoystick& teacher_joystick() const noexcept = 0;
   /// key=value lines of the backend's counters, for the exit report.
   virtual std::string report() const = 0;
 };

@@ -87,11 +87,14 @@ void apply(const ControllerCommand& command, MotorAction action, RobotDevices& d
   }
 }
 
-std::unique_ptr<telemetry::TelemetryPublisher> start_telemetry(const TelemetryConfig& config, std::FILE* log) {
+/// `devices` configured: remote teaching's counters, if it runs, go into telemetry_stats.
+std::unique_ptr<telemetry::TelemetryPublisher> start_telemetry(const TelemetryConfig& config,
+                                                               const RobotDevices& devices, std::FILE* log) {
   if (!config.enabled) return nullptr;
   telemetry::PublisherParameters parameters;
   parameters.participant.domain_id = config.domain_id;
   parameters.participant.config_file = config.cyclone_config;
+  parameters.remote_teaching_counters = devices.teacher_joystick().remote_counters();
   auto publisher = std::make_unique<telemetry::TelemetryPublisher>(parameters);
   say(log, "telemetry: publishing on DDS domain " + std::to_string(config.domain_id));
   return publisher;
@@ -119,7 +122,11 @@ std::unique_ptr<RobotDevices> bring_up(const RuntimeConfig& config, hal::Clock& 
     return nullptr;
   }
   say(log, "devices: configured (" + std::string(to_string(config.devices)) + ", camera " +
-               to_string(config.camera.source) + ")");
+               to_string(config.camera.source) + ", joystick " + to_string(config.joystick.source) + ")");
+  if (config.joystick.source == JoystickSource::remote) {
+    say(log, "joystick: remote teaching on DDS domain " + std::to_string(config.joystick.remote.domain_id) +
+                 " with the robot's credentials in " + config.joystick.remote.credentials_dir);
+  }
   const std::string not_ready = check_ready(*devices, clock, config.control.check_timeout_s);
   if (!not_ready.empty()) {
     std::fprintf(stderr, "leash_runtime: check: devices not ready:\n%s\n", not_ready.c_str());
@@ -165,7 +172,7 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
 
   std::unique_ptr<telemetry::TelemetryPublisher> publisher;
   try {
-    publisher = start_telemetry(config.telemetry, log);
+    publisher = start_telemetry(config.telemetry, *devices, log);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "leash_runtime: telemetry: %s\n", error.what());
     return kExitDevice;

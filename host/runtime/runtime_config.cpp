@@ -23,6 +23,8 @@ constexpr std::size_t kMaxConfigBytes = 1U << 20U;
 /// joystick.button_codes names buttons 0, 1, 2, TeachingParameters' close small, close big and open; the
 /// decoder's other buttons keep their default keys (the controller does not use them).
 constexpr std::size_t kTeachingButtons = 3;
+/// The domains make-credentials.sh's governance covers (the most Cyclone's access control takes).
+constexpr std::int64_t kMaxSecureDomainId = 230;
 
 /// A finite number within [low, high].
 float read_within(const Field& field, float low, float high) {
@@ -90,20 +92,27 @@ void read_camera(const Field& field, CameraConfig& out) {
   }
 }
 
-void read_joystick(const Field& field, JoystickConfig& out) {
-  constexpr const char* kEvdevKeys[] = {"device", "turn_axis_code", "invert_turn", "button_codes", "reopen_after_s"};
-  const Mapping joystick(field, {"source", "device", "turn_axis_code", "invert_turn", "button_codes", "reopen_after_s"});
-  const Field source = joystick.required("source");
+/// Which source each joystick key belongs to (all but `source`): a key of another source is refused.
+struct JoystickKey {
+  const char* key;
+  JoystickSource source;
+};
+constexpr JoystickKey kJoystickKeys[] = {
+    {"device", JoystickSource::evdev},         {"turn_axis_code", JoystickSource::evdev},
+    {"invert_turn", JoystickSource::evdev},    {"button_codes", JoystickSource::evdev},
+    {"reopen_after_s", JoystickSource::evdev}, {"credentials", JoystickSource::remote},
+    {"domain_id", JoystickSource::remote},     {"cyclone_config", JoystickSource::remote},
+};
+
+JoystickSource read_joystick_source(const Field& source) {
   const std::string name = config::read_text(source);
-  if (name == "can") {
-    out.source = JoystickSource::can;
-    for (const char* key : kEvdevKeys) {
-      if (const auto unused = joystick.optional(key)) reject(*unused, "only for source evdev");
-    }
-    return;
+  for (const JoystickSource known : {JoystickSource::can, JoystickSource::evdev, JoystickSource::remote}) {
+    if (name == to_string(known)) return known;
   }
-  if (name != "evdev") reject(source, "expected can or evdev, found '" + name + "'");
-  out.source = JoystickSource::evdev;
+  reject(source, "expected can, evdev or remote, found '" + name + "'");
+}
+
+void read_evdev(const Mapping& joystick, JoystickConfig& out) {
   out.device = config::read_text(joystick.required("device"));
   hal::EvdevAxis& turn = out.evdev.mapping.axes[JoystickState::kTurnAxis];
   if (const auto code = joystick.optional("turn_axis_code")) {
@@ -121,6 +130,32 @@ void read_joystick(const Field& field, JoystickConfig& out) {
     }
   }
   optional_within(joystick, "reopen_after_s", 0.05F, 60.0F, out.evdev.reopen_after_s);
+}
+
+void read_remote(const Mapping& joystick, const TelemetryConfig& telemetry, RemoteTeachingConfig& out) {
+  out.credentials_dir = config::read_text(joystick.required("credentials"));
+  const Field domain = joystick.required("domain_id");
+  out.domain_id = static_cast<std::uint32_t>(config::read_integer(domain, 0, kMaxSecureDomainId));
+  if (telemetry.enabled && out.domain_id == telemetry.domain_id) {
+    reject(domain, "must differ from telemetry.domain_id (" + std::to_string(telemetry.domain_id) +
+                       "): remote teaching needs a domain of its own");
+  }
+  if (const auto file = joystick.optional("cyclone_config")) out.cyclone_config = config::read_text(*file);
+}
+
+/// `telemetry` is read first: remote teaching's domain must differ from it.
+void read_joystick(const Field& field, const TelemetryConfig& telemetry, JoystickConfig& out) {
+  const Mapping joystick(field, {"source", "device", "turn_axis_code", "invert_turn", "button_codes", "reopen_after_s",
+                                 "credentials", "domain_id", "cyclone_config"});
+  out.source = read_joystick_source(joystick.required("source"));
+  for (const JoystickKey& key : kJoystickKeys) {
+    if (key.source == out.source) continue;
+    if (const auto unused = joystick.optional(key.key)) {
+      reject(*unused, std::string("only for source ") + to_string(key.source));
+    }
+  }
+  if (out.source == JoystickSource::evdev) read_evdev(joystick, out);
+  if (out.source == JoystickSource::remote) read_remote(joystick, telemetry, out.remote);
 }
 
 void read_control(const Field& field, ControlConfig& out) {
@@ -207,11 +242,11 @@ RuntimeConfig read_runtime_config(const YAML::Node& root, const std::string& pat
     read_can(*can, out);
   }
   read_camera(top.required("camera"), out.camera);
-  if (const auto joystick = top.optional("joystick")) read_joystick(*joystick, out.joystick);
+  if (const auto telemetry = top.optional("telemetry")) read_telemetry(*telemetry, out.telemetry);
+  if (const auto joystick = top.optional("joystick")) read_joystick(*joystick, out.telemetry, out.joystick);
   if (const auto control = top.optional("control")) read_control(*control, out.control);
   if (const auto controller = top.optional("controller")) read_controller(*controller, out.controller);
   read_memory(top.required("memory"), out.memory);
-  if (const auto telemetry = top.optional("telemetry")) read_telemetry(*telemetry, out.telemetry);
   return out;
 }
 
@@ -246,7 +281,14 @@ ConfigLoad load_config(const std::string& path) {
 }
 
 const char* to_string(DeviceBackend backend) { return backend == DeviceBackend::can ? "can" : "in_memory"; }
-const char* to_string(JoystickSource source) { return source == JoystickSource::can ? "can" : "evdev"; }
+const char* to_string(JoystickSource source) {
+  switch (source) {
+    case JoystickSource::can: return "can";
+    case JoystickSource::evdev: return "evdev";
+    case JoystickSource::remote: return "remote";
+  }
+  return "?";
+}
 
 const char* to_string(CameraSource source) {
   switch (source) {

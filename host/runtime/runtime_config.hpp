@@ -26,8 +26,17 @@ struct CameraConfig {
   std::string frame_file = "/dev/shm/leash-camera";  ///< shared_frame
 };
 
-/// The teacher's joystick: the IO node's (on CAN), or a host gamepad through evdev (hal/linux/evdev_gamepad.hpp).
-enum class JoystickSource : std::uint8_t { can, evdev };
+/// The teacher's joystick: the IO node's (on CAN), a host gamepad through evdev (hal/linux/evdev_gamepad.hpp), or
+/// remote teaching over DDS Security (host/telemetry/remote_joystick.hpp, docs/telemetry.md "Remote teaching").
+enum class JoystickSource : std::uint8_t { can, evdev, remote };
+
+/// Remote teaching's participant: its own domain (never telemetry's: one process holds one participant per
+/// domain), the robot's credentials.
+struct RemoteTeachingConfig {
+  std::string credentials_dir;  ///< what make-credentials.sh made; the robot's files are used
+  std::uint32_t domain_id = 0;  ///< 0..230 (the governance's domains), not telemetry.domain_id when it is enabled
+  std::string cyclone_config;   ///< empty: Cyclone's default (or $CYCLONEDDS_URI)
+};
 
 struct JoystickConfig {
   JoystickSource source = JoystickSource::can;
@@ -35,6 +44,7 @@ struct JoystickConfig {
   /// evdev: the decoder's mapping (the config sets the turn axis and buttons 0-2), how often an unplugged pad is
   /// looked for; a real input device only (accept_streams stays false).
   hal::EvdevParameters evdev;
+  RemoteTeachingConfig remote;
 };
 
 struct ControlConfig {

@@ -39,3 +39,16 @@ target_compile_definitions(test_remote_teaching PRIVATE
   LEASH_MAKE_CREDENTIALS="${LEASH_SOURCE_ROOT}/host/telemetry/security/make-credentials.sh"
   LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/remote-teaching"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+
+# leash_runtime with joystick.source: remote (domain ids 151 telemetry, 152 remote teaching): the runtime as a
+# subprocess on in-memory devices, remote_joy_sender steering it, leash_telemetry echo reading its stats.
+leash_add_test(test_runtime_remote_teaching LABEL dds SOURCES test_runtime_remote_teaching.cpp
+  LIBRARIES nlohmann_json::nlohmann_json)
+add_dependencies(test_runtime_remote_teaching leash_runtime leash_telemetry_tool remote_joy_sender)
+target_compile_definitions(test_runtime_remote_teaching PRIVATE
+  LEASH_RUNTIME_EXE="$<TARGET_FILE:leash_runtime>"
+  LEASH_TELEMETRY_TOOL="$<TARGET_FILE:leash_telemetry_tool>"
+  LEASH_REMOTE_JOY_SENDER="$<TARGET_FILE:remote_joy_sender>"
+  LEASH_MAKE_CREDENTIALS="${LEASH_SOURCE_ROOT}/host/telemetry/security/make-credentials.sh"
+  LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/remote-teaching"
+  LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")

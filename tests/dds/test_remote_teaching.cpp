@@ -26,6 +26,7 @@
 #include "host/telemetry/remote_joystick.hpp"
 #include "host/telemetry/telemetry_publisher.hpp"
 #include "tests/dds/loopback_capture.hpp"
+#include "tests/dds/remote_teaching_support.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/percentiles.hpp"
 
@@ -33,41 +34,17 @@ using namespace leash;
 using namespace leash::telemetry;
 using leash::test::ChildProcess;
 using leash::test::LoopbackCapture;
+using leash::test::kHandshakeTimeout_s;
+using leash::test::kProcessTimeout_s;
+using leash::test::make_credentials;
+using leash::test::sender;
 
 namespace {
-
-constexpr double kHandshakeTimeout_s = 20.0;
-constexpr double kProcessTimeout_s = 30.0;
-
-/// Fresh credentials (a new CA) in the build folder.
-std::string make_credentials(const std::string& name) {
-  const std::string dir = std::string(LEASH_TEST_OUT) + "/" + name;
-  std::filesystem::remove_all(dir);
-  ChildProcess script({"/bin/bash", LEASH_MAKE_CREDENTIALS, dir});
-  REQUIRE(script.wait(kProcessTimeout_s) == 0);
-  return dir;
-}
 
 RemoteJoystickParameters robot(std::uint32_t domain_id, const std::string& credentials) {
   RemoteJoystickParameters parameters;
   parameters.participant = {domain_id, LEASH_DDS_LOOPBACK_CONFIG, credentials_in(credentials, "robot")};
   return parameters;
-}
-
-/// remote_joy_sender's command line; credentials empty: a plain participant.
-std::vector<std::string> sender(std::uint32_t domain_id, const std::string& credentials, double wait_match_s,
-                                const std::vector<std::string>& sends) {
-  std::vector<std::string> command{LEASH_REMOTE_JOY_SENDER, "--domain-id", std::to_string(domain_id), "--dds-config",
-                                   LEASH_DDS_LOOPBACK_CONFIG, "--wait-match", std::to_string(wait_match_s)};
-  if (!credentials.empty()) {
-    command.push_back("--credentials");
-    command.push_back(credentials);
-  }
-  for (const std::string& send : sends) {
-    command.push_back("--send");
-    command.push_back(send);
-  }
-  return command;
 }
 
 /// Reads the joystick every 2 ms, handing each sample to `observe`, until it returns true or timeout_s passes;

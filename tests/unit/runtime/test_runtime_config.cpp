@@ -202,6 +202,47 @@ TEST_CASE("A host gamepad through evdev is configured, and its keys belong to ev
         "robot.yaml:9: joystick.device: missing required key");
 }
 
+TEST_CASE("Remote teaching is configured with its credentials and a domain of its own") {
+  const ConfigLoad load = parse_config(std::string(kMinimal) + R"(joystick:
+  source: remote
+  credentials: /etc/leash/credentials
+  domain_id: 8
+  cyclone_config: /etc/leash/cyclonedds.xml
+telemetry:
+  enabled: true
+  domain_id: 7
+)",
+                                       "robot.yaml");
+  INFO(load.error);
+  REQUIRE(load.ok());
+  CHECK(load.config.joystick.source == JoystickSource::remote);
+  CHECK(load.config.joystick.remote.credentials_dir == "/etc/leash/credentials");
+  CHECK(load.config.joystick.remote.domain_id == 8);
+  CHECK(load.config.joystick.remote.cyclone_config == "/etc/leash/cyclonedds.xml");
+  CHECK(std::string(to_string(load.config.joystick.source)) == "remote");
+
+  const std::string remote = std::string(kMinimal) + "joystick:\n  source: remote\n";
+  CHECK(error_of(remote + "  domain_id: 8\n") == "robot.yaml:9: joystick.credentials: missing required key");
+  CHECK(error_of(remote + "  credentials: c\n") == "robot.yaml:9: joystick.domain_id: missing required key");
+  CHECK(error_of(remote + "  credentials: c\n  domain_id: 231\n") ==
+        "robot.yaml:12: joystick.domain_id: 231 is outside 0..230");
+  CHECK(error_of(remote + "  credentials: c\n  domain_id: 7\ntelemetry:\n  enabled: true\n  domain_id: 7\n") ==
+        "robot.yaml:12: joystick.domain_id: must differ from telemetry.domain_id (7): remote teaching needs a domain "
+        "of its own");
+  // Telemetry off: its domain id is not in use.
+  CHECK(parse_config(remote + "  credentials: c\n  domain_id: 7\ntelemetry:\n  enabled: false\n  domain_id: 7\n",
+                     "robot.yaml")
+            .ok());
+  CHECK(error_of(remote + "  credentials: c\n  domain_id: 8\n  device: /dev/input/event3\n") ==
+        "robot.yaml:13: joystick.device: only for source evdev");
+  CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: evdev\n  device: d\n  domain_id: 8\n") ==
+        "robot.yaml:12: joystick.domain_id: only for source remote");
+  CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: can\n  credentials: c\n") ==
+        "robot.yaml:11: joystick.credentials: only for source remote");
+  CHECK(error_of(std::string(kMinimal) + "joystick:\n  source: dds\n") ==
+        "robot.yaml:10: joystick.source: expected can, evdev or remote, found 'dds'");
+}
+
 TEST_CASE("A missing config file is an error naming it") {
   const ConfigLoad load = load_config("/nonexistent/leash/robot.yaml");
   REQUIRE_FALSE(load.ok());

@@ -1,0 +1,157 @@
+// leash_runtime with `joystick.source: remote` (docs/runtime.md, "Remote teaching"), as a subprocess on in-memory
+// devices, steered by remote_joy_sender over DDS Security on loopback: a sender without credentials gets nothing
+// in, the credentialed teacher's commands are accepted (and out-of-range ones refused) by the runtime's
+// RemoteJoystick and turn the robot (taught_steps), and the runtime's telemetry on its other domain carries the
+// counts. Domain ids 151 (telemetry) and 152 (remote teaching); every wait is bounded.
+
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/dds/remote_teaching_support.hpp"
+#include "tests/support/child_process.hpp"
+
+using namespace leash::test;
+
+namespace {
+
+constexpr std::uint32_t kTelemetryDomain = 151;
+constexpr std::uint32_t kTeachingDomain = 152;
+
+std::string write_config(const std::filesystem::path& directory, const std::string& credentials) {
+  std::filesystem::remove_all(directory);
+  std::filesystem::create_directories(directory);
+  const std::filesystem::path path = directory / "robot.yaml";
+  std::ofstream out(path);
+  out << "version: 1\ndevices: in_memory\ncamera:\n  source: synthetic\n"
+      << "joystick:\n  source: remote\n  credentials: " << credentials << "\n  domain_id: " << kTeachingDomain
+      << "\n  cyclone_config: " << LEASH_DDS_LOOPBACK_CONFIG << "\n"
+      << "control:\n  rate_hz: 50\n  realtime_priority: 0\n  lock_memory: false\n  check_timeout_s: 2\n"
+      << "memory:\n  file: " << (directory / "memory.leash").string() << "\n  autosave_period_s: 60\n"
+      << "telemetry:\n  enabled: true\n  domain_id: " << kTelemetryDomain << "\n  cyclone_config: "
+      << LEASH_DDS_LOOPBACK_CONFIG << "\n";
+  return path.string();
+}
+
+/// The exit report's key=value lines.
+std::map<std::string, std::string> report_of(const std::vector<std::string>& lines) {
+  std::map<std::string, std::string> report;
+  for (const std::string& line : lines) {
+    const std::size_t equals = line.find('=');
+    if (equals != std::string::npos && line.find(' ') == std::string::npos) {
+      report[line.substr(0, equals)] = line.substr(equals + 1);
+    }
+  }
+  return report;
+}
+
+std::uint64_t count(const std::map<std::string, std::string>& report, const std::string& key) {
+  const auto found = report.find(key);
+  REQUIRE(found != report.end());
+  return std::stoull(found->second);
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("leash_runtime takes its teaching joystick from remote teaching and accepts only the teacher") {
+  const std::string credentials = make_credentials("credentials-152");
+  const std::string config = write_config(std::string(LEASH_TEST_OUT) + "/runtime-152", credentials);
+  ChildProcess runtime({"/bin/sh", "-c",
+                        "exec " + std::string(LEASH_RUNTIME_EXE) + " run --config " + config + " --duration-s 60 2>&1"});
+  std::vector<std::string> lines;
+  std::string line;
+  bool running = false;
+  while (!running && runtime.read_line(line, kHandshakeTimeout_s)) {
+    lines.push_back(line);
+    running = line.find("running at") != std::string::npos;
+  }
+  INFO(joined(lines));
+  REQUIRE(running);
+  CHECK(joined(lines).find("joystick: remote teaching on DDS domain 152") != std::string::npos);
+
+  ChildProcess stats({LEASH_TELEMETRY_TOOL, "echo", "--topics", "rt/leash/telemetry_stats", "--domain-id",
+                      std::to_string(kTelemetryDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--ready",
+                      "--timeout", "60", "--until-stdin-closes"});
+  REQUIRE(stats.read_line(line, kHandshakeTimeout_s));
+  REQUIRE(line == "{\"ready\":true}");
+
+  // 1 s of commands from a participant without credentials: it never matches, nothing reaches the runtime.
+  ChildProcess plain(sender(kTeachingDomain, "", 0.0, {"0.8,0,0,0@0*20"}));
+  CHECK(plain.wait(kProcessTimeout_s) == 0);
+
+  // The teacher: 5 refused (turn 1.5), then 2 s of a turn of 0.8, beyond the controller's dead zone.
+  const auto start = std::chrono::steady_clock::now();
+  ChildProcess teacher(sender(kTeachingDomain, credentials, kHandshakeTimeout_s, {"1.5,0,0,0@0*5", "0.8,0,0,0@0*40"}));
+  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
+  CHECK(line == "{\"matched\":true}");
+  const double matched_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(teacher.wait(kProcessTimeout_s) == 0);
+
+  // The runtime's telemetry (the other domain) carries the remote joystick's counts.
+  std::uint64_t accepted_in_stats = 0;
+  while (accepted_in_stats == 0 && stats.read_line(line, kHandshakeTimeout_s)) {
+    const nlohmann::json message = nlohmann::json::parse(line, nullptr, false);
+    if (message.is_object() && message.contains("data")) {
+      accepted_in_stats = message["data"]["remote_accepted"].get<std::uint64_t>();
+    }
+  }
+  stats.close_stdin();
+  CHECK(stats.wait(kProcessTimeout_s) == 0);
+
+  REQUIRE(::kill(runtime.pid(), SIGTERM) == 0);
+  while (runtime.read_line(line, kProcessTimeout_s)) lines.push_back(line);
+  CHECK(runtime.wait(kProcessTimeout_s) == 0);
+  INFO(joined(lines));
+  const std::map<std::string, std::string> report = report_of(lines);
+  const std::uint64_t received = count(report, "remote_received");
+  const std::uint64_t refused = count(report, "remote_refused_out_of_range");
+  const std::uint64_t accepted = count(report, "remote_accepted");
+  const std::uint64_t taught = count(report, "taught_steps");
+  // Only the teacher's 45 can have arrived (the plain sender's 20 would make more); best effort may lose a few.
+  CHECK(received <= 45);
+  CHECK(received >= 35);
+  CHECK(refused >= 1);
+  CHECK(refused <= 5);
+  CHECK(accepted >= 30);
+  CHECK(accepted <= 40);
+  // 2 s of turning at 50 Hz is about 100 steps the teacher corrected.
+  CHECK(taught >= 50);
+  CHECK(accepted_in_stats > 0);
+  CHECK(accepted_in_stats <= accepted);
+  std::printf("runtime remote teaching: matched %.3f s after the sender started; received %llu, refused %llu, "
+              "accepted %llu, taught steps %llu, accepted in telemetry_stats %llu\n",
+              matched_s, static_cast<unsigned long long>(received), static_cast<unsigned long long>(refused),
+              static_cast<unsigned long long>(accepted), static_cast<unsigned long long>(taught),
+              static_cast<unsigned long long>(accepted_in_stats));
+}
+
+TEST_CASE("leash_runtime with remote teaching and missing credentials names the file and does not start") {
+  const std::string empty = std::string(LEASH_TEST_OUT) + "/no-credentials-152";
+  std::filesystem::create_directories(empty);
+  const std::string config = write_config(std::string(LEASH_TEST_OUT) + "/runtime-152-refused", empty);
+  ChildProcess runtime({"/bin/sh", "-c", "exec " + std::string(LEASH_RUNTIME_EXE) + " run --config " + config + " 2>&1"});
+  std::vector<std::string> lines;
+  std::string line;
+  while (runtime.read_line(line, kProcessTimeout_s)) lines.push_back(line);
+  CHECK(runtime.wait(kProcessTimeout_s) == 1);
+  INFO(joined(lines));
+  CHECK(joined(lines).find("configure: joystick remote: ") != std::string::npos);
+  CHECK(joined(lines).find(empty + "/ca.pem") != std::string::npos);
+}
