@@ -24,6 +24,10 @@ joystick:
   # invert_turn: true   # stick left turns counter-clockwise
   # button_codes: [304, 305, 307]   # buttons 0, 1, 2 (close small, close big, open): BTN_SOUTH, BTN_EAST, BTN_NORTH
   # reopen_after_s: 1   # an unplugged pad is looked for again this often
+  # source: remote      # remote teaching over DDS Security (docs/runtime.md), then:
+  # credentials: /etc/leash/credentials   # what host/telemetry/security/make-credentials.sh made
+  # domain_id: 8        # its own, not telemetry's
+  # cyclone_config: /etc/leash/cyclonedds.xml
 
 control:
   rate_hz: 20
