@@ -19,7 +19,7 @@ InMemoryDevices::InMemoryDevices(const RuntimeConfig& config, hal::Clock& clock)
           .ultrasonic = ultrasonic_,
           .gripper = gripper_,
           .wheels = wheels_,
-          .joystick = teacher_joystick_.joystick(),
+          .joystick = teacher_joystick_,
           .camera = camera_},
       readings_(config.controller.safety.camera_timeout_s) {}
 
@@ -40,7 +40,7 @@ std::string InMemoryDevices::report() const {
                 static_cast<double>(wheels_.state().velocity_radps[1]),
                 static_cast<unsigned long long>(wheels_.stops()),
                 static_cast<unsigned long long>(emergency_stops_.load()));
-  return camera_.report() + text;
+  return camera_.report() + teacher_joystick_.report() + text;
 }
 
 }  // namespace leash::runtime
