@@ -25,6 +25,12 @@ packages=(
   # -fsanitize=fuzzer,address,undefined (libclang_rt.fuzzer, .asan, .ubsan_standalone). Not libfuzzer-14-dev: its
   # libFuzzer.a is for linking by hand, and clang's driver takes libFuzzer from libclang-rt-14-dev.
   clang-14 libclang-rt-14-dev
+  # The Debian package (host/deploy, tests/package, docs/deploy.md): cpack's DEB generator computes Depends with
+  # dpkg-shlibdeps (dpkg-dev); the test verifies the units with systemd-analyze (systemd).
+  dpkg-dev systemd
+  # The arm64 cross build and its tests under qemu-user (tests/cross, docs/deploy.md). The arm64 libraries are not
+  # installed here: host/deploy/cross/make-arm64-sysroot.sh unpacks them into build/arm64-sysroot.
+  g++-aarch64-linux-gnu qemu-user
 )
 
 missing=()

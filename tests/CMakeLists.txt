@@ -60,6 +60,8 @@ add_subdirectory(sil)
 add_subdirectory(bench)
 add_subdirectory(dds)
 add_subdirectory(vcan)
+add_subdirectory(package)
+add_subdirectory(cross)
 leash_add_vcan_boot()
 
 # The libFuzzer targets of tests/fuzz, 5 s each (16 targets, about 95 s of fuzzing): run_fuzz.sh builds them with

@@ -1,0 +1,38 @@
+# Cross-compiles leash for arm64 (Debian's aarch64-linux-gnu toolchain, g++-aarch64-linux-gnu) against the sysroot of
+# make-arm64-sysroot.sh (docs/deploy.md, "Cross-compiling for arm64"). The preset `arm64` uses it.
+#
+# The C library and libstdc++ are the toolchain's own (/usr/aarch64-linux-gnu); every other library, its headers
+# and its CMake package come from the sysroot. CMAKE_SYSROOT is not set on purpose: Debian's cross gcc finds its
+# libstdc++ headers relative to "/", and --sysroot would move them.
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_SYSTEM_PROCESSOR aarch64)
+set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
+set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
+
+get_filename_component(_leash_source_root "${CMAKE_CURRENT_LIST_DIR}/../../.." ABSOLUTE)
+set(LEASH_ARM64_SYSROOT "${_leash_source_root}/build/arm64-sysroot" CACHE PATH
+  "arm64 sysroot made by host/deploy/cross/make-arm64-sysroot.sh")
+set(LEASH_ARM64_TOOLCHAIN_ROOT /usr/aarch64-linux-gnu)
+
+set(CMAKE_FIND_ROOT_PATH "${LEASH_ARM64_SYSROOT}" "${LEASH_ARM64_TOOLCHAIN_ROOT}")
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)  # build tools (idlc, python) are the build machine's
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
+
+# The sysroot's libraries depend on more of the sysroot's libraries (libddsc on libssl); the linker must find them.
+set(_leash_rpath_link
+  "-Wl,-rpath-link,${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu -Wl,-rpath-link,${LEASH_ARM64_SYSROOT}/lib/aarch64-linux-gnu")
+set(CMAKE_EXE_LINKER_FLAGS_INIT "${_leash_rpath_link}")
+set(CMAKE_SHARED_LINKER_FLAGS_INIT "${_leash_rpath_link}")
+
+# Build-time runs of arm64 programs (Catch2's test discovery, ctest in this tree) go through qemu-user. -L points the
+# loader at the toolchain's glibc; LD_LIBRARY_PATH (below, for programs that link sysroot libraries) at the rest.
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L ${LEASH_ARM64_TOOLCHAIN_ROOT}
+  -E LD_LIBRARY_PATH=${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu:${LEASH_ARM64_SYSROOT}/lib/aarch64-linux-gnu)
+
+# pkg-config (Bullet is found through it): the sysroot's .pc files only, their -I and -L moved into the sysroot.
+set(ENV{PKG_CONFIG_SYSROOT_DIR} "${LEASH_ARM64_SYSROOT}")
+set(ENV{PKG_CONFIG_LIBDIR}
+  "${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu/pkgconfig:${LEASH_ARM64_SYSROOT}/usr/share/pkgconfig")

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Makes an arm64 sysroot for the cross build (docs/deploy.md, "Cross-compiling for arm64"): Debian 12's arm64 -dev
+# packages of every library the host/ targets link, downloaded with a private apt (its own state and lists under
+# the sysroot folder, arm64 only, the machine's own sources) and unpacked with dpkg-deb -x.
+#
+# Why not multiarch (dpkg --add-architecture arm64; apt-get install X:arm64): catch2 and libyaml-cpp-dev are not
+# Multi-Arch: same and declare Conflicts with their own other architecture, so the arm64 one removes the amd64 one
+# the native build needs; libopencv-imgcodecs-dev:arm64 needs libgdal32:arm64, which Conflicts with libgdal32; and
+# every Multi-Arch: same library must then have one version on both architectures, which upgrades a hundred amd64
+# packages (systemd, openssl) of a machine that is not fully up to date. The sysroot touches nothing outside it.
+#
+# The C library, libstdc++ and the kernel headers come from the cross toolchain (g++-aarch64-linux-gnu in
+# /usr/aarch64-linux-gnu), so their arm64 packages are downloaded (apt needs them for the closure) but not unpacked:
+# a second copy of glibc's headers on an -isystem path breaks libstdc++'s #include_next.
+#
+# usage: make-arm64-sysroot.sh <sysroot-dir>. Idempotent: the sysroot is remade only when the package list changes.
+set -euo pipefail
+
+sysroot=$(realpath -m "${1:?usage: $0 <sysroot-dir>}")
+packages=(
+  libeigen3-dev catch2 libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbullet-dev
+  cyclonedds-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-videoio-dev
+)
+toolchain_provides='^(libc6|libc6-dev|libc-dev-bin|linux-libc-dev|libcrypt1|libcrypt-dev|libgcc-s1|libgcc-12-dev|libstdc\+\+6|libstdc\+\+-12-dev|libasan8|libtsan2|liblsan0|libubsan1|libhwasan0|libitm1|libatomic1|libgomp1|rpcsvc-proto|libnsl-dev|libnsl2|libtirpc-dev|libtirpc3)_'
+
+stamp="$sysroot/.packages"
+wanted="${packages[*]} $toolchain_provides"
+if [ -d "$sysroot/usr" ] && [ "$(cat "$stamp" 2>/dev/null)" = "$wanted" ]; then
+  echo "sysroot: $sysroot up to date"
+  exit 0
+fi
+
+apt_root="$sysroot.apt"
+rm -rf "$sysroot" "$apt_root"
+mkdir -p "$apt_root"/{lists/partial,archives/partial,state,preferences.d} "$sysroot"
+touch "$apt_root/state/status"
+cat > "$apt_root/apt.conf" <<CONF
+APT::Architecture "arm64";
+APT::Architectures { "arm64"; };
+APT::Install-Recommends "false";
+APT::Sandbox::User "root";
+Dir::State "$apt_root/state";
+Dir::State::Lists "$apt_root/lists";
+Dir::State::status "$apt_root/state/status";
+Dir::Cache "$apt_root/cache";
+Dir::Cache::archives "$apt_root/archives";
+Dir::Etc::sourcelist "/etc/apt/sources.list";
+Dir::Etc::sourceparts "/etc/apt/sources.list.d";
+Dir::Etc::preferences "$apt_root/preferences";
+Dir::Etc::preferencesparts "$apt_root/preferences.d";
+CONF
+export APT_CONFIG="$apt_root/apt.conf"
+
+start_s=$(date +%s)
+timeout 600 apt-get update -qq
+timeout 1200 apt-get install -y -qq --download-only "${packages[@]}"
+downloaded_s=$(date +%s)
+
+count=0
+for deb in "$apt_root"/archives/*.deb; do
+  if basename "$deb" | grep -qE "$toolchain_provides"; then continue; fi
+  dpkg-deb -x "$deb" "$sysroot"
+  count=$((count + 1))
+done
+
+# Absolute symbolic links (libfoo.so -> /lib/aarch64-linux-gnu/libfoo.so.1) would point into the build machine.
+find "$sysroot" -type l -lname '/*' | while read -r link; do
+  ln -sfn "$sysroot$(readlink "$link")" "$link"
+done
+
+echo "sysroot: $count packages unpacked into $sysroot ($(du -sm "$sysroot" | cut -f1) MiB, downloads $(du -sm "$apt_root/archives" | cut -f1) MiB)," \
+  "apt $((downloaded_s - start_s)) s, unpacking $(( $(date +%s) - downloaded_s )) s"
+echo "$wanted" > "$stamp"

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The arm64 build (docs/deploy.md, "Cross-compiling for arm64"): makes the arm64 sysroot, configures and builds the
+# cross tree in build/arm64 (preset arm64) with the programs of the Debian package (target leash_onboard) and the
+# firmware's and hal's unit tests, then runs those tests under qemu-user. Prints how long each phase took.
+# usage: run_arm64_tests.sh <source-dir>
+set -euo pipefail
+cd "${1:?usage: $0 <source-dir>}"
+sysroot=build/arm64-sysroot
+build=build/arm64
+# Catch2 executables of tests/unit: the firmware's (common, model, vision, control, memory) and hal's (hal, can).
+tests=(
+  common/test_common model/test_model vision/test_vision control/test_control control/test_fixed_memory
+  memory/test_memory hal/test_hal can/test_can_codec can_drivers/test_can_drivers
+)
+qemu=(qemu-aarch64 -L /usr/aarch64-linux-gnu
+  -E "LD_LIBRARY_PATH=$PWD/$sysroot/usr/lib/aarch64-linux-gnu:$PWD/$sysroot/lib/aarch64-linux-gnu")
+phase_start_s=$(date +%s)
+phase_done() {
+  local now_s
+  now_s=$(date +%s)
+  echo "arm64: $1 took $((now_s - phase_start_s)) s"
+  phase_start_s=$now_s
+}
+
+for tool in aarch64-linux-gnu-g++ qemu-aarch64; do
+  command -v "$tool" > /dev/null || { echo "arm64: $tool is missing; scripts/setup.sh installs it" >&2; exit 1; }
+done
+
+host/deploy/cross/make-arm64-sysroot.sh "$sysroot"
+phase_done "the sysroot"
+timeout 300 cmake --preset arm64 > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
+phase_done "configuring"
+timeout 3000 cmake --build "$build" -j2 --target leash_onboard "${tests[@]##*/}" > "$build.build.log" 2>&1 ||
+  { tail -50 "$build.build.log"; exit 1; }
+phase_done "building"
+
+failures=0
+for test in "${tests[@]}"; do
+  binary="$build/tests/unit/$test"
+  # A test that ran on the build machine's own architecture would prove nothing.
+  machine=$(readelf -h "$binary" | awk -F: '/Machine:/ {gsub(/^ +/, "", $2); print $2}')
+  if [ "$machine" != AArch64 ]; then
+    echo "FAIL: $binary is for '$machine', not AArch64"
+    failures=$((failures + 1))
+    continue
+  fi
+  start_s=$(date +%s)
+  if timeout 600 "${qemu[@]}" "$binary" > "$binary.qemu.log" 2>&1; then
+    echo "ok: ${test##*/} under qemu-aarch64, $(( $(date +%s) - start_s )) s: $(grep -E '^(All tests passed|test cases:)' "$binary.qemu.log")"
+  else
+    echo "FAIL: ${test##*/} under qemu-aarch64 (log: $binary.qemu.log)"
+    tail -30 "$binary.qemu.log"
+    failures=$((failures + 1))
+  fi
+done
+# The package's programs start on arm64 (they link Cyclone DDS and the other libraries of the sysroot).
+for program in leash_can_emulator leash_telemetry leash_bridge_controller leash_runtime; do
+  binary=$(find "$build" -name "$program" -type f -perm -u+x | head -1)
+  [ -n "$binary" ] || continue
+  if timeout 60 "${qemu[@]}" "$binary" --help > /dev/null 2>&1; then
+    echo "ok: $program --help under qemu-aarch64"
+  else
+    echo "FAIL: $program --help under qemu-aarch64"
+    failures=$((failures + 1))
+  fi
+done
+phase_done "the tests under qemu"
+echo "arm64: $failures failures"
+[ "$failures" -eq 0 ]
