@@ -43,6 +43,9 @@ endforeach()
 
 # What the package test expects, from the same lists (one "kind value" a line).
 set(expected "has_runtime ${LEASH_PACKAGE_HAS_RUNTIME}\n")
+if(CMAKE_CROSSCOMPILING)
+  string(APPEND expected "architecture arm64\n")
+endif()
 foreach(program IN LISTS LEASH_PACKAGE_PROGRAMS)
   string(APPEND expected "program $<TARGET_FILE_NAME:${program}>\n")
 endforeach()
@@ -60,6 +63,18 @@ set(CPACK_DEBIAN_PACKAGE_SECTION misc)
 # The shared libraries' packages (libc6, libstdc++6, libddsc0debian, libyaml-cpp0.7, ...) from dpkg-shlibdeps; the
 # rest by hand: ip for leash-can-link, systemd-sysusers for the user.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+if(CMAKE_CROSSCOMPILING)
+  # The arm64 build (host/deploy/cross): an arm64 package, whose Depends dpkg-shlibdeps takes from the sysroot's
+  # libraries and their DEBIAN/shlibs and DEBIAN/symbols; DEB_HOST_ARCH makes it use aarch64-linux-gnu-objdump.
+  if(NOT CMAKE_SYSTEM_PROCESSOR STREQUAL aarch64)
+    message(FATAL_ERROR "host/deploy: no Debian architecture known for ${CMAKE_SYSTEM_PROCESSOR}")
+  endif()
+  set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE arm64)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS
+    ${LEASH_ARM64_SYSROOT}/lib/aarch64-linux-gnu ${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cpack-cross.cmake "set(ENV{DEB_HOST_ARCH} arm64)\n")
+  set(CPACK_PROJECT_CONFIG_FILE ${CMAKE_CURRENT_BINARY_DIR}/cpack-cross.cmake)
+endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "iproute2, systemd")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "can-utils")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA

@@ -27,7 +27,10 @@ echo "package: $(basename "$deb"), $(stat -c %s "$deb") bytes, cpack $(( ($(date
 
 # Control fields.
 [ "$(dpkg-deb -f "$deb" Package)" = leash ] && pass "Package leash" || fail "Package is $(dpkg-deb -f "$deb" Package)"
-arch=$(dpkg --print-architecture)
+# The build's architecture: the machine's own, or the cross build's (arm64).
+native_arch=$(dpkg --print-architecture)
+arch=$(awk '$1 == "architecture" {print $2}' "$expected")
+arch=${arch:-$native_arch}
 [ "$(dpkg-deb -f "$deb" Architecture)" = "$arch" ] && pass "Architecture $arch" ||
   fail "Architecture is $(dpkg-deb -f "$deb" Architecture), not $arch"
 depends=$(dpkg-deb -f "$deb" Depends)
@@ -55,8 +58,10 @@ check_file() {  # <absolute path> <mode as in tar -tv>
 while read -r kind value; do
   [ "$kind" = program ] || continue
   check_file "/usr/bin/$value" -rwxr-xr-x
-  # A program of this machine's architecture must start: --help exits 0.
-  timeout 10 "$out/root/usr/bin/$value" --help > /dev/null && pass "$value --help runs" || fail "$value --help"
+  # A program must start: --help exits 0 (arm64 programs: tests/cross runs them under qemu).
+  if [ "$arch" = "$native_arch" ]; then
+    timeout 10 "$out/root/usr/bin/$value" --help > /dev/null && pass "$value --help runs" || fail "$value --help"
+  fi
 done < "$expected"
 check_file /usr/libexec/leash/leash-can-link -rwxr-xr-x
 check_file /lib/systemd/system/leash-can@.service -rw-r--r--

@@ -21,6 +21,11 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
 
+# Architecture-specific headers of the sysroot (dds/features.h, OpenCV's cvconfig.h) are in the multiarch folder,
+# which the cross gcc does not search: after every other folder, so it never shadows the toolchain's own headers.
+set(CMAKE_C_FLAGS_INIT "-idirafter ${LEASH_ARM64_SYSROOT}/usr/include/aarch64-linux-gnu")
+set(CMAKE_CXX_FLAGS_INIT "-idirafter ${LEASH_ARM64_SYSROOT}/usr/include/aarch64-linux-gnu")
+
 # The sysroot's libraries depend on more of the sysroot's libraries (libddsc on libssl); the linker must find them.
 set(_leash_rpath_link
   "-Wl,-rpath-link,${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu -Wl,-rpath-link,${LEASH_ARM64_SYSROOT}/lib/aarch64-linux-gnu")

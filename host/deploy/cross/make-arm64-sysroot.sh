@@ -9,9 +9,14 @@
 # every Multi-Arch: same library must then have one version on both architectures, which upgrades a hundred amd64
 # packages (systemd, openssl) of a machine that is not fully up to date. The sysroot touches nothing outside it.
 #
-# The C library, libstdc++ and the kernel headers come from the cross toolchain (g++-aarch64-linux-gnu in
-# /usr/aarch64-linux-gnu), so their arm64 packages are downloaded (apt needs them for the closure) but not unpacked:
-# a second copy of glibc's headers on an -isystem path breaks libstdc++'s #include_next.
+# The headers of the C library, libstdc++ and the kernel come from the cross toolchain (g++-aarch64-linux-gnu in
+# /usr/aarch64-linux-gnu), so those -dev packages are downloaded (apt needs them for the closure) but not unpacked:
+# a second copy of glibc's headers on an -isystem path breaks libstdc++'s #include_next. Their run-time libraries
+# are unpacked, for dpkg-shlibdeps.
+#
+# DEBIAN/shlibs and DEBIAN/symbols at the sysroot's root are those of every unpacked package, one after the other:
+# dpkg-shlibdeps takes a library's dependency information from the DEBIAN folder above it, so cpack in the arm64
+# build computes the arm64 package's Depends from them (host/deploy/CMakeLists.txt).
 #
 # usage: make-arm64-sysroot.sh <sysroot-dir>. Idempotent: the sysroot is remade only when the package list changes.
 set -euo pipefail
@@ -22,7 +27,7 @@ packages=(
   cyclonedds-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-videoio-dev
 )
-toolchain_provides='^(libc6|libc6-dev|libc-dev-bin|linux-libc-dev|libcrypt1|libcrypt-dev|libgcc-s1|libgcc-12-dev|libstdc\+\+6|libstdc\+\+-12-dev|libasan8|libtsan2|liblsan0|libubsan1|libhwasan0|libitm1|libatomic1|libgomp1|rpcsvc-proto|libnsl-dev|libnsl2|libtirpc-dev|libtirpc3)_'
+toolchain_provides='^(libc6-dev|libc-dev-bin|linux-libc-dev|libcrypt-dev|libgcc-12-dev|libstdc\+\+-12-dev|rpcsvc-proto|libnsl-dev|libtirpc-dev)_'
 
 stamp="$sysroot/.packages"
 wanted="${packages[*]} $toolchain_provides"
@@ -58,9 +63,17 @@ timeout 1200 apt-get install -y -qq --download-only "${packages[@]}"
 downloaded_s=$(date +%s)
 
 count=0
+mkdir -p "$sysroot/DEBIAN" "$apt_root/control"
+: > "$sysroot/DEBIAN/shlibs"
+: > "$sysroot/DEBIAN/symbols"
 for deb in "$apt_root"/archives/*.deb; do
   if basename "$deb" | grep -qE "$toolchain_provides"; then continue; fi
   dpkg-deb -x "$deb" "$sysroot"
+  rm -rf "$apt_root/control"/*
+  dpkg-deb -e "$deb" "$apt_root/control"
+  for info in shlibs symbols; do
+    if [ -f "$apt_root/control/$info" ]; then cat "$apt_root/control/$info" >> "$sysroot/DEBIAN/$info"; fi
+  done
   count=$((count + 1))
 done
 
