@@ -94,6 +94,17 @@ done
 grep -q '^  systemd-sysusers /usr/lib/sysusers.d/leash.conf$' "$out/control/postinst" &&
   pass "postinst makes the leash user" || fail "postinst does not run systemd-sysusers"
 expect_line "$out/root/usr/lib/sysusers.d/leash.conf" 'u leash - "leash onboard runtime" /var/lib/leash'
+# What postinst makes, made in an empty root: the user, and its membership of video and input.
+if command -v systemd-sysusers > /dev/null; then
+  mkdir -p "$out/users/etc"
+  timeout 20 systemd-sysusers --root="$out/users" "$out/root/usr/lib/sysusers.d/leash.conf" > /dev/null 2>&1 ||
+    fail "systemd-sysusers refused leash.conf"
+  grep -qE '^leash:x:[0-9]+:[0-9]+:leash onboard runtime:/var/lib/leash:/usr/sbin/nologin$' "$out/users/etc/passwd" &&
+    pass "systemd-sysusers makes the user leash" || fail "no user leash: $(cat "$out/users/etc/passwd" 2>&1)"
+  for group in video input; do
+    grep -qE "^$group:x:[0-9]+:leash$" "$out/users/etc/group" && pass "leash is in $group" || fail "leash not in $group"
+  done
+fi
 
 # The units' key lines.
 can_unit="$out/root/lib/systemd/system/leash-can@.service"
