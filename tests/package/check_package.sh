@@ -147,6 +147,9 @@ can_calls=$(run_link "can state STOPPED restart-ms 0" up can0 | paste -sd'|')
 vcan_calls=$(run_link "vcan numtxqueues 1" up vcan0 | paste -sd'|')
 [ "$vcan_calls" = "ip link set vcan0 down|ip -details link show vcan0|ip link set vcan0 up" ] &&
   pass "leash-can-link up vcan0 sets no bit rate" || fail "leash-can-link up vcan0 ran: $vcan_calls"
+down_calls=$(run_link "can state ERROR-ACTIVE" down can0 | paste -sd'|')
+[ "$down_calls" = "ip link show can0|ip link set can0 down" ] && pass "leash-can-link down can0" ||
+  fail "leash-can-link down can0 ran: $down_calls"
 if sh "$out/root/usr/libexec/leash/leash-can-link" sideways can0 2> /dev/null; then
   fail "leash-can-link accepted the action 'sideways'"
 else
