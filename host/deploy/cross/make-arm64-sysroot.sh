@@ -4,8 +4,8 @@
 # the sysroot folder, arm64 only, the machine's own sources) and unpacked with dpkg-deb -x.
 #
 # Why not multiarch (dpkg --add-architecture arm64; apt-get install X:arm64): catch2 and libyaml-cpp-dev are not
-# Multi-Arch: same and declare Conflicts with their own other architecture, so the arm64 one removes the amd64 one
-# the native build needs; libopencv-imgcodecs-dev:arm64 needs libgdal32:arm64, which Conflicts with libgdal32; and
+# Multi-Arch: same, so their two architectures conflict and the arm64 one removes the amd64 one the native build
+# needs; libopencv-imgcodecs-dev:arm64 needs libgdal32:arm64, which Conflicts with libgdal32; and
 # every Multi-Arch: same library must then have one version on both architectures, which upgrades a hundred amd64
 # packages (systemd, openssl) of a machine that is not fully up to date. The sysroot touches nothing outside it.
 #
@@ -18,7 +18,7 @@
 # dpkg-shlibdeps takes a library's dependency information from the DEBIAN folder above it, so cpack in the arm64
 # build computes the arm64 package's Depends from them (host/deploy/CMakeLists.txt).
 #
-# usage: make-arm64-sysroot.sh <sysroot-dir>. Idempotent: the sysroot is remade only when the package list changes.
+# usage: make-arm64-sysroot.sh <sysroot-dir>. Idempotent: the sysroot is remade only when this script changes.
 set -euo pipefail
 
 sysroot=$(realpath -m "${1:?usage: $0 <sysroot-dir>}")
@@ -30,7 +30,7 @@ packages=(
 toolchain_provides='^(libc6-dev|libc-dev-bin|linux-libc-dev|libcrypt-dev|libgcc-12-dev|libstdc\+\+-12-dev|rpcsvc-proto|libnsl-dev|libtirpc-dev)_'
 
 stamp="$sysroot/.packages"
-wanted="${packages[*]} $toolchain_provides"
+wanted=$(sha256sum < "${BASH_SOURCE[0]}")
 if [ -d "$sysroot/usr" ] && [ "$(cat "$stamp" 2>/dev/null)" = "$wanted" ]; then
   echo "sysroot: $sysroot up to date"
   exit 0
