@@ -61,7 +61,10 @@ add_subdirectory(bench)
 add_subdirectory(dds)
 add_subdirectory(vcan)
 add_subdirectory(package)
-add_subdirectory(cross)
+# The arm64 build is made from the native build's tests; in build/arm64 itself it would build itself again.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(cross)
+endif()
 leash_add_vcan_boot()
 
 # The libFuzzer targets of tests/fuzz, 5 s each (16 targets, about 95 s of fuzzing): run_fuzz.sh builds them with
