@@ -1,27 +1,35 @@
 # The Debian package for the onboard computer (docs/deploy.md): `cpack` in a build folder writes
 # leash_<version>_<arch>.deb. Read last in host/, so every program target of the tree exists when it is asked for.
 #
-# The runtime: the target leash_runtime (host/runtime) and its default config host/runtime/config/robot.yaml. Until
-# that target exists, the package holds what does (the device emulator, the telemetry tool, the bridge's controller
-# side and the CAN bring-up), and neither leash@.service nor /etc/leash/robot.yaml, so it never ships a unit for a
-# missing program. The package test (tests/package) reads the same choice from leash-package-expected.txt.
+# The runtime: the target leash_runtime (host/runtime), its webcam module and its default config
+# host/runtime/config/robot.yaml. In a tree without that target, the package holds the rest (the device emulator,
+# the telemetry tool, the bridge's controller side and the CAN bring-up), and neither leash@.service nor
+# /etc/leash/robot.yaml, so it never ships a unit for a missing program. The package test (tests/package) reads the same choice from leash-package-expected.txt.
 
 # Programs for the robot: the runtime, and the tools one uses next to it.
 set(LEASH_PACKAGE_PROGRAMS leash_can_emulator leash_telemetry_tool leash_bridge_controller)
 set(LEASH_RUNTIME_DEFAULT_CONFIG "${LEASH_SOURCE_ROOT}/host/runtime/config/robot.yaml" CACHE FILEPATH
   "leash_runtime's default config, installed as the conffile /etc/leash/robot.yaml")
 set(LEASH_PACKAGE_HAS_RUNTIME OFF)
+set(LEASH_PACKAGE_MODULES)
 if(TARGET leash_runtime)
   set(LEASH_PACKAGE_HAS_RUNTIME ON)
   list(PREPEND LEASH_PACKAGE_PROGRAMS leash_runtime)
+  # The webcam module the runtime dlopen()s through its RUNPATH, $ORIGIN/../lib/leash (host/runtime/CMakeLists.txt).
+  set(LEASH_PACKAGE_MODULES leash_v4l2_camera)
 endif()
 
 # `cmake --build <dir> --target leash_onboard` builds everything the package installs (the arm64 test uses it too).
-add_custom_target(leash_onboard DEPENDS ${LEASH_PACKAGE_PROGRAMS})
+add_custom_target(leash_onboard DEPENDS ${LEASH_PACKAGE_PROGRAMS} ${LEASH_PACKAGE_MODULES})
 
 # The package's file system: programs in /usr/bin, the rest at the absolute paths Debian 12 puts them.
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 install(TARGETS ${LEASH_PACKAGE_PROGRAMS} RUNTIME DESTINATION bin)
+if(LEASH_PACKAGE_MODULES)
+  # Not executable: Debian's rule for shared libraries.
+  install(TARGETS ${LEASH_PACKAGE_MODULES} LIBRARY DESTINATION lib/leash
+    PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ WORLD_READ)
+endif()
 install(PROGRAMS can/leash-can-link DESTINATION libexec/leash)
 install(FILES systemd/leash-can@.service DESTINATION /lib/systemd/system)
 install(FILES debian/leash.sysusers DESTINATION /usr/lib/sysusers.d RENAME leash.conf)
@@ -48,6 +56,9 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 foreach(program IN LISTS LEASH_PACKAGE_PROGRAMS)
   string(APPEND expected "program $<TARGET_FILE_NAME:${program}>\n")
+endforeach()
+foreach(module IN LISTS LEASH_PACKAGE_MODULES)
+  string(APPEND expected "module $<TARGET_FILE_NAME:${module}>\n")
 endforeach()
 foreach(conffile IN LISTS leash_conffiles)
   string(APPEND expected "conffile ${conffile}\n")

@@ -63,6 +63,16 @@ while read -r kind value; do
     timeout 10 "$out/root/usr/bin/$value" --help > /dev/null && pass "$value --help runs" || fail "$value --help"
   fi
 done < "$expected"
+while read -r kind value; do
+  [ "$kind" = module ] || continue
+  check_file "/usr/lib/leash/$value" -rw-r--r--
+done < "$expected"
+if [ "$has_runtime" = ON ]; then
+  # The runtime finds its modules through its RUNPATH: /usr/bin/../lib/leash.
+  runpath=$(readelf -d "$out/root/usr/bin/leash_runtime" | sed -n 's/.*(RUNPATH).*\[\(.*\)\]/\1/p')
+  [ "$runpath" = '$ORIGIN/../lib/leash' ] && pass "leash_runtime RUNPATH $runpath" ||
+    fail "leash_runtime RUNPATH is '$runpath', not \$ORIGIN/../lib/leash"
+fi
 check_file /usr/libexec/leash/leash-can-link -rwxr-xr-x
 check_file /lib/systemd/system/leash-can@.service -rw-r--r--
 check_file /usr/lib/sysusers.d/leash.conf -rw-r--r--
