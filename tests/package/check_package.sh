@@ -73,6 +73,20 @@ if [ "$has_runtime" = ON ]; then
   [ "$runpath" = '$ORIGIN/../lib/leash' ] && pass "leash_runtime RUNPATH $runpath" ||
     fail "leash_runtime RUNPATH is '$runpath', not \$ORIGIN/../lib/leash"
 fi
+if [ "$has_runtime" = ON ] && [ "$arch" = "$native_arch" ]; then
+  # The packaged runtime with the packaged config, its devices in memory and a camera that does not exist: check
+  # must load the webcam module from /usr/lib/leash and then name the missing device (exit 1), not fail to load it.
+  sed -e 's/^devices: can$/devices: in_memory/' -e "s#^  device: /dev/video0\$#  device: $out/no-video-device#" \
+    -e "s#^  file: /var/lib/leash/memory.leash\$#  file: $out/memory.leash#" \
+    -e 's/^  check_timeout_s: 3$/  check_timeout_s: 0.5/' "$out/root/etc/leash/robot.yaml" > "$out/check.yaml"
+  status=0
+  timeout 30 "$out/root/usr/bin/leash_runtime" check --config "$out/check.yaml" > "$out/check.log" 2>&1 || status=$?
+  if [ "$status" = 1 ] && grep -qF "camera $out/no-video-device: no such device" "$out/check.log"; then
+    pass "leash_runtime check loads the packaged camera module and names the missing camera"
+  else
+    fail "leash_runtime check with the packaged config: exit $status, $(tr '\n' ' ' < "$out/check.log")"
+  fi
+fi
 check_file /usr/libexec/leash/leash-can-link -rwxr-xr-x
 check_file /lib/systemd/system/leash-can@.service -rw-r--r--
 check_file /usr/lib/sysusers.d/leash.conf -rw-r--r--
