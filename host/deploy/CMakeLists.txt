@@ -52,7 +52,9 @@ endforeach()
 # What the package test expects, from the same lists (one "kind value" a line).
 set(expected "has_runtime ${LEASH_PACKAGE_HAS_RUNTIME}\n")
 if(CMAKE_CROSSCOMPILING)
-  string(APPEND expected "architecture arm64\n")
+  # And how to run its programs here (qemu-user, the toolchain file's emulator).
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+  string(APPEND expected "architecture arm64\nemulator ${emulator}\n")
 endif()
 foreach(program IN LISTS LEASH_PACKAGE_PROGRAMS)
   string(APPEND expected "program $<TARGET_FILE_NAME:${program}>\n")

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The arm64 build (docs/deploy.md, "Cross-compiling for arm64"): makes the arm64 sysroot, configures and builds the
 # cross tree in build/arm64 (preset arm64) with the programs of the Debian package (target leash_onboard) and the
-# firmware's and hal's unit tests, checks the arm64 package (tests/package/check_package.sh), then runs the tests
-# and the programs under qemu-user. Prints how long each phase took.
+# firmware's and hal's unit tests, checks the arm64 package (tests/package/check_package.sh, which runs its programs
+# under qemu-user), then runs the tests under qemu-user. Prints how long each phase took.
 # usage: run_arm64_tests.sh <source-dir>
 set -euo pipefail
 cd "${1:?usage: $0 <source-dir>}"
@@ -11,7 +11,7 @@ build=build/arm64
 # Catch2 executables of tests/unit: the firmware's (common, model, vision, control, memory) and hal's (hal, can),
 # each with a Catch2 test spec after a '|' (empty: all its test cases). test_fixed_memory's 10,000 controller steps
 # take 7 s here and 201 s under qemu, so only its allocation counter runs in CI; by hand:
-#   qemu-aarch64 -L /usr/aarch64-linux-gnu build/arm64/tests/unit/control/test_fixed_memory
+#   qemu-aarch64 -L build/arm64-sysroot build/arm64/tests/unit/control/test_fixed_memory
 tests=(
   "common/test_common|" "model/test_model|" "vision/test_vision|" "control/test_control|"
   "control/test_fixed_memory|the allocation counter does count allocations"
@@ -22,8 +22,6 @@ for test in "${tests[@]}"; do
   path=${test%%|*}
   targets+=("${path##*/}")
 done
-qemu=(qemu-aarch64 -L /usr/aarch64-linux-gnu
-  -E "LD_LIBRARY_PATH=$PWD/$sysroot/usr/lib/aarch64-linux-gnu:$PWD/$sysroot/lib/aarch64-linux-gnu")
 phase_start_s=$(date +%s)
 phase_done() {
   local now_s
@@ -40,6 +38,8 @@ host/deploy/cross/make-arm64-sysroot.sh "$sysroot"
 phase_done "the sysroot"
 timeout 300 cmake --preset arm64 > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
 phase_done "configuring"
+# qemu-user as the toolchain file sets it up (CMAKE_CROSSCOMPILING_EMULATOR), from the build.
+read -ra qemu <<< "$(sed -n 's/^emulator //p' "$build/leash-package-expected.txt")"
 timeout 3000 cmake --build "$build" -j2 --target leash_onboard "${targets[@]}" > "$build.build.log" 2>&1 ||
   { tail -50 "$build.build.log"; exit 1; }
 phase_done "building"
@@ -73,17 +73,6 @@ for test in "${tests[@]}"; do
   else
     echo "FAIL: ${path##*/} under qemu-aarch64 (log: $binary.qemu.log)"
     tail -30 "$binary.qemu.log"
-    failures=$((failures + 1))
-  fi
-done
-# The package's programs start on arm64 (they link Cyclone DDS and the other libraries of the sysroot).
-for program in leash_can_emulator leash_telemetry leash_bridge_controller leash_runtime; do
-  binary=$(find "$build" -name "$program" -type f -perm -u+x | head -1)
-  [ -n "$binary" ] || continue
-  if timeout 60 "${qemu[@]}" "$binary" --help > /dev/null 2>&1; then
-    echo "ok: $program --help under qemu-aarch64"
-  else
-    echo "FAIL: $program --help under qemu-aarch64"
     failures=$((failures + 1))
   fi
 done

@@ -27,10 +27,11 @@ echo "package: $(basename "$deb"), $(stat -c %s "$deb") bytes, cpack $(( ($(date
 
 # Control fields.
 [ "$(dpkg-deb -f "$deb" Package)" = leash ] && pass "Package leash" || fail "Package is $(dpkg-deb -f "$deb" Package)"
-# The build's architecture: the machine's own, or the cross build's (arm64).
+# The build's architecture: the machine's own, or the cross build's (arm64), whose programs run under its emulator.
 native_arch=$(dpkg --print-architecture)
 arch=$(awk '$1 == "architecture" {print $2}' "$expected")
 arch=${arch:-$native_arch}
+read -ra emulator <<< "$(sed -n 's/^emulator //p' "$expected")"
 [ "$(dpkg-deb -f "$deb" Architecture)" = "$arch" ] && pass "Architecture $arch" ||
   fail "Architecture is $(dpkg-deb -f "$deb" Architecture), not $arch"
 depends=$(dpkg-deb -f "$deb" Depends)
@@ -58,10 +59,9 @@ check_file() {  # <absolute path> <mode as in tar -tv>
 while read -r kind value; do
   [ "$kind" = program ] || continue
   check_file "/usr/bin/$value" -rwxr-xr-x
-  # A program must start: --help exits 0 (arm64 programs: tests/cross runs them under qemu).
-  if [ "$arch" = "$native_arch" ]; then
-    timeout 10 "$out/root/usr/bin/$value" --help > /dev/null && pass "$value --help runs" || fail "$value --help"
-  fi
+  # A program must start: --help exits 0.
+  timeout 60 "${emulator[@]}" "$out/root/usr/bin/$value" --help > /dev/null && pass "$value --help runs" ||
+    fail "$value --help"
 done < "$expected"
 while read -r kind value; do
   [ "$kind" = module ] || continue
@@ -73,14 +73,15 @@ if [ "$has_runtime" = ON ]; then
   [ "$runpath" = '$ORIGIN/../lib/leash' ] && pass "leash_runtime RUNPATH $runpath" ||
     fail "leash_runtime RUNPATH is '$runpath', not \$ORIGIN/../lib/leash"
 fi
-if [ "$has_runtime" = ON ] && [ "$arch" = "$native_arch" ]; then
+if [ "$has_runtime" = ON ]; then
   # The packaged runtime with the packaged config, its devices in memory and a camera that does not exist: check
   # must load the webcam module from /usr/lib/leash and then name the missing device (exit 1), not fail to load it.
   sed -e 's/^devices: can$/devices: in_memory/' -e "s#^  device: /dev/video0\$#  device: $out/no-video-device#" \
     -e "s#^  file: /var/lib/leash/memory.leash\$#  file: $out/memory.leash#" \
     -e 's/^  check_timeout_s: 3$/  check_timeout_s: 0.5/' "$out/root/etc/leash/robot.yaml" > "$out/check.yaml"
   status=0
-  timeout 30 "$out/root/usr/bin/leash_runtime" check --config "$out/check.yaml" > "$out/check.log" 2>&1 || status=$?
+  timeout 60 "${emulator[@]}" "$out/root/usr/bin/leash_runtime" check --config "$out/check.yaml" > "$out/check.log" 2>&1 ||
+    status=$?
   if [ "$status" = 1 ] && grep -qF "camera $out/no-video-device: no such device" "$out/check.log"; then
     pass "leash_runtime check loads the packaged camera module and names the missing camera"
   else

@@ -32,10 +32,11 @@ set(_leash_rpath_link
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${_leash_rpath_link}")
 set(CMAKE_SHARED_LINKER_FLAGS_INIT "${_leash_rpath_link}")
 
-# Build-time runs of arm64 programs (Catch2's test discovery, ctest in this tree) go through qemu-user. -L points the
-# loader at the toolchain's glibc; LD_LIBRARY_PATH (below, for programs that link sysroot libraries) at the rest.
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L ${LEASH_ARM64_TOOLCHAIN_ROOT}
-  -E LD_LIBRARY_PATH=${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu:${LEASH_ARM64_SYSROOT}/lib/aarch64-linux-gnu)
+# arm64 programs run here through qemu-user (Catch2's test discovery at build time, tests/cross, the package test),
+# with the sysroot as their root: Debian's own arm64 glibc and libstdc++, as on the robot. The sysroot has no
+# ld.so.cache, so the library folders are named; /usr/lib holds a few non-multiarch ones (libarmadillo, for OpenCV).
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L ${LEASH_ARM64_SYSROOT}
+  -E LD_LIBRARY_PATH=${LEASH_ARM64_SYSROOT}/lib/aarch64-linux-gnu:${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu:${LEASH_ARM64_SYSROOT}/usr/lib)
 
 # pkg-config (Bullet is found through it): the sysroot's .pc files only, their -I and -L moved into the sysroot.
 set(ENV{PKG_CONFIG_SYSROOT_DIR} "${LEASH_ARM64_SYSROOT}")

@@ -82,6 +82,15 @@ find "$sysroot" -type l -lname '/*' | while read -r link; do
   ln -sfn "$sysroot$(readlink "$link")" "$link"
 done
 
+# update-alternatives does not run in an unpacked sysroot: the links it makes for BLAS and LAPACK (OpenCV's core
+# needs liblapack.so.3), by hand, so programs find them under qemu.
+for alternative in blas lapack; do
+  for lib in "$sysroot/usr/lib/aarch64-linux-gnu/$alternative"/lib*.so.3; do
+    link="$sysroot/usr/lib/aarch64-linux-gnu/$(basename "$lib")"
+    [ -e "$link" ] || ln -s "$alternative/$(basename "$lib")" "$link"
+  done
+done
+
 echo "sysroot: $count packages unpacked into $sysroot ($(du -sm "$sysroot" | cut -f1) MiB, downloads $(du -sm "$apt_root/archives" | cut -f1) MiB)," \
   "apt $((downloaded_s - start_s)) s, unpacking $(( $(date +%s) - downloaded_s )) s"
 echo "$wanted" > "$stamp"
