@@ -96,6 +96,6 @@ set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
   ${CMAKE_CURRENT_BINARY_DIR}/debian/prerm
   ${CMAKE_CURRENT_BINARY_DIR}/debian/postrm)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
-# Stripped programs: the package is 0.43 MB instead of 5.8 MB with the debug info of RelWithDebInfo.
+# Stripped programs: RelWithDebInfo's debug info made the package 5.8 MB instead of 0.43 MB (before the runtime).
 set(CPACK_STRIP_FILES ON)
 include(CPack)
