@@ -8,14 +8,16 @@ set -euo pipefail
 cd "${1:?usage: $0 <source-dir>}"
 sysroot=build/arm64-sysroot
 build=build/arm64
-# Catch2 executables of tests/unit: the firmware's (common, model, vision, control, memory) and hal's (hal, can),
+# Catch2 executables of tests/unit: the firmware's (common, model, vision, control, memory) and hal's (hal, the
+# webcam's conversion and the gamepad, which link OpenCV and evdev code, can, can_drivers),
 # each with a Catch2 test spec after a '|' (empty: all its test cases). test_fixed_memory's 10,000 controller steps
 # take 7 s here and 201 s under qemu, so only its allocation counter runs in CI; by hand:
 #   qemu-aarch64 -L build/arm64-sysroot build/arm64/tests/unit/control/test_fixed_memory
 tests=(
   "common/test_common|" "model/test_model|" "vision/test_vision|" "control/test_control|"
   "control/test_fixed_memory|the allocation counter does count allocations"
-  "memory/test_memory|" "hal/test_hal|" "can/test_can_codec|" "can_drivers/test_can_drivers|"
+  "memory/test_memory|" "hal/test_hal|" "hal/test_v4l2_camera|" "hal/test_evdev_joystick|" "can/test_can_codec|"
+  "can_drivers/test_can_drivers|"
 )
 targets=()
 for test in "${tests[@]}"; do

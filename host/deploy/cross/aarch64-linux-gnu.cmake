@@ -26,17 +26,26 @@ set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
 set(CMAKE_C_FLAGS_INIT "-idirafter ${LEASH_ARM64_SYSROOT}/usr/include/aarch64-linux-gnu")
 set(CMAKE_CXX_FLAGS_INIT "-idirafter ${LEASH_ARM64_SYSROOT}/usr/include/aarch64-linux-gnu")
 
-# The sysroot's libraries depend on more of the sysroot's libraries (libddsc on libssl); the linker must find them.
-set(_leash_rpath_link
-  "-Wl,-rpath-link,${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu -Wl,-rpath-link,${LEASH_ARM64_SYSROOT}/lib/aarch64-linux-gnu")
+# The sysroot's library folders: the multiarch ones, and /usr/lib, where a few libraries are not multiarch
+# (libarmadillo, libogdi, libdfalt: GDAL's, which OpenCV's imgcodecs pulls in).
+set(LEASH_ARM64_LIBRARY_DIRS "${LEASH_ARM64_SYSROOT}/lib/aarch64-linux-gnu"
+  "${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu" "${LEASH_ARM64_SYSROOT}/usr/lib")
+
+# The sysroot's libraries depend on more of the sysroot's libraries (libddsc on libssl, OpenCV on GDAL); the linker
+# must find them.
+set(_leash_rpath_link "")
+foreach(dir IN LISTS LEASH_ARM64_LIBRARY_DIRS)
+  string(APPEND _leash_rpath_link " -Wl,-rpath-link,${dir}")
+endforeach()
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${_leash_rpath_link}")
 set(CMAKE_SHARED_LINKER_FLAGS_INIT "${_leash_rpath_link}")
+set(CMAKE_MODULE_LINKER_FLAGS_INIT "${_leash_rpath_link}")
 
 # arm64 programs run here through qemu-user (Catch2's test discovery at build time, tests/cross, the package test),
 # with the sysroot as their root: Debian's own arm64 glibc and libstdc++, as on the robot. The sysroot has no
-# ld.so.cache, so the library folders are named; /usr/lib holds a few non-multiarch ones (libarmadillo, for OpenCV).
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L ${LEASH_ARM64_SYSROOT}
-  -E LD_LIBRARY_PATH=${LEASH_ARM64_SYSROOT}/lib/aarch64-linux-gnu:${LEASH_ARM64_SYSROOT}/usr/lib/aarch64-linux-gnu:${LEASH_ARM64_SYSROOT}/usr/lib)
+# ld.so.cache, so the library folders are named.
+list(JOIN LEASH_ARM64_LIBRARY_DIRS ":" _leash_library_path)
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L ${LEASH_ARM64_SYSROOT} -E LD_LIBRARY_PATH=${_leash_library_path})
 
 # pkg-config (Bullet is found through it): the sysroot's .pc files only, their -I and -L moved into the sysroot.
 set(ENV{PKG_CONFIG_SYSROOT_DIR} "${LEASH_ARM64_SYSROOT}")
