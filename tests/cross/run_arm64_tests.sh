@@ -16,7 +16,7 @@ build=build/arm64
 tests=(
   "common/test_common|" "model/test_model|" "vision/test_vision|" "control/test_control|"
   "control/test_fixed_memory|the allocation counter does count allocations"
-  "memory/test_memory|" "hal/test_hal|" "hal/test_v4l2_camera|" "hal/test_evdev_joystick|" "can/test_can_codec|"
+  "memory/test_memory|" "hal/test_hal|" "hal/test_v4l2_camera|" "hal/test_evdev_gamepad|" "can/test_can_codec|"
   "can_drivers/test_can_drivers|"
 )
 targets=()
