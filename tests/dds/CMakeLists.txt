@@ -1,6 +1,14 @@
 # Telemetry over real Cyclone DDS on loopback (label dds): publisher here, subscriber in another process
 # (leash_telemetry echo). Each test uses its own domain id (101-107) and host/telemetry/cyclonedds-loopback.xml.
 find_package(nlohmann_json 3 REQUIRED)
+
+# A Python unittest module of this folder (Debian's python3), run from here, with the telemetry tool and the
+# loopback config in its environment plus the NAME=value pairs given after the timeout.
+function(leash_add_python_dds_test name timeout_s)
+  add_test(NAME ${name} COMMAND /usr/bin/python3 -m unittest -v ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS dds TIMEOUT ${timeout_s} ENVIRONMENT
+    "LEASH_TELEMETRY_TOOL=$<TARGET_FILE:leash_telemetry_tool>;LEASH_DDS_LOOPBACK_CONFIG=${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml;${ARGN}")
+endfunction()
 leash_add_test(test_dds_telemetry LABEL dds SOURCES test_dds_telemetry.cpp
   LIBRARIES leash_telemetry nlohmann_json::nlohmann_json)
 add_dependencies(test_dds_telemetry leash_telemetry_tool)
@@ -20,10 +28,9 @@ target_compile_definitions(test_sil_telemetry PRIVATE
 
 # Record then plot (domain id 120): leash_sil publishes, leash_telemetry records in another process, leash_plot
 # draws from the recording; what it rebuilds must be what the run wrote to run-data.json.
-add_test(NAME test_record_then_plot COMMAND /usr/bin/python3 -m unittest -v test_record_then_plot
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(test_record_then_plot PROPERTIES LABELS dds TIMEOUT 300 ENVIRONMENT
-  "LEASH_SIL=$<TARGET_FILE:leash_sil>;LEASH_TELEMETRY_TOOL=$<TARGET_FILE:leash_telemetry_tool>;LEASH_PLOT=${LEASH_SOURCE_ROOT}/host/plots/leash_plot.py;LEASH_WORLD=${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml;LEASH_DDS_LOOPBACK_CONFIG=${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+leash_add_python_dds_test(test_record_then_plot 300
+  "LEASH_SIL=$<TARGET_FILE:leash_sil>" "LEASH_PLOT=${LEASH_SOURCE_ROOT}/host/plots/leash_plot.py"
+  "LEASH_WORLD=${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml")
 
 # Remote teaching over DDS Security (domain ids 140-150): the robot's RemoteJoystick here, senders in other
 # processes (leash_telemetry teach, and remote_joy_sender for scripted commands with or without credentials).
@@ -42,10 +49,7 @@ target_compile_definitions(test_remote_teaching PRIVATE
 
 # The onboard runtime publishes (domain id 121): leash_runtime on in-memory devices, leash_telemetry echo in
 # another process.
-add_test(NAME test_runtime_telemetry COMMAND /usr/bin/python3 -m unittest -v test_runtime_telemetry
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(test_runtime_telemetry PROPERTIES LABELS dds TIMEOUT 120 ENVIRONMENT
-  "LEASH_RUNTIME=$<TARGET_FILE:leash_runtime>;LEASH_TELEMETRY_TOOL=$<TARGET_FILE:leash_telemetry_tool>;LEASH_DDS_LOOPBACK_CONFIG=${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+leash_add_python_dds_test(test_runtime_telemetry 120 "LEASH_RUNTIME=$<TARGET_FILE:leash_runtime>")
 
 # leash_runtime with joystick.source: remote (domain ids 151 telemetry, 152 remote teaching): the runtime as a
 # subprocess on in-memory devices, remote_joy_sender steering it, leash_telemetry echo reading its stats.
