@@ -9,7 +9,10 @@
 //   3. the action evaluation runs Eq. 1-10;
 //   4. during an interaction, a couple is recruited when V^PC fires, or when no place cell is known or none
 //      is above the recruitment floor (trajectory learning, the paper's ref [10]); the context it was recruited
-//      in forgets its inhibitions and its vigilance (the V^PC terms of Eq. 9-10);
+//      in forgets its inhibitions and its vigilance (the V^PC terms of Eq. 9-10). Where the place is known (the
+//      raw winner is above the floor) the new couple is put on the raw winner's place: a copy of its place cell,
+//      so the place code the contexts are learned on does not change under them (docs/model.md, recruitment);
+//      elsewhere it gets a new place cell on the current panorama;
 //   5. couples recruited in this interaction follow the heading, and keep it when the interaction ends;
 //   6. the teacher's turn rate, or the turn toward theta_d, sets the motion; obstacles slow it.
 
@@ -28,9 +31,11 @@ struct NavigatorParameters {
   NetworkParameters network;
   ActionEvaluationParameters evaluation;
   HeadingControlParameters heading;
-  /// During an interaction, a couple is recruited when no place cell's raw activity reaches this
-  /// (0.3 taught the scripted circuit more slowly than 0.5: docs/model.md).
-  float place_recruitment_floor = 0.5F;
+  /// During an interaction, a couple is recruited on a new place cell when no place cell's raw activity reaches
+  /// this; above it the place is known, and a V^PC couple shares the raw winner's place. 0.4 halved the late
+  /// pick-and-place corrections against 0.5, with half as many place cells (docs/sil.md); 0.3 was too few places
+  /// to hold the routes.
+  float place_recruitment_floor = 0.4F;
   /// US: an echo closer than this is a frontal obstacle.
   float obstacle_range_m = 0.5F;
 };
@@ -174,7 +179,12 @@ class Navigator {
       return;
     }
     int index = kNone;
-    switch (network_.place_cells.recruit(panorama_, network_.landmarks, index)) {
+    const bool known_place =
+        state_.raw_winner != kNone && state_.raw_winner_activity >= parameters_.place_recruitment_floor;
+    const PlaceRecruitment recruitment =
+        known_place ? network_.place_cells.recruit_copy(static_cast<std::size_t>(state_.raw_winner), index)
+                    : network_.place_cells.recruit(panorama_, network_.landmarks, index);
+    switch (recruitment) {
       case PlaceRecruitment::place_cells_full: ++state_.counters.place_cells_full; return;
       case PlaceRecruitment::too_few_landmarks: ++state_.counters.too_few_landmarks; return;
       case PlaceRecruitment::recruited: break;

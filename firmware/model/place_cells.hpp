@@ -74,6 +74,18 @@ class PlaceCells {
     return PlaceRecruitment::recruited;
   }
 
+  /// Recruits a place cell that stores the very (prototype, azimuth) pairs of cell `source`: a second couple on a
+  /// place already known. Its activity equals the source's on every panorama, bit for bit, so the source stays the
+  /// raw winner (ties go to the lowest index) and the copy wins only where the source is inhibited.
+  PlaceRecruitment recruit_copy(std::size_t source, int& index) {
+    index = kNone;
+    if (cells_.full()) return PlaceRecruitment::place_cells_full;
+    const Cell copy = cells_[source];
+    cells_.push_back(copy);
+    index = static_cast<int>(cells_.size() - 1);
+    return PlaceRecruitment::recruited;
+  }
+
   /// PC^R for every cell on `panorama`; cells beyond size() get 0.
   void compute(const Panorama<Capacity>& panorama, const LandmarkMemory<Capacity>& landmarks, Activities& raw) {
     recognise(panorama, landmarks);

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
 
   leash::sim::ScriptedScenarioParameters parameters;
   parameters.world.seed = options.seed;
-  auto scenario = std::make_unique<Scenario>(parameters, leash::NavigatorParameters{});
+  auto scenario = std::make_unique<Scenario>(parameters, leash::sim::scripted_navigator_parameters());
 
   std::printf("leash scripted teaching: loops counter-clockwise with the gripper open, clockwise with a small object\n");
   std::printf("seed %llu\n\n", static_cast<unsigned long long>(options.seed));

@@ -37,6 +37,15 @@ struct LapResult {
   double sim_time_s = 0.0;  ///< at the end of the lap
 };
 
+/// The navigator for the synthetic landmark world. Its landmarks are recognised exactly, so its place cells answer
+/// higher than the camera's (raw winner median 0.69 over ten open-gripper laps, against 0.49 on the Bullet routes)
+/// and a place is unknown below a higher level: floor 0.7 (0.6 and 0.8 fail the scripted tests; docs/model.md).
+inline NavigatorParameters scripted_navigator_parameters() {
+  NavigatorParameters parameters;
+  parameters.place_recruitment_floor = 0.7F;
+  return parameters;
+}
+
 template <class Capacity>
 class ScriptedScenario {
  public:

@@ -10,8 +10,12 @@
 namespace leash::sim {
 
 struct HeadingTeacherParameters {
-  float correct_above_rad = 0.45F;   ///< start correcting beyond this heading error (about 26 degrees)...
-  float reaction_time_s = 0.5F;      ///< ...once it has lasted this long
+  /// Start correcting beyond this heading error (about 34 degrees)...
+  float correct_above_rad = 0.6F;
+  /// ...once it has lasted this long. A stricter teacher (0.45 rad, 0.5 s) corrected the robot at route corners
+  /// half a second before the next couple would have turned it: corrections in which nothing is wrong enough to
+  /// learn (Eq. 3 never fires), back every round (docs/sil.md).
+  float reaction_time_s = 1.0F;
   float release_below_rad = 0.08F;   ///< release the joystick once aligned within this
   float deflection = 0.8F;           ///< joystick turn axis while correcting, in (0, 1]
   float min_progress_radps = 0.3F;   ///< an error shrinking at least this fast is the robot correcting itself

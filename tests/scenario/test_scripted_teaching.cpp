@@ -60,8 +60,8 @@ float probe_orientation(const TestNavigator& taught, const LandmarkWorld& world,
 
 }  // namespace
 
-TEST_CASE("the circuit is learned: corrections stop within 25 laps (measured: 7 to 18 over seeds 1-6)") {
-  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, NavigatorParameters{});
+TEST_CASE("the circuit is learned: corrections stop within 25 laps (measured: 5 to 10 over seeds 1-6)") {
+  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
   const int laps = teach_until_clean(*scenario, GripperWidthClass::open, 25);
   CHECK(laps < 25);
   const LapResult lap = scenario->run_lap(GripperWidthClass::open);
@@ -70,7 +70,7 @@ TEST_CASE("the circuit is learned: corrections stop within 25 laps (measured: 7 
 }
 
 TEST_CASE("after teaching, the same place gives different orientations for different gripper states") {
-  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, NavigatorParameters{});
+  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
   teach_until_clean(*scenario, GripperWidthClass::open, 40);
   teach_until_clean(*scenario, GripperWidthClass::small_object, 40);
   bool learned = false;
@@ -105,7 +105,7 @@ TEST_CASE("after teaching, the same place gives different orientations for diffe
 }
 
 TEST_CASE("no context is recruited without a detected wrong action") {
-  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, NavigatorParameters{});
+  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
   std::size_t recruitments = 0;
   std::size_t violations = 0;
   for (int lap = 0; lap < 6; ++lap) {
@@ -122,13 +122,13 @@ TEST_CASE("no context is recruited without a detected wrong action") {
   // Without a teacher nothing is ever wrong: no context, whatever the robot does.
   ScriptedScenarioParameters no_teacher;
   no_teacher.teacher.correct_above_rad = 10.0F;
-  auto lonely = std::make_unique<Scenario>(no_teacher, NavigatorParameters{});
+  auto lonely = std::make_unique<Scenario>(no_teacher, scripted_navigator_parameters());
   lonely->run_lap(GripperWidthClass::open);
   CHECK(lonely->navigator().network().contexts.size() == 0);
 }
 
 TEST_CASE("repeated corrections in the same context raise V until a new couple is recruited") {
-  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, NavigatorParameters{});
+  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
   teach_until_clean(*scenario, GripperWidthClass::open, 30);
   // Switching to the small object makes every learned counter-clockwise couple wrong: watch V per context at each
   // new correction (NC) and what happens on a recruitment by V^PC.
@@ -158,8 +158,44 @@ TEST_CASE("repeated corrections in the same context raise V until a new couple i
   CHECK(vigilance_kept_after_recruitment == 0);
 }
 
+TEST_CASE("a couple recruited on a known place shares its place cell, and an unknown place gets a new one") {
+  const NavigatorParameters parameters = scripted_navigator_parameters();
+  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, parameters);
+  teach_until_clean(*scenario, GripperWidthClass::open, 30);
+  std::size_t copies = 0;
+  std::size_t new_places = 0;
+  std::size_t bad_copies = 0;
+  for (int lap = 0; lap < 6; ++lap) {
+    scenario->run_lap(GripperWidthClass::small_object, [&](const TestNavigator& navigator) {
+      const NavigatorState& state = navigator.state();
+      if (state.recruited_place_cell == kNone) return;
+      const auto recruited = static_cast<std::size_t>(state.recruited_place_cell);
+      const auto source = static_cast<std::size_t>(state.raw_winner);
+      // A new place cell is learned at the robot's spot and becomes the raw winner there.
+      if (source == recruited) {
+        ++new_places;
+        return;
+      }
+      // Otherwise it is a copy of the raw winner, which it ties with and leaves the raw winner.
+      ++copies;
+      const auto& cells = navigator.network().place_cells;
+      bool same = cells.cell(recruited).size() == cells.cell(source).size();
+      for (std::size_t k = 0; same && k < cells.cell(recruited).size(); ++k) {
+        same = cells.cell(recruited)[k].prototype == cells.cell(source)[k].prototype &&
+               cells.cell(recruited)[k].azimuth_neuron == cells.cell(source)[k].azimuth_neuron;
+      }
+      const bool tie = navigator.raw_activities()[recruited] == navigator.raw_activities()[source];
+      if (!same || !tie || state.raw_winner_activity < parameters.place_recruitment_floor) ++bad_copies;
+    });
+  }
+  INFO("copies " << copies << ", new place cells " << new_places);
+  CHECK(copies > 0);
+  CHECK(new_places > 0);
+  CHECK(bad_copies == 0);
+}
+
 TEST_CASE("the short-term memory empties within the time gamma sets after an interaction") {
-  const NavigatorParameters parameters;
+  const NavigatorParameters parameters = scripted_navigator_parameters();
   const float forget_time_s = parameters.evaluation.memory.forget_time_s;
   auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, parameters);
   double interaction_end_s = -1.0;
@@ -186,7 +222,7 @@ TEST_CASE("the short-term memory empties within the time gamma sets after an int
 }
 
 TEST_CASE("a correction in one context inhibits the wrong couple there and only there") {
-  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, NavigatorParameters{});
+  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
   std::size_t checked = 0;
   std::size_t leaks = 0;
   std::size_t unlearned = 0;
@@ -241,7 +277,7 @@ TEST_CASE("a correction in one context inhibits the wrong couple there and only 
 
 TEST_CASE("capacity exhaustion is reported and handled: the robot keeps driving on what it has") {
   using Small = leash::test::SmallCapacity;
-  auto scenario = std::make_unique<ScriptedScenario<Small>>(ScriptedScenarioParameters{}, NavigatorParameters{});
+  auto scenario = std::make_unique<ScriptedScenario<Small>>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
   bool finite = true;
   for (int lap = 0; lap < 8; ++lap) {
     scenario->run_lap(lap % 2 == 0 ? GripperWidthClass::open : GripperWidthClass::small_object,
@@ -267,7 +303,7 @@ TEST_CASE("a scripted run is deterministic for a seed") {
   auto run = [](std::uint64_t seed) {
     ScriptedScenarioParameters parameters;
     parameters.world.seed = seed;
-    auto scenario = std::make_unique<Scenario>(parameters, NavigatorParameters{});
+    auto scenario = std::make_unique<Scenario>(parameters, scripted_navigator_parameters());
     scenario->run_lap(GripperWidthClass::open);
     scenario->run_lap(GripperWidthClass::open);
     return std::make_tuple(scenario->pose().x_m, scenario->pose().y_m, scenario->teacher().corrections(),

@@ -45,7 +45,7 @@ controller:
   slow_down_range_m: 0.6
   stop_range_m: 0.2
   obstacle_range_m: 0.5
-  place_recruitment_floor: 0.5
+  place_recruitment_floor: 0.4
   joystick_dead_zone: 0.15
   joystick_turn_rate_radps: 1.0
   wheel_radius_m: 0.035

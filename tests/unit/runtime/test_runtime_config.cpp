@@ -64,7 +64,7 @@ TEST_CASE("Keys left out keep their documented defaults") {
   CHECK(load.config.control.check_timeout_s == 3.0);
   CHECK_FALSE(load.config.control.teaching);
   CHECK(load.config.memory.autosave_period_s == 60.0);
-  CHECK(load.config.controller.navigator.place_recruitment_floor == 0.5F);
+  CHECK(load.config.controller.navigator.place_recruitment_floor == 0.4F);
   CHECK(load.config.controller.teaching.dead_zone == 0.15F);
 }
 

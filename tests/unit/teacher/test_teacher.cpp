@@ -15,7 +15,9 @@ using namespace leash::sim;
 using Catch::Matchers::WithinAbs;
 
 TEST_CASE("the teacher corrects a heading wrong for longer than its reaction time, until aligned") {
-  HeadingTeacherParameters parameters;  // beyond 0.45 rad for 0.5 s; release within 0.08 rad; axis 0.8
+  HeadingTeacherParameters parameters;  // release within 0.08 rad; axis 0.8
+  parameters.correct_above_rad = 0.45F;
+  parameters.reaction_time_s = 0.5F;
   HeadingTeacher teacher(parameters);
   // 1 rad to the right of the wanted heading (the robot must turn left, counter-clockwise: positive axis).
   CHECK(teacher.turn_axis(0.0F, 1.0F, 0.00) == 0.0F);

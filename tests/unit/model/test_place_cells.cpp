@@ -1,0 +1,92 @@
+// Place cells: recruitment on a panorama, and a copy of a known place for a second couple on it.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <memory>
+
+#include "firmware/model/network.hpp"
+#include "tests/support/small_capacity.hpp"
+#include "tests/support/synthetic_network.hpp"
+
+using namespace leash;
+using Capacity = leash::test::SmallCapacity;
+using Layer = std::array<float, Capacity::place_cells>;
+
+namespace {
+constexpr std::size_t kCells = 4;
+const test::NetworkRecipe kRecipe{.place_cells = kCells, .distinct_views = 4, .contexts = 0, .seed = 7};
+
+/// kCells place cells, each recruited on its own synthetic panorama.
+std::unique_ptr<Network<Capacity>> network_of_places() {
+  auto network = std::make_unique<Network<Capacity>>();
+  for (std::size_t c = 0; c < kCells; ++c) {
+    int index = kNone;
+    REQUIRE(network->place_cells.recruit(test::synthetic_panorama<Capacity>(c, kRecipe), network->landmarks, index) ==
+            PlaceRecruitment::recruited);
+  }
+  return network;
+}
+}  // namespace
+
+TEST_CASE("a copied place cell stores its source's landmarks and answers exactly as it on every panorama") {
+  auto network = network_of_places();
+  const std::size_t prototypes = network->landmarks.size();
+  int copy = kNone;
+  REQUIRE(network->place_cells.recruit_copy(2, copy) == PlaceRecruitment::recruited);
+  CHECK(copy == static_cast<int>(kCells));
+  CHECK(network->landmarks.size() == prototypes);  // no prototype is learned for a place already known
+
+  const auto& source_cell = network->place_cells.cell(2);
+  const auto& copy_cell = network->place_cells.cell(static_cast<std::size_t>(copy));
+  REQUIRE(copy_cell.size() == source_cell.size());
+  for (std::size_t k = 0; k < source_cell.size(); ++k) {
+    CHECK(copy_cell[k].prototype == source_cell[k].prototype);
+    CHECK(copy_cell[k].azimuth_neuron == source_cell[k].azimuth_neuron);
+  }
+  // At the source's own spot and at every other learned spot the two activities are equal, bit for bit.
+  Layer raw{};
+  for (std::size_t c = 0; c < kCells; ++c) {
+    network->place_cells.compute(test::synthetic_panorama<Capacity>(c, kRecipe), network->landmarks, raw);
+    CHECK(raw[static_cast<std::size_t>(copy)] == raw[2]);
+  }
+  network->place_cells.compute(test::synthetic_panorama<Capacity>(2, kRecipe), network->landmarks, raw);
+  CHECK(raw[2] > raw[0]);
+}
+
+TEST_CASE("the copy wins the competition only where its source is inhibited") {
+  auto network = network_of_places();
+  int copy = kNone;
+  REQUIRE(network->place_cells.recruit_copy(2, copy) == PlaceRecruitment::recruited);
+  const auto copy_index = static_cast<std::size_t>(copy);
+  network->couples.restore(2, 1.0F);
+  network->couples.restore(copy_index, 2.5F);
+
+  Layer raw{};
+  network->place_cells.compute(test::synthetic_panorama<Capacity>(2, kRecipe), network->landmarks, raw);
+  Layer inhibition{};
+  Layer biased{};
+  const std::size_t cells = network->place_cells.size();
+  const Competition free = network->couples.compete(raw, inhibition, cells, biased);
+  CHECK(free.winner == 2);  // a tie with the copy goes to the lower index: the original place keeps its couple
+  CHECK(free.desired_orientation_rad == 1.0F);
+
+  inhibition[2] = 1.0F;
+  const Competition refined = network->couples.compete(raw, inhibition, cells, biased);
+  CHECK(refined.winner == copy);
+  CHECK(refined.desired_orientation_rad == 2.5F);
+  CHECK(refined.winner_activity == free.winner_activity);
+}
+
+TEST_CASE("a full place-cell memory refuses a copy and is left unchanged") {
+  auto network = std::make_unique<Network<Capacity>>();
+  int index = kNone;
+  std::size_t recruited = 0;
+  while (!network->place_cells.full()) {
+    REQUIRE(network->place_cells.recruit(test::synthetic_panorama<Capacity>(recruited, kRecipe), network->landmarks,
+                                         index) == PlaceRecruitment::recruited);
+    ++recruited;
+  }
+  CHECK(network->place_cells.recruit_copy(0, index) == PlaceRecruitment::place_cells_full);
+  CHECK(index == kNone);
+  CHECK(network->place_cells.size() == recruited);
+}
