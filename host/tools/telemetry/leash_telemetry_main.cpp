@@ -197,12 +197,21 @@ int main(int argc, char** argv) {
     command->add_option("--domain-id", options.dds.domain_id, "DDS domain id")->check(CLI::Range(0, 232));
     command->add_option("--dds-config", options.dds.config_file, "Cyclone DDS config file")->check(CLI::ExistingFile);
   };
-  auto add_reading = [&](CLI::App* command) {
-    add_dds(command);
-    command->add_option("--topics", options.topics, "comma-separated topics to read (default: every leash topic)");
+  auto add_run_limits = [&](CLI::App* command) {
     command->add_option("--timeout", options.timeout_s, "stop after this many seconds (0: run until interrupted)")
         ->check(CLI::NonNegativeNumber);
     command->add_flag("--until-stdin-closes", options.until_stdin_closes, "stop when stdin reaches end of file");
+  };
+  auto add_credentials = [](CLI::App* command, std::string& credentials_dir, std::string& identity) {
+    command->add_option("--credentials", credentials_dir, "the folder host/telemetry/security/make-credentials.sh made")
+        ->required()
+        ->check(CLI::ExistingDirectory);
+    command->add_option("--identity", identity, "whose credentials in that folder");
+  };
+  auto add_reading = [&](CLI::App* command) {
+    add_dds(command);
+    command->add_option("--topics", options.topics, "comma-separated topics to read (default: every leash topic)");
+    add_run_limits(command);
     command->add_flag("--ready", options.ready, "print {\"ready\":true} once every reader matched a writer");
   };
   CLI::App* list_command = app.add_subcommand("list", "the topics and types published in the domain");
@@ -217,26 +226,16 @@ int main(int argc, char** argv) {
   CLI::App* teach_command = app.add_subcommand("teach", "remote teaching: publish a gamepad over DDS Security");
   add_dds(teach_command);
   teach_command->add_option("--device", teaching.device, "the gamepad, /dev/input/eventN")->required();
-  teach_command->add_option("--credentials", teaching.credentials_dir,
-                            "the folder host/telemetry/security/make-credentials.sh made")->required()
-      ->check(CLI::ExistingDirectory);
-  teach_command->add_option("--identity", teaching.identity, "whose credentials in that folder");
+  add_credentials(teach_command, teaching.credentials_dir, teaching.identity);
   teach_command->add_option("--rate", teaching.rate_hz, "commands per second")->check(CLI::Range(1.0, 200.0));
-  teach_command->add_option("--timeout", options.timeout_s, "stop after this many seconds (0: run until interrupted)")
-      ->check(CLI::NonNegativeNumber);
-  teach_command->add_flag("--until-stdin-closes", options.until_stdin_closes, "stop when stdin reaches end of file");
+  add_run_limits(teach_command);
   teach_command->add_flag("--ready", options.ready, "print {\"ready\":true} once the robot's reader matched");
   ListenOptions listening;
   CLI::App* listen_command = app.add_subcommand("teach-listen", "the robot's end of remote teaching, printed");
   add_dds(listen_command);
-  listen_command->add_option("--credentials", listening.credentials_dir,
-                             "the folder host/telemetry/security/make-credentials.sh made")->required()
-      ->check(CLI::ExistingDirectory);
-  listen_command->add_option("--identity", listening.identity, "whose credentials in that folder");
+  add_credentials(listen_command, listening.credentials_dir, listening.identity);
   listen_command->add_option("--rate", listening.rate_hz, "reads per second")->check(CLI::Range(1.0, 1000.0));
-  listen_command->add_option("--timeout", options.timeout_s, "stop after this many seconds (0: run until interrupted)")
-      ->check(CLI::NonNegativeNumber);
-  listen_command->add_flag("--until-stdin-closes", options.until_stdin_closes, "stop when stdin reaches end of file");
+  add_run_limits(listen_command);
   CLI11_PARSE(app, argc, argv);
 
   std::signal(SIGINT, on_signal);
