@@ -169,9 +169,12 @@ class Navigator {
     }
   }
 
-  bool recruitment_wanted() const {
-    return state_.evaluation.recruit_couple || state_.raw_winner_activity < parameters_.place_recruitment_floor;
+  /// Some place cell answers at least the recruitment floor: the robot is at a place it knows.
+  bool place_known() const {
+    return state_.raw_winner != kNone && state_.raw_winner_activity >= parameters_.place_recruitment_floor;
   }
+
+  bool recruitment_wanted() const { return state_.evaluation.recruit_couple || !place_known(); }
 
   void recruit_couple(float heading_rad) {
     if (!has_panorama_) {
@@ -179,11 +182,9 @@ class Navigator {
       return;
     }
     int index = kNone;
-    const bool known_place =
-        state_.raw_winner != kNone && state_.raw_winner_activity >= parameters_.place_recruitment_floor;
     const PlaceRecruitment recruitment =
-        known_place ? network_.place_cells.recruit_copy(static_cast<std::size_t>(state_.raw_winner), index)
-                    : network_.place_cells.recruit(panorama_, network_.landmarks, index);
+        place_known() ? network_.place_cells.recruit_copy(static_cast<std::size_t>(state_.raw_winner), index)
+                      : network_.place_cells.recruit(panorama_, network_.landmarks, index);
     switch (recruitment) {
       case PlaceRecruitment::place_cells_full: ++state_.counters.place_cells_full; return;
       case PlaceRecruitment::too_few_landmarks: ++state_.counters.too_few_landmarks; return;

@@ -44,6 +44,7 @@ class PlaceCells {
   struct StoredLandmark {
     std::uint16_t prototype = 0;
     std::uint8_t azimuth_neuron = 0;
+    friend bool operator==(const StoredLandmark&, const StoredLandmark&) = default;
   };
   using Cell = BoundedVector<StoredLandmark, kLandmarksPerPlace>;
   using Activities = std::array<float, kCapacity>;
@@ -74,9 +75,9 @@ class PlaceCells {
     return PlaceRecruitment::recruited;
   }
 
-  /// Recruits a place cell that stores the very (prototype, azimuth) pairs of cell `source`: a second couple on a
-  /// place already known. Its activity equals the source's on every panorama, bit for bit, so the source stays the
-  /// raw winner (ties go to the lowest index) and the copy wins only where the source is inhibited.
+  /// Recruits a place cell that stores the very (prototype, azimuth) pairs of cell `source` (< size()): a second
+  /// couple on a place already known. Its activity equals the source's on every panorama, bit for bit, so the source
+  /// stays the raw winner (ties go to the lowest index) and the copy wins only where the source is inhibited.
   PlaceRecruitment recruit_copy(std::size_t source, int& index) {
     index = kNone;
     if (cells_.full()) return PlaceRecruitment::place_cells_full;

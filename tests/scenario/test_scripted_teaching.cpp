@@ -2,6 +2,7 @@
 // azimuth, no images, no physics), a kinematic robot and a scripted teacher.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -179,11 +180,8 @@ TEST_CASE("a couple recruited on a known place shares its place cell, and an unk
       // Otherwise it is a copy of the raw winner, which it ties with and leaves the raw winner.
       ++copies;
       const auto& cells = navigator.network().place_cells;
-      bool same = cells.cell(recruited).size() == cells.cell(source).size();
-      for (std::size_t k = 0; same && k < cells.cell(recruited).size(); ++k) {
-        same = cells.cell(recruited)[k].prototype == cells.cell(source)[k].prototype &&
-               cells.cell(recruited)[k].azimuth_neuron == cells.cell(source)[k].azimuth_neuron;
-      }
+      const auto& copy = cells.cell(recruited);
+      const bool same = std::equal(copy.begin(), copy.end(), cells.cell(source).begin(), cells.cell(source).end());
       const bool tie = navigator.raw_activities()[recruited] == navigator.raw_activities()[source];
       if (!same || !tie || state.raw_winner_activity < parameters.place_recruitment_floor) ++bad_copies;
     });

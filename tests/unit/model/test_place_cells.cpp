@@ -1,6 +1,7 @@
 // Place cells: recruitment on a panorama, and a copy of a known place for a second couple on it.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <memory>
 
@@ -38,11 +39,8 @@ TEST_CASE("a copied place cell stores its source's landmarks and answers exactly
 
   const auto& source_cell = network->place_cells.cell(2);
   const auto& copy_cell = network->place_cells.cell(static_cast<std::size_t>(copy));
-  REQUIRE(copy_cell.size() == source_cell.size());
-  for (std::size_t k = 0; k < source_cell.size(); ++k) {
-    CHECK(copy_cell[k].prototype == source_cell[k].prototype);
-    CHECK(copy_cell[k].azimuth_neuron == source_cell[k].azimuth_neuron);
-  }
+  CHECK(source_cell.size() == Capacity::landmarks_per_place);
+  CHECK(std::equal(copy_cell.begin(), copy_cell.end(), source_cell.begin(), source_cell.end()));
   // At the source's own spot and at every other learned spot the two activities are equal, bit for bit.
   Layer raw{};
   for (std::size_t c = 0; c < kCells; ++c) {
