@@ -1,6 +1,6 @@
 #pragma once
-// The camera's way from the CAN bridge (sim/bridge) to the controller-side process (leash_runtime or
-// leash_bridge_controller); here in hal/linux so that side needs no simulator. On the robot the camera is a USB webcam
+// The camera's way from the CAN bridge (sim/bridge) to the controller-side process (leash_runtime); here in
+// hal/linux so that side needs no simulator. On the robot the camera is a USB webcam
 // (V4L2), not a CAN device, so the bridge cannot put its images on the bus; it renders them as SimCamera always
 // does and hands each exposure over through a small file both processes map (put it on a tmpfs: /dev/shm, /tmp in
 // the vcan VM). The file holds the newest frame only, guarded by a sequence lock: the writer makes the sequence odd,

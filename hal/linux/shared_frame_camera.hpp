@@ -1,6 +1,6 @@
 #pragma once
-// hal::Camera on the frame file the CAN bridge writes (shared_frame.hpp): the camera of leash_bridge_controller and
-// of leash_runtime (camera source shared_frame) while the robot is simulated. Each new whole frame is copied out once and delivered once (CameraFrameLatch).
+// hal::Camera on the frame file the CAN bridge writes (shared_frame.hpp): the camera of leash_runtime (camera
+// source shared_frame) while the robot is simulated. Each new whole frame is copied out once and delivered once (CameraFrameLatch).
 //
 // Status: ok for a new frame; stale when none came since the last read (or none yet); fault while the file is
 // missing or not a frame file (the bridge not started): it is looked for again at every read.

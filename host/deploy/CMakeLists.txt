@@ -3,11 +3,11 @@
 #
 # The runtime: the target leash_runtime (host/runtime), its webcam module and its default config
 # host/runtime/config/robot.yaml. In a tree without that target, the package holds the rest (the device emulator,
-# the telemetry tool, the bridge's controller side and the CAN bring-up), and neither leash@.service nor
+# the telemetry tool and the CAN bring-up), and neither leash@.service nor
 # /etc/leash/robot.yaml, so it never ships a unit for a missing program. The package test (tests/package) reads the same choice from leash-package-expected.txt.
 
 # Programs for the robot: the runtime, and the tools one uses next to it.
-set(LEASH_PACKAGE_PROGRAMS leash_can_emulator leash_telemetry_tool leash_bridge_controller)
+set(LEASH_PACKAGE_PROGRAMS leash_can_emulator leash_telemetry_tool)
 set(LEASH_RUNTIME_DEFAULT_CONFIG "${LEASH_SOURCE_ROOT}/host/runtime/config/robot.yaml" CACHE FILEPATH
   "leash_runtime's default config, installed as the conffile /etc/leash/robot.yaml")
 set(LEASH_PACKAGE_HAS_RUNTIME OFF)

@@ -1,5 +1,5 @@
-# The CAN bridge (docs/can/bridge.md): the Bullet robot's devices on a CAN bus, and the controller-side program
-# that runs the onboard controller on the CAN drivers against it.
+# The CAN bridge (docs/can/bridge.md): the Bullet robot's devices on a CAN bus, for leash_runtime (devices: can,
+# camera.source: shared_frame) to drive.
 
 # sim/worlds/fig4.yaml compiled in (builtin_world.hpp says why); re-generated when the file changes.
 file(READ ${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml LEASH_FIG4_YAML)
@@ -14,8 +14,5 @@ target_link_libraries(leash_sim_bridge_lib
 find_package(CLI11 REQUIRED)
 add_executable(leash_sim_bridge bridge_main.cpp)
 target_link_libraries(leash_sim_bridge PRIVATE leash_sim_bridge_lib CLI11::CLI11 leash_warnings)
-add_executable(leash_bridge_controller controller_main.cpp)
-target_link_libraries(leash_bridge_controller
-  PRIVATE leash_can_drivers leash_hal_linux CLI11::CLI11 leash_warnings)
 # The CLI11 false positive of hal/can/CMakeLists.txt (CLI::detail::split inlined into main, GCC 12 at -O2).
-set_source_files_properties(bridge_main.cpp controller_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+set_source_files_properties(bridge_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -28,14 +28,10 @@ leash_add_vcan_test(test_can_fixed_memory
   SOURCES test_can_fixed_memory.cpp ${LEASH_SOURCE_ROOT}/tests/support/allocation_counter.cpp
   LIBRARIES leash_can_drivers leash_can_emulator_devices)
 
-# The onboard controller on the CAN drivers, taught one lap of the circuit against the Bullet robot behind the CAN
-# bridge (sim/bridge, docs/can/bridge.md).
+# leash_runtime against the Bullet robot behind the CAN bridge (sim/bridge, docs/can/bridge.md, docs/runtime.md):
+# taught a lap, stopped by SIGTERM (the bridge sees the axes idle at zero velocity), restarted from the saved memory
+# for a second lap. One script, two tests in order.
 leash_add_vcan_program(leash_sim_bridge)
-leash_add_vcan_program(leash_bridge_controller)
-leash_add_vcan_test(sim_bridge_round SCRIPT sim_bridge_round.sh)
-
-# leash_runtime against the CAN bridge (docs/runtime.md): taught a lap, stopped by SIGTERM (the bridge sees the
-# axes idle at zero velocity), restarted from the saved memory for a second lap. One script, two tests in order.
 leash_add_vcan_program(leash_runtime)
 leash_add_vcan_test(runtime_teach SCRIPT runtime_round.sh)
 leash_add_vcan_test(runtime_reproduce SCRIPT runtime_round.sh)

@@ -103,6 +103,12 @@ stop_pair() {
 teach() {
   rm -f "$dir/memory.leash"
 
+  # The bridge on a missing interface names it and exits 2.
+  leash_sim_bridge --interface can7 --frames "$dir/unused-frames" > "$dir/missing_bridge.txt" 2>&1
+  rc=$?
+  [ "$rc" = 2 ] || fail "leash_sim_bridge on a missing interface: exit code $rc, expected 2"
+  grep -q "can7" "$dir/missing_bridge.txt" || fail "bridge, missing interface: $(cat "$dir/missing_bridge.txt")"
+
   # A missing interface is named, and nothing starts.
   sed 's/interface: vcan0/interface: can7/' "$dir/robot.yaml" > "$dir/missing.yaml"
   leash_runtime run --config "$dir/missing.yaml" > "$dir/missing_out.txt" 2>&1
@@ -131,6 +137,13 @@ teach() {
   at_least "$dir/runtime_out.txt" place_cells 1
   at_least "$dir/runtime_out.txt" taught_steps 1
   expect "$dir/runtime_out.txt" save_failures 0
+  # Every device's frames crossed: the axes took the wheel commands, the IO node's periodic frames went out, the
+  # pan servo was commanded, the camera's frames were published.
+  for count in left_axis_commands right_axis_commands wheel_command_steps pan_commands io_heartbeats \
+    compass_frames ultrasonic_frames pan_status_frames gripper_status_frames joystick_frames camera_frames; do
+    at_least "$dir/bridge_report.txt" $count 1
+  done
+  [ "$(value "$dir/bridge_report.txt" bus_rx_decode_errors)" = 0 ] || fail "the bridge refused frames"
   [ "$(value "$dir/runtime_out.txt" bus_rx_decode_errors)" = 0 ] || fail "the runtime refused frames"
   stopped=$(grep -n "motors stopped (zero velocity, then idle)" "$dir/runtime_out.txt" | cut -d: -f1)
   saved=$(grep -n "memory: saved" "$dir/runtime_out.txt" | cut -d: -f1)

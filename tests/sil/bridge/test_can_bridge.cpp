@@ -1,7 +1,7 @@
 // The CAN bridge end to end on a bus in memory, in virtual time: the onboard controller on the real CAN drivers
 // (CanRobot) and its camera on the frame file, against the Bullet robot behind CanBridge, is taught by the simulated
 // teacher: a lap of the circuit, and a pick-and-place round with the gripper driven across the bus. The same chain
-// as the vcan test (tests/vcan/sim_bridge_round.sh) without sockets or real time, so it is exact and quick.
+// as the vcan test (tests/vcan/runtime_round.sh) without sockets or real time, so it is exact and quick.
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -41,7 +41,7 @@ struct BridgeRun {
   bool holding_at_end = false;
 };
 
-/// 1 ms bus polls, a control step every 50 ms, as leash_bridge_controller runs them.
+/// 1 ms bus polls, a control step every 50 ms: the controller at its default 20 Hz.
 BridgeRun run_until_first_round(const bridge::CanBridgeParameters& parameters, double max_s) {
   const leash::sim::WorldLoad world = fig4();
   REQUIRE(world.ok());
