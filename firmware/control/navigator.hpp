@@ -7,8 +7,9 @@
 //   1. a new panorama updates PC^R (about once per second, when the pan sweep completes);
 //   2. the competition picks i_M with the previous step's inhibition I;
 //   3. the action evaluation runs Eq. 1-10;
-//   4. during an interaction, a couple is recruited when V^PC fires, or when no place cell is known or none
-//      is above the recruitment floor (trajectory learning, the paper's ref [10]); the context it was recruited
+//   4. during an interaction, a couple is recruited when V^PC fires, when no place cell is known or none is above
+//      the recruitment floor (trajectory learning, the paper's ref [10]), or when the place is known but every
+//      couple on it is inhibited, so that a couple of another place wins (docs/model.md); the context it was recruited
 //      in forgets its inhibitions and its vigilance (the V^PC terms of Eq. 9-10). Where the place is known (the
 //      raw winner is above the floor) the new couple is put on the raw winner's place: a copy of its place cell,
 //      so the place code the contexts are learned on does not change under them (docs/model.md, recruitment);
@@ -174,7 +175,17 @@ class Navigator {
     return state_.raw_winner != kNone && state_.raw_winner_activity >= parameters_.place_recruitment_floor;
   }
 
-  bool recruitment_wanted() const { return state_.evaluation.recruit_couple || !place_known(); }
+  /// The place is known, but inhibition has left none of its couples to win: the winner, if any, is a couple of
+  /// another place, whose raw activity is below the raw winner's (a copy of the raw winner ties with it exactly).
+  bool place_exhausted() const {
+    if (!place_known()) return false;
+    const int winner = state_.competition.winner;
+    return winner == kNone || raw_[static_cast<std::size_t>(winner)] < state_.raw_winner_activity;
+  }
+
+  bool recruitment_wanted() const {
+    return state_.evaluation.recruit_couple || !place_known() || place_exhausted();
+  }
 
   void recruit_couple(float heading_rad) {
     if (!has_panorama_) {

@@ -147,8 +147,9 @@ TEST_CASE("repeated corrections in the same context raise V until a new couple i
         if (!history.empty() && !(state.evaluation.vigilance > history.back())) ++not_rising;
         history.push_back(state.evaluation.vigilance);
       }
-      if (state.recruited_place_cell != kNone && state.evaluation.recruit_couple) {
-        if (history.size() >= 2) ++rising_then_recruited;
+      // Every recruitment in a context resets its vigilance (Eq. 10), whatever asked for it.
+      if (state.recruited_place_cell != kNone) {
+        if (state.evaluation.recruit_couple && history.size() >= 2) ++rising_then_recruited;
         if (navigator.network().vigilance.vigilance(context) != 0.0F) ++vigilance_kept_after_recruitment;
         history.clear();
       }
