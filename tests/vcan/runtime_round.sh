@@ -118,12 +118,20 @@ teach() {
 
   start_pair 20
   grep -q "starting with an empty memory" "$dir/runtime_out.txt" || fail "the runtime did not start empty"
-  # check beside the running runtime (it only listens): every device of the bus and the camera ok.
-  leash_runtime check --config "$dir/robot.yaml" > "$dir/check_out.txt" 2>&1 || fail "check: $(cat "$dir/check_out.txt")"
-  cat "$dir/check_out.txt"
-  for device in io_node compass pan_servo ultrasonic gripper wheels joystick camera; do
-    grep -q "^$device  *ok " "$dir/check_out.txt" || fail "check: $device not ok"
+  # check beside the running runtime (it only listens): every device of the bus and the camera ok. The table is one
+  # probe at one instant, and on the VM's one vCPU the bridge's renderer can hold a wheel estimate (every 10 ms,
+  # stale after 20) past its time (docs/can/bridge.md): a table with a device not ok is taken again, three at most.
+  for attempt in 1 2 3; do
+    leash_runtime check --config "$dir/robot.yaml" > "$dir/check_out.txt" 2>&1 || fail "check: $(cat "$dir/check_out.txt")"
+    cat "$dir/check_out.txt"
+    not_ok=""
+    for device in io_node compass pan_servo ultrasonic gripper wheels joystick camera; do
+      grep -q "^$device  *ok " "$dir/check_out.txt" || not_ok="$not_ok $device"
+    done
+    [ -z "$not_ok" ] && break
+    echo "check, table $attempt of 3: not ok:$not_ok"
   done
+  [ -z "$not_ok" ] || fail "check: not ok in three tables:$not_ok"
   wait_for "$dir/bridge_out.txt" "round 1 (object none) completed" 45 "$bridge" || fail "no lap within 45 s"
   stop_pair
 
