@@ -5,15 +5,16 @@
 //
 // A step:
 //   1. a new panorama updates PC^R (about once per second, when the pan sweep completes);
-//   2. the competition picks i_M with the previous step's inhibition I;
+//   2. the competition picks i_M with the previous step's inhibition I, ties going to a couple recruited in the
+//      context I came from (couples.hpp);
 //   3. the action evaluation runs Eq. 1-10;
 //   4. during an interaction, a couple is recruited when V^PC fires, when no place cell is known or none is above
 //      the recruitment floor (trajectory learning, the paper's ref [10]), or when the place is known but every
-//      couple on it is inhibited, so that a couple of another place wins (docs/model.md); the context it was recruited
-//      in forgets its inhibitions and its vigilance (the V^PC terms of Eq. 9-10). Where the place is known (the
-//      raw winner is above the floor) the new couple is put on the raw winner's place: a copy of its place cell,
-//      so the place code the contexts are learned on does not change under them (docs/model.md, recruitment);
-//      elsewhere it gets a new place cell on the current panorama;
+//      couple on it is inhibited, so that a couple of another place wins (docs/model.md). The context it was
+//      recruited in becomes its home context and forgets its vigilance (the V^PC term of Eq. 10); its inhibitions
+//      are kept (inhibition.hpp). Where the place is known (the raw winner is above the floor) the new couple is put
+//      on the raw winner's place: a copy of its place cell, so the place code the contexts are learned on does not
+//      change under them (docs/model.md, recruitment); elsewhere it gets a new place cell on the current panorama;
 //   5. couples recruited in this interaction follow the heading, and keep it when the interaction ends;
 //   6. the teacher's turn rate, or the turn toward theta_d, sets the motion; obstacles slow it.
 
@@ -107,8 +108,8 @@ class Navigator {
     }
     update_raw_winner();
 
-    state_.competition =
-        network_.couples.compete(raw_, network_.inhibition.inhibition(), network_.place_cells.size(), biased_);
+    state_.competition = network_.couples.compete(raw_, network_.inhibition.inhibition(), network_.place_cells.size(),
+                                                  state_.evaluation.context.active, biased_);
 
     EvaluationInput input;
     input.dt_s = dt_s;
@@ -202,14 +203,11 @@ class Navigator {
       case PlaceRecruitment::recruited: break;
     }
     const auto cell = static_cast<std::size_t>(index);
-    network_.couples.add_pending(cell, heading_rad);
+    const int context = state_.evaluation.context.active;
+    network_.couples.add_pending(cell, heading_rad, context);
     raw_[cell] = network_.place_cells.activity_of(cell, panorama_, network_.landmarks);
     update_raw_winner();
-    if (state_.evaluation.context.active != kNone) {
-      const auto context = static_cast<std::size_t>(state_.evaluation.context.active);
-      network_.inhibition.reset_context(context);
-      network_.vigilance.reset_context(context);
-    }
+    if (context != kNone) network_.vigilance.reset_context(static_cast<std::size_t>(context));
     state_.recruited_place_cell = index;
     ++state_.counters.place_cells;
   }

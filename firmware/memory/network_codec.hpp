@@ -13,7 +13,9 @@
 //   place cells      place_cell_count x {                                      PlaceCells, Couples
 //                      u16 n <= landmarks_per_place
 //                      n x { u16 prototype < prototype_count, u8 azimuth neuron < 72 }
-//                      f32 orientation_rad, finite }
+//                      f32 orientation_rad, finite
+//                      u16 home context < context_count, or 0xFFFF: none }   (version 2; version 1 has no
+//                                                                             home context: loaded as none)
 //   context weights  context_count x context_inputs f32, finite: w^C_jk with k fastest
 //   inhibition       context_count x place_cell_count f32, finite: w^I_ij with i fastest
 //   vigilance        context_count f32, finite: w^V_j
@@ -48,7 +50,7 @@ inline constexpr std::size_t max_encoded_size =
     network_format::kHeaderBytes + Capacity::landmark_prototypes * network_format::kPrototypeBytes +
     Capacity::place_cells * (network_format::kLandmarkCountBytes +
                              Capacity::landmarks_per_place * network_format::kStoredLandmarkBytes +
-                             network_format::kFloatBytes) +
+                             network_format::kFloatBytes + network_format::kHomeContextBytes) +
     Capacity::contexts * (context_input_size<Capacity> + Capacity::place_cells + 1) * network_format::kFloatBytes +
     network_format::kCrcBytes;
 
@@ -60,6 +62,7 @@ constexpr void check_capacity_fits_format() {
                 "prototype indices are stored as u16");
   static_assert(Capacity::landmarks_per_place <= std::numeric_limits<std::uint16_t>::max(),
                 "a place cell's landmark count is stored as u16");
+  static_assert(Capacity::contexts < network_format::kNoHomeContext, "a home context is stored as u16");
   static_assert(max_encoded_size<Capacity> <= std::numeric_limits<std::uint32_t>::max(),
                 "the file size is stored as u32");
 }
@@ -89,8 +92,8 @@ DecodeStatus walk_floats(ByteReader& reader, std::size_t rows, std::size_t colum
 }
 
 template <class Capacity>
-DecodeStatus walk_place_cell(ByteReader& reader, std::size_t cell, std::uint32_t prototype_count,
-                             Network<Capacity>* target) {
+DecodeStatus walk_place_cell(ByteReader& reader, std::size_t cell, std::uint32_t format_version,
+                             const NetworkCounts& counts, Network<Capacity>* target) {
   std::uint16_t landmark_count = 0;
   if (!reader.read(landmark_count)) return DecodeStatus::size_mismatch;
   if (landmark_count > Capacity::landmarks_per_place) return DecodeStatus::count_exceeds_capacity;
@@ -98,7 +101,7 @@ DecodeStatus walk_place_cell(ByteReader& reader, std::size_t cell, std::uint32_t
   for (std::size_t l = 0; l < landmark_count; ++l) {
     typename PlaceCells<Capacity>::StoredLandmark stored;
     if (!reader.read(stored.prototype) || !reader.read(stored.azimuth_neuron)) return DecodeStatus::size_mismatch;
-    if (stored.prototype >= prototype_count || stored.azimuth_neuron >= kAzimuthNeurons) {
+    if (stored.prototype >= counts.prototypes || stored.azimuth_neuron >= kAzimuthNeurons) {
       return DecodeStatus::invalid_content;
     }
     if (target != nullptr) target->place_cells.mutable_cell(cell)[l] = stored;
@@ -106,15 +109,27 @@ DecodeStatus walk_place_cell(ByteReader& reader, std::size_t cell, std::uint32_t
   float orientation_rad = 0.0F;
   const DecodeStatus status = walk_floats(reader, 1, 1, is_finite_value,
                                           [&orientation_rad](std::size_t, std::size_t) { return &orientation_rad; });
-  if (status == DecodeStatus::ok && target != nullptr) target->couples.restore(cell, orientation_rad);
-  return status;
+  if (status != DecodeStatus::ok) return status;
+  std::uint16_t home_context = network_format::kNoHomeContext;
+  if (format_version >= 2) {
+    if (!reader.read(home_context)) return DecodeStatus::size_mismatch;
+    if (home_context != network_format::kNoHomeContext && home_context >= counts.contexts) {
+      return DecodeStatus::invalid_content;
+    }
+  }
+  if (target != nullptr) {
+    target->couples.restore(cell, orientation_rad,
+                            home_context == network_format::kNoHomeContext ? kNone : static_cast<int>(home_context));
+  }
+  return DecodeStatus::ok;
 }
 
 /// The one walk over the payload (the layout above). With target == nullptr it only checks; with a target, which
 /// the caller has cleared, it also writes. The caller has checked the header, so every count is within capacity.
 template <class Capacity>
-DecodeStatus walk_payload(std::span<const std::uint8_t> payload, const NetworkCounts& counts,
+DecodeStatus walk_payload(std::span<const std::uint8_t> payload, const NetworkHeader& header,
                           Network<Capacity>* target) {
+  const NetworkCounts& counts = header.counts;
   ByteReader reader(payload);
   if (target != nullptr) {
     target->landmarks.restore(counts.prototypes);
@@ -127,7 +142,7 @@ DecodeStatus walk_payload(std::span<const std::uint8_t> payload, const NetworkCo
       });
   if (status != DecodeStatus::ok) return status;
   for (std::size_t i = 0; i < counts.place_cells; ++i) {
-    status = walk_place_cell(reader, i, counts.prototypes, target);
+    status = walk_place_cell(reader, i, header.format_version, counts, target);
     if (status != DecodeStatus::ok) return status;
   }
   status = walk_floats(reader, counts.contexts, context_input_size<Capacity>, is_finite_value,
@@ -153,7 +168,7 @@ DecodeStatus check(std::span<const std::uint8_t> bytes, NetworkHeader& header) {
   check_capacity_fits_format<Capacity>();
   const DecodeStatus status = check_header_and_crc(bytes, format_capacities<Capacity>, header);
   if (status != DecodeStatus::ok) return status;
-  return walk_payload<Capacity>(payload_of(bytes), header.counts, nullptr);
+  return walk_payload<Capacity>(payload_of(bytes), header, nullptr);
 }
 
 template <class Capacity>
@@ -176,6 +191,8 @@ void write_payload(const Network<Capacity>& network, ByteWriter& writer) {
       writer.write(stored.azimuth_neuron);
     }
     writer.write(network.couples.orientation_rad(i));
+    const int home_context = network.couples.home_context(i);
+    writer.write(home_context == kNone ? network_format::kNoHomeContext : static_cast<std::uint16_t>(home_context));
   }
   for (std::size_t j = 0; j < counts.contexts; ++j) {
     for (std::size_t k = 0; k < context_input_size<Capacity>; ++k) writer.write(network.contexts.weight(k, j));
@@ -193,7 +210,8 @@ template <class Capacity>
   using namespace network_format;
   std::size_t size = kHeaderBytes + network.landmarks.size() * kPrototypeBytes;
   for (std::size_t i = 0; i < network.place_cells.size(); ++i) {
-    size += kLandmarkCountBytes + network.place_cells.cell(i).size() * kStoredLandmarkBytes + kFloatBytes;
+    size += kLandmarkCountBytes + network.place_cells.cell(i).size() * kStoredLandmarkBytes + kFloatBytes +
+            kHomeContextBytes;
   }
   const std::size_t contexts = network.contexts.size();
   size += contexts * (context_input_size<Capacity> + network.place_cells.size() + 1) * kFloatBytes;
@@ -228,7 +246,7 @@ template <class Capacity>
   const DecodeStatus status = memory_detail::check<Capacity>(bytes, header);
   if (status != DecodeStatus::ok) return status;
   network.clear();
-  return memory_detail::walk_payload<Capacity>(memory_detail::payload_of(bytes), header.counts, &network);
+  return memory_detail::walk_payload<Capacity>(memory_detail::payload_of(bytes), header, &network);
 }
 
 }  // namespace leash

@@ -57,7 +57,7 @@ DecodeStatus check_header_and_crc(std::span<const std::uint8_t> bytes, const For
   if (bytes.size() < kMinimumBytes) return DecodeStatus::too_short;
   if (!std::equal(kMagic.begin(), kMagic.end(), bytes.begin())) return DecodeStatus::bad_magic;
   const NetworkHeader read = load_header(bytes);
-  if (read.format_version != kVersion) return DecodeStatus::unsupported_version;
+  if (read.format_version < kOldestVersion || read.format_version > kVersion) return DecodeStatus::unsupported_version;
   if (read.size_bytes != bytes.size()) return DecodeStatus::size_mismatch;
   if (load_le<std::uint32_t>(bytes, bytes.size() - kCrcBytes) != crc_of_contents(bytes)) return DecodeStatus::bad_crc;
   if (read.capacities != build) return DecodeStatus::capacity_mismatch;

@@ -4,7 +4,7 @@
 //
 //   offset  size  field
 //        0     8  magic "LEASHNET"
-//        8     4  format version (1)
+//        8     4  format version (2; version 1 files are read too)
 //       12     4  size of the whole file in bytes, CRC included
 //       16     4  capacity: place cells
 //       20     4  capacity: landmark prototypes
@@ -71,7 +71,9 @@ struct NetworkHeader {
 namespace network_format {
 
 inline constexpr std::array<std::uint8_t, 8> kMagic = {'L', 'E', 'A', 'S', 'H', 'N', 'E', 'T'};
-inline constexpr std::uint32_t kVersion = 1;
+/// The version encode() writes; decode() reads every version from kOldestVersion on.
+inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kOldestVersion = 1;
 
 inline constexpr std::size_t kVersionOffset = 8;
 inline constexpr std::size_t kSizeOffset = 12;
@@ -95,6 +97,8 @@ inline constexpr std::size_t kFloatBytes = 4;
 inline constexpr std::size_t kPrototypeBytes = LocalView::kSize * kFloatBytes;
 inline constexpr std::size_t kLandmarkCountBytes = 2;   ///< u16 landmarks in a place cell
 inline constexpr std::size_t kStoredLandmarkBytes = 3;  ///< u16 prototype index, u8 azimuth neuron
+inline constexpr std::size_t kHomeContextBytes = 2;     ///< u16 home context of a couple (version 2)
+inline constexpr std::uint16_t kNoHomeContext = 0xFFFF;  ///< the couple was recruited with no context active
 
 }  // namespace network_format
 
@@ -104,7 +108,8 @@ void store_header(const NetworkHeader& header, std::span<std::uint8_t> out);
 /// Checks, in this order, everything that needs only the header and the CRC, and fills `header` when ok:
 ///   too_short               fewer than kMinimumBytes
 ///   bad_magic               not our file at all
-///   unsupported_version     checked before the size and the CRC: another version may place them elsewhere
+///   unsupported_version     not kOldestVersion..kVersion; checked before the size and the CRC, which another
+///                           version may place elsewhere
 ///   size_mismatch           the header's size differs from bytes.size()
 ///   bad_crc                 anything else corrupted, including the capacity and count fields
 ///   capacity_mismatch       an intact file from a build with other capacities than `build`

@@ -6,6 +6,13 @@
 //
 // A couple recruited during a teacher's interaction does not know its orientation yet: it follows the robot's
 // heading until the interaction phase ends, and keeps the heading the robot holds then (DESIGN.md, teacher).
+//
+// Each couple also remembers its home context: the context active when it was recruited (none for a couple
+// recruited with no context active). Couples that share a place cell (a copy and its source) tie exactly in PC^I;
+// the tie goes to the couple whose home context is the active one, else to the lowest index. In the paper a couple
+// recruited because inhibition was not enough is a new place cell, which wins at its own spot by answering best
+// there; a copy answers exactly as its source does, and the tie is how it wins in the situation it was taught in,
+// without the old couples being inhibited there (docs/model.md, recruitment).
 
 #include <array>
 #include <cstddef>
@@ -30,10 +37,15 @@ class Couples {
   float orientation_rad(std::size_t cell) const { return orientation_rad_[cell]; }
   bool pending(std::size_t cell) const { return pending_[cell]; }
 
-  /// A newly recruited cell, whose orientation is learned when the current interaction ends.
-  void add_pending(std::size_t cell, float heading_rad) {
+  /// The context active when the couple was recruited, or kNone.
+  int home_context(std::size_t cell) const { return home_context_[cell]; }
+
+  /// A newly recruited cell, whose orientation is learned when the current interaction ends; `home_context` is
+  /// the context active now (kNone: none).
+  void add_pending(std::size_t cell, float heading_rad, int home_context) {
     orientation_rad_[cell] = heading_rad;
     pending_[cell] = true;
+    home_context_[cell] = home_context;
   }
   /// While the teacher interacts, pending couples follow the heading; when the phase ends they keep it.
   void follow_heading(float heading_rad, bool interaction_ended) {
@@ -44,13 +56,18 @@ class Couples {
     }
   }
 
-  /// PC^I_i = PC^R_i (1 - I_i), then i_M = argmax PC^I over the first `cell_count` cells (lowest index on ties).
-  Competition compete(const Layer& raw, const Layer& inhibition, std::size_t cell_count, Layer& biased) const {
+  /// PC^I_i = PC^R_i (1 - I_i), then i_M = argmax PC^I over the first `cell_count` cells. On a tie the couple
+  /// whose home context is `active_context` (the context I was computed with) wins, else the lowest index.
+  Competition compete(const Layer& raw, const Layer& inhibition, std::size_t cell_count, int active_context,
+                      Layer& biased) const {
     Competition result;
     biased.fill(0.0F);
     for (std::size_t i = 0; i < cell_count; ++i) {
       biased[i] = raw[i] * (1.0F - clamp_unit(inhibition[i]));
-      if (biased[i] > result.winner_activity) {
+      const bool wins_tie = biased[i] == result.winner_activity && result.winner != kNone &&
+                            active_context != kNone && home_context_[i] == active_context &&
+                            home_context_[static_cast<std::size_t>(result.winner)] != active_context;
+      if (biased[i] > result.winner_activity || wins_tie) {
         result.winner = static_cast<int>(i);
         result.winner_activity = biased[i];
       }
@@ -60,18 +77,27 @@ class Couples {
   }
 
   /// For the memory codec: a restored couple is never pending.
-  void restore(std::size_t cell, float orientation_rad) {
+  void restore(std::size_t cell, float orientation_rad, int home_context) {
     orientation_rad_[cell] = orientation_rad;
     pending_[cell] = false;
+    home_context_[cell] = home_context;
   }
   void clear() {
     orientation_rad_.fill(0.0F);
     pending_.fill(false);
+    home_context_.fill(kNone);
   }
 
  private:
   std::array<float, kCapacity> orientation_rad_{};
   std::array<bool, kCapacity> pending_{};
+  std::array<int, kCapacity> home_context_ = filled(kNone);
+
+  static constexpr std::array<int, kCapacity> filled(int value) {
+    std::array<int, kCapacity> values{};
+    values.fill(value);
+    return values;
+  }
 };
 
 }  // namespace leash

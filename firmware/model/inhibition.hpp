@@ -4,6 +4,8 @@
 //   I_i = [W_i + sum_j w^I_ij C^a_j]+
 //   Delta w^I_ij = W_i (C^a_j I_i - w^I_ij) - (NC + V^PC) C^a_j w^I_ij
 //
+// The V^PC term is not applied: a couple recruited in a context wins there by its home context (couples.hpp), and
+// the inhibitions it would erase let that context's old wrong couples back (docs/model.md, recruitment).
 // Two readings where the equation is terse, both argued in docs/model.md:
 //  - The reset term is applied first: "when a new correction starts (NC = 1), the previously stored inhibitions
 //    are reset", then the wrong couples of this phase are associated with the active context. Summing both terms
@@ -34,17 +36,12 @@ class InhibitionLayer {
       return inhibition_;
     }
     const auto j = static_cast<std::size_t>(active_context);
-    if (new_correction) reset_context(j);
+    if (new_correction) forget(j);
     for (std::size_t i = 0; i < kPlaceCells; ++i) {
       inhibition_[i] = clamp_unit(wrong[i] + weight(i, j));
       weight(i, j) += wrong[i] * (inhibition_[i] - weight(i, j));
     }
     return inhibition_;
-  }
-
-  /// The V^PC term: a place cell was recruited in context j, whose inhibitions are unlearned.
-  void reset_context(std::size_t j) {
-    for (std::size_t i = 0; i < kPlaceCells; ++i) weight(i, j) = 0.0F;
   }
 
   /// w^I_ij, stored context-major: C^a is one-hot, so a step reads one contiguous row.
@@ -64,6 +61,11 @@ class InhibitionLayer {
   }
 
  private:
+  /// The NC term: context j unlearns its inhibitions.
+  void forget(std::size_t j) {
+    for (std::size_t i = 0; i < kPlaceCells; ++i) weight(i, j) = 0.0F;
+  }
+
   std::array<float, kPlaceCells * kContexts> weights_{};
   Layer inhibition_{};
 };

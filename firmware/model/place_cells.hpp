@@ -77,7 +77,8 @@ class PlaceCells {
 
   /// Recruits a place cell that stores the very (prototype, azimuth) pairs of cell `source` (< size()): a second
   /// couple on a place already known. Its activity equals the source's on every panorama, bit for bit, so the source
-  /// stays the raw winner (ties go to the lowest index) and the copy wins only where the source is inhibited.
+  /// stays the raw winner (ties go to the lowest index); in the competition the copy wins where the source is
+  /// inhibited, or in its home context (couples.hpp).
   PlaceRecruitment recruit_copy(std::size_t source, int& index) {
     index = kNone;
     if (cells_.full()) return PlaceRecruitment::place_cells_full;

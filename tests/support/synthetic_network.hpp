@@ -48,7 +48,8 @@ Panorama<Capacity> synthetic_panorama(std::size_t cell, const NetworkRecipe& rec
 }
 
 /// Learns `recipe` into `network` through the model's own recruitment paths; false when a recruitment is refused
-/// (the recipe does not fit the capacity).
+/// (the recipe does not fit the capacity). Couple c's home context is c mod (contexts + 1), none for the last
+/// residue, so both kinds are present whenever there are contexts.
 template <class Capacity>
 bool learn_synthetic(Network<Capacity>& network, const NetworkRecipe& recipe) {
   for (std::size_t c = 0; c < recipe.place_cells; ++c) {
@@ -57,9 +58,6 @@ bool learn_synthetic(Network<Capacity>& network, const NetworkRecipe& recipe) {
         PlaceRecruitment::recruited) {
       return false;
     }
-    const float heading_rad = wrap_to_two_pi(0.7F * static_cast<float>(c) + 0.1F * static_cast<float>(recipe.seed));
-    network.couples.add_pending(static_cast<std::size_t>(index), heading_rad);
-    network.couples.follow_heading(heading_rad, true);
   }
   using Contexts = ContextLayer<Capacity>;
   for (std::size_t j = 0; j < recipe.contexts; ++j) {
@@ -75,6 +73,12 @@ bool learn_synthetic(Network<Capacity>& network, const NetworkRecipe& recipe) {
     wrong[(j + 1) % recipe.place_cells] = 0.5F;  // a partial inhibition: weight 0.25, not just 0 and 1
     network.inhibition.update(wrong, static_cast<int>(j), true);
     network.vigilance.learn(static_cast<int>(j), true, 0.3F + 0.05F * static_cast<float>(j + recipe.seed));
+  }
+  for (std::size_t c = 0; c < recipe.place_cells; ++c) {
+    const float heading_rad = wrap_to_two_pi(0.7F * static_cast<float>(c) + 0.1F * static_cast<float>(recipe.seed));
+    const std::size_t home = c % (recipe.contexts + 1);
+    network.couples.add_pending(c, heading_rad, home == recipe.contexts ? kNone : static_cast<int>(home));
+    network.couples.follow_heading(heading_rad, true);
   }
   return true;
 }

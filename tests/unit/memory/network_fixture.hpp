@@ -56,6 +56,7 @@ void require_same_network(const Network<Capacity>& a, const Network<Capacity>& b
     }
     REQUIRE(same_bits(a.couples.orientation_rad(i), b.couples.orientation_rad(i)));
     REQUIRE(a.couples.pending(i) == b.couples.pending(i));
+    REQUIRE(a.couples.home_context(i) == b.couples.home_context(i));
   }
   REQUIRE(a.contexts.size() == b.contexts.size());
   for (std::size_t j = 0; j < Capacity::contexts; ++j) {

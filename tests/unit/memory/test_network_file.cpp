@@ -91,7 +91,7 @@ TEST_CASE("A network that would not load back is not saved over the last good fi
   REQUIRE(save_network(path, network).ok());
   const std::vector<std::uint8_t> good = encode_to_bytes(network);
 
-  network.couples.restore(0, std::numeric_limits<float>::quiet_NaN());
+  network.couples.restore(0, std::numeric_limits<float>::quiet_NaN(), kNone);
   const FileStatus status = save_network(path, network);
   CHECK(status.error == FileError::rejected);
   CHECK(contains(status.message, path.string()));

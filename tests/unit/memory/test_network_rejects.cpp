@@ -116,7 +116,7 @@ TEST_CASE("Another file format is refused by its magic or its version") {
     file.bytes[0] = 'X';
     running.expect_rejected(file.bytes, DecodeStatus::bad_magic);
   }
-  for (const std::uint32_t version : {0U, 2U, 0xFFFFFFFFU}) {
+  for (const std::uint32_t version : {0U, 3U, 0xFFFFFFFFU}) {
     SECTION("version " + std::to_string(version)) {
       overwrite(file.bytes, kVersionOffset, version);
       running.expect_rejected(file.bytes, DecodeStatus::unsupported_version);
@@ -178,6 +178,9 @@ TEST_CASE("Values the network cannot hold are refused, even with a correct CRC")
   }
   SECTION("an azimuth neuron past the ring") { file.bytes[first_pair + 2] = 72; }
   SECTION("a NaN orientation") { overwrite(file.bytes, first_orientation, nan); }
+  SECTION("a home context past the contexts in use") {
+    overwrite(file.bytes, first_orientation + kFloatBytes, static_cast<std::uint16_t>(kFileRecipe.contexts));
+  }
   SECTION("an infinite orientation") { overwrite(file.bytes, first_orientation, -infinity); }
   SECTION("a prototype value above 1") { overwrite(file.bytes, kHeaderBytes, 1.5F); }
   SECTION("a negative prototype value") { overwrite(file.bytes, kHeaderBytes + 4 * kFloatBytes, -0.25F); }

@@ -21,6 +21,28 @@ using Small = Network<SmallCapacity>;
 namespace {
 const NetworkRecipe kRecipeA{6, 12, 3, 1};
 const NetworkRecipe kRecipeB{5, 10, 4, 2};
+
+/// The version 1 file of the network `version2` holds: the same bytes without each couple's home context.
+std::vector<std::uint8_t> as_version_1(std::vector<std::uint8_t> version2) {
+  using namespace network_format;
+  const std::span<const std::uint8_t> view(version2);
+  const std::uint32_t prototypes = load_le<std::uint32_t>(view, kPrototypeCountOffset);
+  const std::uint32_t cells = load_le<std::uint32_t>(view, kPlaceCellCountOffset);
+  std::vector<std::uint8_t> version1(version2.begin(), version2.begin() + kHeaderBytes + prototypes * kPrototypeBytes);
+  std::size_t offset = version1.size();
+  for (std::uint32_t i = 0; i < cells; ++i) {
+    const std::size_t landmarks = load_le<std::uint16_t>(std::span<const std::uint8_t>(version2), offset);
+    const std::size_t cell_bytes = kLandmarkCountBytes + landmarks * kStoredLandmarkBytes + kFloatBytes;
+    version1.insert(version1.end(), version2.begin() + static_cast<std::ptrdiff_t>(offset),
+                    version2.begin() + static_cast<std::ptrdiff_t>(offset + cell_bytes));
+    offset += cell_bytes + kHomeContextBytes;
+  }
+  version1.insert(version1.end(), version2.begin() + static_cast<std::ptrdiff_t>(offset), version2.end());
+  overwrite(version1, kVersionOffset, std::uint32_t{1});
+  overwrite(version1, kSizeOffset, static_cast<std::uint32_t>(version1.size()));
+  reseal(version1);
+  return version1;
+}
 }  // namespace
 
 TEST_CASE("A learned network survives the round trip exactly") {
@@ -56,11 +78,28 @@ TEST_CASE("A learned network survives the round trip exactly") {
 TEST_CASE("A pending couple is saved with its current orientation and loaded settled") {
   Small original;
   learn(original, kRecipeA);
-  original.couples.add_pending(5, 1.25F);
+  original.couples.add_pending(5, 1.25F, 1);
   Small loaded;
   REQUIRE(decode(std::span<const std::uint8_t>(encode_to_bytes(original)), loaded) == DecodeStatus::ok);
   CHECK(loaded.couples.orientation_rad(5) == 1.25F);
   CHECK_FALSE(loaded.couples.pending(5));
+  CHECK(loaded.couples.home_context(5) == 1);
+}
+
+TEST_CASE("A version 1 file loads with every learned field, its couples without a home context") {
+  Small original;
+  learn(original, kRecipeA);
+  const std::vector<std::uint8_t> version1 = as_version_1(encode_to_bytes(original));
+  CHECK(version1.size() == encoded_size(original) - kRecipeA.place_cells * network_format::kHomeContextBytes);
+  Small loaded;
+  REQUIRE(decode(std::span<const std::uint8_t>(version1), loaded) == DecodeStatus::ok);
+  std::size_t homes = 0;
+  for (std::size_t i = 0; i < original.place_cells.size(); ++i) {
+    homes += original.couples.home_context(i) != kNone ? 1U : 0U;
+    original.couples.restore(i, original.couples.orientation_rad(i), kNone);
+  }
+  CHECK(homes > 0);  // the recipe gives couples home contexts, which version 1 cannot hold
+  require_same_network(original, loaded);
 }
 
 TEST_CASE("An empty network is a header and a CRC") {
@@ -82,7 +121,7 @@ TEST_CASE("The header holds its fields at the documented offsets") {
   using namespace network_format;
   CHECK(std::equal(kMagic.begin(), kMagic.end(), bytes.begin()));
   CHECK(std::string(bytes.begin(), bytes.begin() + 8) == "LEASHNET");
-  CHECK(u32_at(kVersionOffset) == 1);
+  CHECK(u32_at(kVersionOffset) == 2);
   CHECK(u32_at(kSizeOffset) == bytes.size());
   CHECK(u32_at(kPlaceCellCapacityOffset) == SmallCapacity::place_cells);
   CHECK(u32_at(kPrototypeCapacityOffset) == SmallCapacity::landmark_prototypes);
@@ -123,9 +162,11 @@ TEST_CASE("encode refuses a network that decode would reject") {
   Small network;
   learn(network, kRecipeA);
   std::vector<std::uint8_t> bytes(encoded_size(network));
-  network.couples.restore(3, std::numeric_limits<float>::quiet_NaN());
+  network.couples.restore(3, std::numeric_limits<float>::quiet_NaN(), kNone);
   CHECK(encode(network, std::span<std::uint8_t>(bytes)).status == EncodeStatus::invalid_content);
-  network.couples.restore(3, 0.5F);
+  network.couples.restore(3, 0.5F, static_cast<int>(kRecipeA.contexts));  // a home context not in the file
+  CHECK(encode(network, std::span<std::uint8_t>(bytes)).status == EncodeStatus::invalid_content);
+  network.couples.restore(3, 0.5F, kNone);
   network.landmarks.mutable_prototype(0).values[7] = 1.5F;
   CHECK(encode(network, std::span<std::uint8_t>(bytes)).status == EncodeStatus::invalid_content);
 }
@@ -136,12 +177,12 @@ TEST_CASE("DefaultCapacity: 300 prototypes, 100 place cells of N_L = 48 landmark
   learn(*original, NetworkRecipe{100, 300, 200, 3});
   REQUIRE(original->landmarks.size() == 300);
   const std::vector<std::uint8_t> bytes = encode_to_bytes(*original);
-  // 52 header + 300 x 1024 prototypes + 100 x (2 + 48 x 3 + 4) place cells
+  // 52 header + 300 x 1024 prototypes + 100 x (2 + 48 x 3 + 4 + 2) place cells
   // + 200 x (261 + 100 + 1) x 4 weights + 4 CRC
-  CHECK(bytes.size() == 52 + 300 * 1024 + 100 * 150 + 200 * 362 * 4 + 4);
-  CHECK(bytes.size() == 611'856);
-  // 52 + 1024 x 1024 + 256 x 150 + 512 x (261 + 256 + 1) x 4 + 4
-  CHECK(max_encoded_size<DefaultCapacity> == 2'147'896);
+  CHECK(bytes.size() == 52 + 300 * 1024 + 100 * 152 + 200 * 362 * 4 + 4);
+  CHECK(bytes.size() == 612'056);
+  // 52 + 1024 x 1024 + 256 x 152 + 512 x (261 + 256 + 1) x 4 + 4
+  CHECK(max_encoded_size<DefaultCapacity> == 2'148'408);
 
   const auto loaded = std::make_unique<Network<DefaultCapacity>>();
   REQUIRE(decode(std::span<const std::uint8_t>(bytes), *loaded) == DecodeStatus::ok);

@@ -45,7 +45,7 @@ TEST_CASE("Eq. 9: learning in one context leaves the other contexts' inhibitions
   layer.update(wrong_layer({2}), 3, true);
   CHECK(layer.weight(2, 0) == 1.0F);
   CHECK(layer.weight(2, 3) == 1.0F);
-  layer.reset_context(3);  // V^PC: a couple was recruited in context 3
+  layer.update(wrong_layer({}), 3, true);  // NC in context 3 with nothing wrong yet: context 3 unlearns
   CHECK(layer.weight(2, 3) == 0.0F);
   CHECK(layer.weight(2, 0) == 1.0F);
   CHECK(layer.inhibited_count(0) == 1);

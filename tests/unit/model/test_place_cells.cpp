@@ -51,28 +51,40 @@ TEST_CASE("a copied place cell stores its source's landmarks and answers exactly
   CHECK(raw[2] > raw[0]);
 }
 
-TEST_CASE("the copy wins the competition only where its source is inhibited") {
+TEST_CASE("a copy wins the competition where its source is inhibited, or in its home context") {
   auto network = network_of_places();
   int copy = kNone;
   REQUIRE(network->place_cells.recruit_copy(2, copy) == PlaceRecruitment::recruited);
   const auto copy_index = static_cast<std::size_t>(copy);
-  network->couples.restore(2, 1.0F);
-  network->couples.restore(copy_index, 2.5F);
+  constexpr int kHome = 4;
+  network->couples.restore(2, 1.0F, kNone);
+  network->couples.restore(copy_index, 2.5F, kHome);
 
   Layer raw{};
   network->place_cells.compute(test::synthetic_panorama<Capacity>(2, kRecipe), network->landmarks, raw);
   Layer inhibition{};
   Layer biased{};
   const std::size_t cells = network->place_cells.size();
-  const Competition free = network->couples.compete(raw, inhibition, cells, biased);
+  const Competition free = network->couples.compete(raw, inhibition, cells, kNone, biased);
   CHECK(free.winner == 2);  // a tie with the copy goes to the lower index: the original place keeps its couple
   CHECK(free.desired_orientation_rad == 1.0F);
+  CHECK(network->couples.compete(raw, inhibition, cells, kHome - 1, biased).winner == 2);
+
+  const Competition at_home = network->couples.compete(raw, inhibition, cells, kHome, biased);
+  CHECK(at_home.winner == copy);  // the situation it was taught in
+  CHECK(at_home.desired_orientation_rad == 2.5F);
+  CHECK(at_home.winner_activity == free.winner_activity);
 
   inhibition[2] = 1.0F;
-  const Competition refined = network->couples.compete(raw, inhibition, cells, biased);
+  const Competition refined = network->couples.compete(raw, inhibition, cells, kNone, biased);
   CHECK(refined.winner == copy);
   CHECK(refined.desired_orientation_rad == 2.5F);
   CHECK(refined.winner_activity == free.winner_activity);
+
+  // The home context only breaks ties: an inhibited copy loses at home too.
+  inhibition[2] = 0.0F;
+  inhibition[copy_index] = 0.5F;
+  CHECK(network->couples.compete(raw, inhibition, cells, kHome, biased).winner == 2);
 }
 
 TEST_CASE("a full place-cell memory refuses a copy and is left unchanged") {
