@@ -111,7 +111,7 @@ DecodeStatus walk_place_cell(ByteReader& reader, std::size_t cell, std::uint32_t
                                           [&orientation_rad](std::size_t, std::size_t) { return &orientation_rad; });
   if (status != DecodeStatus::ok) return status;
   std::uint16_t home_context = network_format::kNoHomeContext;
-  if (format_version >= 2) {
+  if (format_version >= network_format::kHomeContextVersion) {
     if (!reader.read(home_context)) return DecodeStatus::size_mismatch;
     if (home_context != network_format::kNoHomeContext && home_context >= counts.contexts) {
       return DecodeStatus::invalid_content;

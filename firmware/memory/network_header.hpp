@@ -74,6 +74,8 @@ inline constexpr std::array<std::uint8_t, 8> kMagic = {'L', 'E', 'A', 'S', 'H', 
 /// The version encode() writes; decode() reads every version from kOldestVersion on.
 inline constexpr std::uint32_t kVersion = 2;
 inline constexpr std::uint32_t kOldestVersion = 1;
+/// The first version whose couples carry a home context (version 1 files load with none).
+inline constexpr std::uint32_t kHomeContextVersion = 2;
 
 inline constexpr std::size_t kVersionOffset = 8;
 inline constexpr std::size_t kSizeOffset = 12;
