@@ -34,6 +34,8 @@ class Couples {
   static constexpr std::size_t kCapacity = Capacity::place_cells;
   using Layer = std::array<float, kCapacity>;
 
+  Couples() { clear(); }
+
   float orientation_rad(std::size_t cell) const { return orientation_rad_[cell]; }
   bool pending(std::size_t cell) const { return pending_[cell]; }
 
@@ -91,13 +93,7 @@ class Couples {
  private:
   std::array<float, kCapacity> orientation_rad_{};
   std::array<bool, kCapacity> pending_{};
-  std::array<int, kCapacity> home_context_ = filled(kNone);
-
-  static constexpr std::array<int, kCapacity> filled(int value) {
-    std::array<int, kCapacity> values{};
-    values.fill(value);
-    return values;
-  }
+  std::array<int, kCapacity> home_context_{};
 };
 
 }  // namespace leash
