@@ -133,7 +133,8 @@ TEST_CASE("pick-and-place follows the world's route for a leg, through its via p
 }
 
 TEST_CASE("the route follower leads back onto the route at a slant and never goes back along it") {
-  RouteFollowerParameters parameters;  // look ahead 0.6 m, search 1 m beyond the progress
+  RouteFollowerParameters parameters;  // search 1 m beyond the progress
+  parameters.look_ahead_m = 0.6F;      // the geometry below is worked out for 0.6 m
   RouteFollower route(parameters);
   route.start({0.0F, 0.0F}, {{2.0F, 0.0F}}, {2.0F, 2.0F});
   CHECK_THAT(route.length_m(), WithinAbs(4.0, 1e-6));
