@@ -235,18 +235,13 @@ int main(int argc, char** argv) {
   for (const RoundReport& round : summary.reproduction) reproduction_corrections += round.corrections;
   // Learned means taught (clean rounds for every object size) and then reproduced without a correction; a robot
   // that met the teaching end but needed corrections in reproduction has not learned the task.
-  const bool reproduced = reproduction_corrections == 0;
-  if (!taught) {
-    std::printf("\nNOT LEARNED: not taught after %zu rounds; %zu reproduction rounds with %u corrections\n",
-                summary.learning.size(), summary.reproduction.size(), reproduction_corrections);
-  } else {
-    std::printf("\n%s: taught in %zu rounds, then %zu reproduction rounds with %u corrections\n",
-                reproduced ? "LEARNED" : "NOT LEARNED", summary.learning.size(), summary.reproduction.size(),
-                reproduction_corrections);
-  }
+  const bool learned_task = taught && reproduction_corrections == 0;
+  std::printf("\n%s: %s %zu rounds, then %zu reproduction rounds with %u corrections\n",
+              learned_task ? "LEARNED" : "NOT LEARNED", taught ? "taught in" : "not taught after",
+              summary.learning.size(), summary.reproduction.size(), reproduction_corrections);
   std::printf("correction-free after rounds: %s\n", result["correction_free_after_rounds"].dump().c_str());
   std::printf("sim %.1f s in %.1f s wall: %.1fx real time\n", result["sim_time_s"].get<double>(), summary.wall_time_s,
               result["real_time_factor"].get<double>());
   std::printf("wrote %s and %s\n", result_path.c_str(), data_path.c_str());
-  return taught && reproduced ? 0 : 1;
+  return learned_task ? 0 : 1;
 }
