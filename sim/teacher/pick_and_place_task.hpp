@@ -25,9 +25,14 @@ struct PickAndPlaceParameters {
   std::string pick_block = "P";
   std::string small_drop_block = "A";
   std::string big_drop_block = "B";
-  /// At a block when the robot's centre is this close to the block's centre (block half-size 0.15 m, robot radius
-  /// 0.12 m and the controller's stop range 0.2 m put a robot stopped in front of it at about 0.47 m).
-  float arrival_distance_m = 0.60F;
+  /// At a block when the robot's centre is this close to the block's centre. Block half-size 0.15 m, robot radius
+  /// 0.12 m and the controller's stop range 0.2 m put a robot stopped in front of it at about 0.47 m, and that is
+  /// where the couples of the next leg are recruited. With 0.6 m their place cell already won in the last 0.15 m
+  /// of the approach, where the robot slows down, and turned it away before it had arrived: a correction at the
+  /// block, round after round. At 0.8 m the robot has arrived before the next leg's place cell takes over.
+  /// Pick-and-place, corrections in rounds 31-40 summed over seeds 1-10, 11-20, 21-30, 31-40: 37, 59, 47, 42
+  /// against 79, 57, 59, 77 with 0.6 m (docs/sil.md).
+  float arrival_distance_m = 0.80F;
   float dwell_s = 1.0F;  ///< stay this long at a block before the gripper button is pressed
   /// After a press, the teacher lets the gripper finish before asking for the next leg, as a teacher watching
   /// the jaws would: they travel 0.07 m at 0.1 m/s, and the controller's gripper state settles 0.2 s after. A

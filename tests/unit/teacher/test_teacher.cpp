@@ -82,7 +82,7 @@ TEST_CASE("the circuit counts a round per turn around its centre, in the gripper
 TEST_CASE("pick-and-place: P, then A for a small object or B for a big one, back to P, buttons after the dwell") {
   WorldDescription world;
   world.blocks = {{"P", {}, 3.0F, 5.0F}, {"A", {}, 1.0F, 2.5F}, {"B", {}, 4.8F, 1.0F}};
-  PickAndPlaceParameters parameters;  // arrival within 0.6 m, dwell 1 s
+  PickAndPlaceParameters parameters;  // arrival within 0.8 m, dwell 1 s
   PickAndPlaceTask task(world, parameters);
   REQUIRE(task.valid());
   const Pose2D start{3.0F, 3.0F, 0.0F};
@@ -114,6 +114,20 @@ TEST_CASE("pick-and-place: P, then A for a small object or B for a big one, back
   WorldDescription without_b = world;
   without_b.blocks.pop_back();
   CHECK_FALSE(PickAndPlaceTask(without_b, parameters).valid());
+}
+
+TEST_CASE("pick-and-place: a robot within 0.8 m of the block has arrived, one farther away has not") {
+  WorldDescription world;
+  world.blocks = {{"P", {}, 3.0F, 5.0F}, {"A", {}, 1.0F, 2.5F}, {"B", {}, 4.8F, 1.0F}};
+  PickAndPlaceTask near_task(world, {});
+  const Pose2D near_p{3.0F, 4.22F, kPi / 2.0F};  // 0.78 m south of P's centre
+  near_task.update(near_p, 0.0, ObjectSize::small);
+  CHECK(near_task.update(near_p, 1.1, ObjectSize::small).press == GripperAction::close_small);
+  PickAndPlaceTask far_task(world, {});
+  const Pose2D far_p{3.0F, 4.18F, kPi / 2.0F};  // 0.82 m
+  far_task.update(far_p, 0.0, ObjectSize::small);
+  CHECK(far_task.update(far_p, 1.1, ObjectSize::small).press == GripperAction::hold_current);
+  CHECK(far_task.phase() == PickAndPlacePhase::to_pick);
 }
 
 TEST_CASE("pick-and-place follows the world's route for a leg, through its via points") {
