@@ -70,3 +70,21 @@ TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and co
   CHECK(second.object == "big");
   CHECK(run->simulation().controller().navigator().network().place_cells.size() > 0);
 }
+
+// Not yet the issue's "learned, then reproduced without a correction" (docs/sil.md: the corrections settle at about
+// 0.3 a round), but the learning itself: over 30 rounds, seeds 1-10 needed 8-48 % as many corrections in rounds 21-30
+// as in rounds 1-10 (seed 1: 7 against 36).
+TEST_CASE("pick-and-place is being learned: rounds 21-30 need at most a third of the corrections of rounds 1-10") {
+  auto run = scenario(ScenarioKind::pick_and_place, 1);
+  std::uint32_t first_ten = 0;
+  std::uint32_t third_ten = 0;
+  for (int round = 1; round <= 30; ++round) {
+    const RoundReport report = run->run_round();
+    CHECK(report.completed);
+    if (round <= 10) first_ten += report.corrections;
+    if (round > 20) third_ten += report.corrections;
+  }
+  CAPTURE(first_ten, third_ten);
+  CHECK(first_ten > 20);  // there was something to learn
+  CHECK(third_ten * 3 <= first_ten);
+}
