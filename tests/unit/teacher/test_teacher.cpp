@@ -14,6 +14,17 @@ using namespace leash;
 using namespace leash::sim;
 using Catch::Matchers::WithinAbs;
 
+namespace {
+
+/// The three blocks of the default world (sim/worlds/fig4.yaml), without walls, pictures or routes.
+WorldDescription pick_and_place_world() {
+  WorldDescription world;
+  world.blocks = {{"P", {}, 3.0F, 5.0F}, {"A", {}, 1.0F, 2.5F}, {"B", {}, 4.8F, 1.0F}};
+  return world;
+}
+
+}  // namespace
+
 TEST_CASE("the teacher corrects a heading wrong for longer than its reaction time, until aligned") {
   HeadingTeacherParameters parameters;  // release within 0.08 rad; axis 0.8
   parameters.correct_above_rad = 0.45F;
@@ -80,8 +91,7 @@ TEST_CASE("the circuit counts a round per turn around its centre, in the gripper
 }
 
 TEST_CASE("pick-and-place: P, then A for a small object or B for a big one, back to P, buttons after the dwell") {
-  WorldDescription world;
-  world.blocks = {{"P", {}, 3.0F, 5.0F}, {"A", {}, 1.0F, 2.5F}, {"B", {}, 4.8F, 1.0F}};
+  WorldDescription world = pick_and_place_world();
   PickAndPlaceParameters parameters;  // arrival within 0.8 m, dwell 1 s
   PickAndPlaceTask task(world, parameters);
   REQUIRE(task.valid());
@@ -117,8 +127,7 @@ TEST_CASE("pick-and-place: P, then A for a small object or B for a big one, back
 }
 
 TEST_CASE("pick-and-place: a robot within 0.8 m of the block has arrived, one farther away has not") {
-  WorldDescription world;
-  world.blocks = {{"P", {}, 3.0F, 5.0F}, {"A", {}, 1.0F, 2.5F}, {"B", {}, 4.8F, 1.0F}};
+  WorldDescription world = pick_and_place_world();
   PickAndPlaceTask near_task(world, {});
   const Pose2D near_p{3.0F, 4.22F, kPi / 2.0F};  // 0.78 m south of P's centre
   near_task.update(near_p, 0.0, ObjectSize::small);
@@ -131,8 +140,7 @@ TEST_CASE("pick-and-place: a robot within 0.8 m of the block has arrived, one fa
 }
 
 TEST_CASE("pick-and-place follows the world's route for a leg, through its via points") {
-  WorldDescription world;
-  world.blocks = {{"P", {}, 3.0F, 5.0F}, {"A", {}, 1.0F, 2.5F}, {"B", {}, 4.8F, 1.0F}};
+  WorldDescription world = pick_and_place_world();
   world.routes = {{"P", "A", {{1.0F, 4.5F}}}};
   PickAndPlaceTask task(world, {});
   const Pose2D at_p{3.0F, 4.5F, 0.0F};
