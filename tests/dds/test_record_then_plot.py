@@ -33,8 +33,9 @@ from recording import run_data_from_recording  # noqa: E402  (the tool's folder 
 POSITION_TOLERANCE_M = 0.001
 CORRECTION_TOLERANCE_M = 0.015
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
-# leash_sil: 0 learned, 1 ran but not learned (three rounds do not teach the circuit), 2 bad arguments. Seed 1
-# recruits two contexts in those three rounds, which the context check needs.
+# leash_sil: 0 learned, 1 ran but not learned (three rounds do not teach the circuit), 2 bad arguments. Seed 4
+# recruits two contexts in those three rounds, which the context check needs (seed 1 none, since the turn clip of
+# 0.6 rad/s).
 RAN_EXIT_CODES = (0, 1)
 
 
@@ -55,7 +56,7 @@ class RecordThenPlot(unittest.TestCase):
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             cls.sil = subprocess.run(
-                [SIL, "--scenario", "circuit", "--world", WORLD, "--seed", "1", "--max-rounds", "3", "--reproduce",
+                [SIL, "--scenario", "circuit", "--world", WORLD, "--seed", "4", "--max-rounds", "3", "--reproduce",
                  "1", "--telemetry", "--domain-id", DOMAIN_ID, "--dds-config", DDS_CONFIG, "--wait-for-subscribers", "15",
                  "--out", str(cls.sil_out)],
                 capture_output=True, text=True, timeout=120)
@@ -129,7 +130,7 @@ class RecordThenPlot(unittest.TestCase):
         with tempfile.TemporaryDirectory() as out:
             plot = subprocess.run(
                 [sys.executable, str(PLOT), "--recording", str(self.recording), "--world", WORLD, "--scenario",
-                 "circuit", "--seed", "1", "--reproduction-after-s", str(self.reproduction_after_s()), "--out", out],
+                 "circuit", "--seed", "4", "--reproduction-after-s", str(self.reproduction_after_s()), "--out", out],
                 capture_output=True, text=True, timeout=120)
             self.assertEqual(plot.returncode, 0, plot.stderr)
             for name in ("fig5_learning.png", "fig6_reproduction.png"):

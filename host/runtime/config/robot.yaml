@@ -41,7 +41,7 @@ control:
 controller:
   cruise_speed_mps: 0.15
   turn_gain_radps: 1.5
-  max_turn_rate_radps: 1.0
+  max_turn_rate_radps: 0.6
   slow_down_range_m: 0.6
   stop_range_m: 0.2
   obstacle_range_m: 0.5

@@ -40,7 +40,7 @@ TEST_CASE("a SIL run with the same seed gives the same trajectory, bit for bit, 
   CHECK(hash_after_two_rounds(8) != first);
 }
 
-TEST_CASE("the circuit is learned: two rounds in a row without correction within 20 rounds (measured 7-16)") {
+TEST_CASE("the circuit is learned: two rounds in a row without correction within 20 rounds (seeds 1-10: 5-10)") {
   auto run = scenario(ScenarioKind::circuit, 1);
   int clean = 0;
   int rounds = 0;
@@ -71,20 +71,20 @@ TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and co
   CHECK(run->simulation().controller().navigator().network().place_cells.size() > 0);
 }
 
-// Not yet the issue's "learned, then reproduced without a correction" (docs/sil.md: the corrections settle at about
-// 0.3 a round), but the learning itself: over 30 rounds, seeds 1-10 needed 8-48 % as many corrections in rounds 21-30
-// as in rounds 1-10 (seed 1: 7 against 36).
-TEST_CASE("pick-and-place is being learned: rounds 21-30 need at most a third of the corrections of rounds 1-10") {
+// Not yet the issue's "learned, then reproduced without a correction" (docs/sil.md), but the learning itself: over
+// 40 rounds, seeds 1-40 needed 0-38 % (median 8 %) as many corrections in rounds 31-40 as in rounds 1-10, 39 of
+// them at most a third (seed 1: 4 against 27).
+TEST_CASE("pick-and-place is being learned: rounds 31-40 need at most a third of the corrections of rounds 1-10") {
   auto run = scenario(ScenarioKind::pick_and_place, 1);
   std::uint32_t first_ten = 0;
-  std::uint32_t third_ten = 0;
-  for (int round = 1; round <= 30; ++round) {
+  std::uint32_t fourth_ten = 0;
+  for (int round = 1; round <= 40; ++round) {
     const RoundReport report = run->run_round();
     CHECK(report.completed);
     if (round <= 10) first_ten += report.corrections;
-    if (round > 20) third_ten += report.corrections;
+    if (round > 30) fourth_ten += report.corrections;
   }
-  CAPTURE(first_ten, third_ten);
+  CAPTURE(first_ten, fourth_ten);
   CHECK(first_ten > 20);  // there was something to learn
-  CHECK(third_ten * 3 <= first_ten);
+  CHECK(fourth_ten * 3 <= first_ten);
 }

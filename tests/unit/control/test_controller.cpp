@@ -30,9 +30,10 @@ bool wheels_stopped(const ControllerCommand& command) {
 }  // namespace
 
 TEST_CASE("heading control: omega = K sin(theta_d - theta), clipped, and speed falls to zero near obstacles") {
-  const HeadingControlParameters parameters;  // gain 1.5, clip 1.0, cruise 0.15, slow 0.6, stop 0.2
-  CHECK_THAT(heading_turn_rate(0.5F, 0.0F, parameters), WithinAbs(1.5 * std::sin(0.5), 1e-6));
-  CHECK_THAT(heading_turn_rate(2.0F, 0.0F, parameters), WithinAbs(1.0, 1e-6));
+  const HeadingControlParameters parameters;  // gain 1.5, clip 0.6, cruise 0.15, slow 0.6, stop 0.2
+  CHECK_THAT(heading_turn_rate(0.3F, 0.0F, parameters), WithinAbs(1.5 * std::sin(0.3), 1e-6));
+  CHECK_THAT(heading_turn_rate(0.5F, 0.0F, parameters), WithinAbs(0.6, 1e-6));
+  CHECK_THAT(heading_turn_rate(-2.0F, 0.0F, parameters), WithinAbs(-0.6, 1e-6));
   CHECK_THAT(heading_turn_rate(0.1F, kTwoPi - 0.1F, parameters), WithinAbs(1.5 * std::sin(0.2), 1e-5));
   CHECK_THAT(obstacle_limited_speed(2.0F, parameters), WithinAbs(0.15, 1e-6));
   CHECK_THAT(obstacle_limited_speed(0.4F, parameters), WithinAbs(0.075, 1e-6));
