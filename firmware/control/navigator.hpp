@@ -4,7 +4,8 @@
 // scenarios feed it synthetic panoramas.
 //
 // A step:
-//   1. a new panorama updates PC^R (about once per second, when the pan sweep completes);
+//   1. a new panorama updates PC^R (about once per second, when the pan sweep completes), PC^R integrating the
+//      recognition of the last panoramas rather than following the last one alone;
 //   2. the competition picks i_M with the previous step's inhibition I, ties going to a couple recruited in the
 //      context I came from (couples.hpp);
 //   3. the action evaluation runs Eq. 1-10;
@@ -38,6 +39,13 @@ struct NavigatorParameters {
   /// pick-and-place corrections against 0.5, with half as many place cells (docs/sil.md); 0.3 was too few places
   /// to hold the routes.
   float place_recruitment_floor = 0.4F;
+  /// The weight of a new panorama in PC^R: PC^R <- w * recognition + (1 - w) * PC^R, once per panorama (1: the
+  /// last panorama alone). A place cell's recognition varies from one sweep to the next at the same spot (image
+  /// noise, a few degrees of heading), so near the border of two places the raw winner flipped for one panorama, a
+  /// couple with no context for the gripper state won for that second, and the teacher corrected a robot that the
+  /// next panorama would have put right. 0.5 about halved the late pick-and-place corrections against 1 (0.4 and
+  /// 0.7 kept fewer of the gain; docs/sil.md). The first panorama after a start or a reset is taken whole.
+  float panorama_weight = 0.5F;
   /// US: an echo closer than this is a frontal obstacle.
   float obstacle_range_m = 0.5F;
 };
@@ -104,7 +112,7 @@ class Navigator {
     if (panorama != nullptr) {
       panorama_ = *panorama;
       has_panorama_ = true;
-      network_.place_cells.compute(panorama_, network_.landmarks, raw_);
+      integrate_recognition();
     }
     update_raw_winner();
 
@@ -147,6 +155,7 @@ class Navigator {
   /// Forget the short-term state (the robot was stopped, or a memory was loaded); learned weights stay.
   void reset_short_term() {
     evaluation_.reset_short_term();
+    has_recognition_ = false;
     has_stepped_ = false;
     state_.interaction = false;
   }
@@ -155,11 +164,25 @@ class Navigator {
   const Network<Capacity>& network() const { return network_; }
   /// For loading a memory: call reset_short_term() afterwards.
   Network<Capacity>& mutable_network() { return network_; }
+  /// PC^R, integrated over the last panoramas (`panorama_weight`).
   const Layer& raw_activities() const { return raw_; }
+  /// The place cells' recognition of the last panorama alone, before that integration: what one view says.
+  const Layer& recognition() const { return recognition_; }
   const Layer& biased_activities() const { return biased_; }
   const ActionEvaluation<Capacity>& evaluation() const { return evaluation_; }
 
  private:
+  /// PC^R from the new panorama, leaky over panoramas (`panorama_weight`). Copies of a place cell receive the
+  /// same recognition and the same history, so they stay bit-identical to their source.
+  void integrate_recognition() {
+    network_.place_cells.compute(panorama_, network_.landmarks, recognition_);
+    const float weight = has_recognition_ ? parameters_.panorama_weight : 1.0F;
+    for (std::size_t i = 0; i < network_.place_cells.size(); ++i) {
+      raw_[i] = weight * recognition_[i] + (1.0F - weight) * raw_[i];
+    }
+    has_recognition_ = true;
+  }
+
   void update_raw_winner() {
     state_.raw_winner = kNone;
     state_.raw_winner_activity = 0.0F;
@@ -194,9 +217,11 @@ class Navigator {
       return;
     }
     int index = kNone;
-    const PlaceRecruitment recruitment =
-        place_known() ? network_.place_cells.recruit_copy(static_cast<std::size_t>(state_.raw_winner), index)
-                      : network_.place_cells.recruit(panorama_, network_.landmarks, index);
+    const bool on_known_place = place_known();
+    const auto source = static_cast<std::size_t>(state_.raw_winner);
+    const PlaceRecruitment recruitment = on_known_place
+                                             ? network_.place_cells.recruit_copy(source, index)
+                                             : network_.place_cells.recruit(panorama_, network_.landmarks, index);
     switch (recruitment) {
       case PlaceRecruitment::place_cells_full: ++state_.counters.place_cells_full; return;
       case PlaceRecruitment::too_few_landmarks: ++state_.counters.too_few_landmarks; return;
@@ -205,7 +230,10 @@ class Navigator {
     const auto cell = static_cast<std::size_t>(index);
     const int context = state_.evaluation.context.active;
     network_.couples.add_pending(cell, heading_rad, context);
-    raw_[cell] = network_.place_cells.activity_of(cell, panorama_, network_.landmarks);
+    // A copy takes its source's PC^R, history included; a new place cell starts from its recognition now.
+    recognition_[cell] = on_known_place ? recognition_[source]
+                                        : network_.place_cells.activity_of(cell, panorama_, network_.landmarks);
+    raw_[cell] = on_known_place ? raw_[source] : recognition_[cell];
     update_raw_winner();
     if (context != kNone) network_.vigilance.reset_context(static_cast<std::size_t>(context));
     state_.recruited_place_cell = index;
@@ -225,6 +253,8 @@ class Navigator {
   Panorama<Capacity> panorama_;
   bool has_panorama_ = false;
   bool has_stepped_ = false;
+  bool has_recognition_ = false;  ///< PC^R holds a panorama since the start or the last reset
+  Layer recognition_{};           ///< the place cells' recognition of the last panorama alone
   Layer raw_{};
   Layer biased_{};
 };

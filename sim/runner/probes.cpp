@@ -21,13 +21,14 @@ std::unique_ptr<Simulation> probe_simulation(const WorldDescription& world, cons
   return probe;
 }
 
-/// PC^R of `cell` once a robot standing still at `pose` has swept its camera for `settle_s`.
+/// The recognition by `cell` of the last panorama of a robot standing still at `pose` for `settle_s`: what the place
+/// cell answers to one view there, not PC^R integrated over the sweeps (navigator.hpp).
 float standing_activity(const WorldDescription& world, const SimulationParameters& simulation,
                         const Network<DefaultCapacity>& learned, int cell, const Pose2D& pose, double settle_s) {
   auto probe = probe_simulation(world, simulation, learned, pose);
   probe->hold_wheels(true);
   while (probe->time_s() < settle_s) probe->step();
-  return probe->controller().navigator().raw_activities()[static_cast<std::size_t>(cell)];
+  return probe->controller().navigator().recognition()[static_cast<std::size_t>(cell)];
 }
 
 /// Room for the robot's body at (x, y): inside the walls and clear of every block.

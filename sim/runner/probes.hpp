@@ -3,7 +3,8 @@
 // network loaded and no teacher: the paper's Fig. 7 (attraction basins: where the robot goes from a grid of start
 // positions, per gripper state), the place field of one place cell (its raw activity against the distance from
 // the spot where it was learned), and its heading response (its raw activity at that spot against the robot's
-// heading there).
+// heading there). The raw activity measured is the cell's recognition of one panorama, not PC^R integrated over
+// the sweeps (navigator.hpp): the place field is a property of the view.
 
 #include <array>
 #include <vector>
@@ -37,7 +38,7 @@ struct PlaceFieldParameters {
 struct PlaceField {
   int cell = kNone;
   std::vector<float> distance_m;
-  std::vector<float> activity;    ///< mean raw activity PC^R over the directions that fit in the room
+  std::vector<float> activity;    ///< mean raw activity (one panorama) over the directions that fit in the room
   float half_max_radius_m = 0.0F; ///< where the mean activity first falls below half its value at the spot
 };
 
@@ -45,7 +46,7 @@ PlaceField measure_place_field(const WorldDescription& world, const SimulationPa
                                const Network<DefaultCapacity>& learned, int cell, const Pose2D& spot,
                                const PlaceFieldParameters& parameters = {});
 
-/// Raw activity PC^R of `cell` with the robot standing at `spot` facing each of `directions` headings, evenly spaced
+/// Raw activity (one panorama) of `cell` with the robot standing at `spot` facing each of `directions` headings, evenly spaced
 /// from spot.heading_rad; each reading after `settle_s` of standing still (at least one full pan sweep).
 std::vector<float> measure_heading_response(const WorldDescription& world, const SimulationParameters& simulation,
                                             const Network<DefaultCapacity>& learned, int cell, const Pose2D& spot,

@@ -34,8 +34,8 @@ POSITION_TOLERANCE_M = 0.001
 CORRECTION_TOLERANCE_M = 0.015
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 # leash_sil: 0 learned, 1 ran but not learned (three rounds do not teach the circuit), 2 bad arguments. Seed 4
-# recruits two contexts in those three rounds, which the context check needs (seed 1 none, since the turn clip of
-# 0.6 rad/s).
+# recruits two contexts in those three rounds, which the context check needs (seeds 1-6 recruit 0-2 with the model
+# as it is now).
 RAN_EXIT_CODES = (0, 1)
 
 

@@ -194,6 +194,43 @@ TEST_CASE("a couple recruited on a known place shares its place cell, and an unk
   CHECK(bad_copies == 0);
 }
 
+TEST_CASE("PC^R integrates the recognition of the panoramas, the first after a reset taken whole") {
+  const LandmarkWorld world;
+  NavigatorParameters parameters = scripted_navigator_parameters();
+  const float weight = parameters.panorama_weight;
+  REQUIRE(weight < 1.0F);
+  auto navigator = std::make_unique<TestNavigator>(parameters);
+  double time_s = 0.0;
+  auto step = [&](const Pose2D& pose, bool interaction) {
+    Panorama<ScenarioCapacity> panorama;
+    world.render(pose, 7, panorama);
+    NavigatorInput input;
+    input.time_s = time_s;
+    input.heading_rad = pose.heading_rad;
+    input.range_m = 5.0F;
+    input.teacher.interaction = interaction;
+    input.teacher.turn_radps = interaction ? 0.5F : 0.0F;
+    navigator->step(input, &panorama);
+    time_s += 1.0;
+  };
+  // A deflection with no place cell recruits one here; a copy of it comes with the next recruitment on this place.
+  const Pose2D here{2.0F, 2.0F, 0.0F};
+  const Pose2D nearby{2.3F, 2.1F, 0.0F};
+  step(here, true);
+  REQUIRE(navigator->network().place_cells.size() == 1);
+  const float learned = navigator->raw_activities()[0];
+  CHECK(learned == navigator->recognition()[0]);  // the first panorama is taken whole
+
+  step(nearby, false);
+  const float seen = navigator->recognition()[0];
+  REQUIRE(seen < learned);
+  CHECK(navigator->raw_activities()[0] == Approx(weight * seen + (1.0F - weight) * learned).epsilon(1e-6));
+
+  navigator->reset_short_term();
+  step(nearby, false);
+  CHECK(navigator->raw_activities()[0] == navigator->recognition()[0]);  // after a reset, no history
+}
+
 TEST_CASE("the short-term memory empties within the time gamma sets after an interaction") {
   const NavigatorParameters parameters = scripted_navigator_parameters();
   const float forget_time_s = parameters.evaluation.memory.forget_time_s;
@@ -304,8 +341,8 @@ TEST_CASE("a scripted run is deterministic for a seed") {
     ScriptedScenarioParameters parameters;
     parameters.world.seed = seed;
     auto scenario = std::make_unique<Scenario>(parameters, scripted_navigator_parameters());
-    scenario->run_lap(GripperWidthClass::open);
-    scenario->run_lap(GripperWidthClass::open);
+    // Seeds 3 and 4 drive the first two laps alike (their landmarks are recognised exactly) and part in the third.
+    for (int lap = 0; lap < 3; ++lap) scenario->run_lap(GripperWidthClass::open);
     return std::make_tuple(scenario->pose().x_m, scenario->pose().y_m, scenario->teacher().corrections(),
                            scenario->navigator().network().place_cells.size());
   };

@@ -46,6 +46,7 @@ controller:
   stop_range_m: 0.2
   obstacle_range_m: 0.5
   place_recruitment_floor: 0.4
+  panorama_weight: 0.5    # PC^R <- w * the new panorama's recognition + (1 - w) * PC^R
   joystick_dead_zone: 0.15
   joystick_turn_rate_radps: 1.0
   wheel_radius_m: 0.035

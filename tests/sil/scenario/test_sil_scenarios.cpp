@@ -40,7 +40,7 @@ TEST_CASE("a SIL run with the same seed gives the same trajectory, bit for bit, 
   CHECK(hash_after_two_rounds(8) != first);
 }
 
-TEST_CASE("the circuit is learned: two rounds in a row without correction within 20 rounds (seeds 1-10: 5-10)") {
+TEST_CASE("the circuit is learned: two rounds in a row without correction within 20 rounds (seeds 1-10: 4-7)") {
   auto run = scenario(ScenarioKind::circuit, 1);
   int clean = 0;
   int rounds = 0;
@@ -72,9 +72,9 @@ TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and co
 }
 
 // Not yet the issue's "learned, then reproduced without a correction" (docs/sil.md), but the learning itself: over
-// 40 rounds, seeds 1-40 needed 0-38 % (median 8 %) as many corrections in rounds 31-40 as in rounds 1-10, 39 of
-// them at most a third (seed 1: 4 against 27).
-TEST_CASE("pick-and-place is being learned: rounds 31-40 need at most a third of the corrections of rounds 1-10") {
+// 40 rounds, seeds 1-40 needed 0-24 % (median 4 %) as many corrections in rounds 31-40 as in rounds 1-10, 39 of
+// them at most a fifth (seed 1: 3 against 34).
+TEST_CASE("pick-and-place is being learned: rounds 31-40 need at most a fifth of the corrections of rounds 1-10") {
   auto run = scenario(ScenarioKind::pick_and_place, 1);
   std::uint32_t first_ten = 0;
   std::uint32_t fourth_ten = 0;
@@ -86,5 +86,5 @@ TEST_CASE("pick-and-place is being learned: rounds 31-40 need at most a third of
   }
   CAPTURE(first_ten, fourth_ten);
   CHECK(first_ten > 20);  // there was something to learn
-  CHECK(fourth_ten * 3 <= first_ten);
+  CHECK(fourth_ten * 5 <= first_ten);
 }

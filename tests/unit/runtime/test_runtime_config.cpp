@@ -65,6 +65,7 @@ TEST_CASE("Keys left out keep their documented defaults") {
   CHECK_FALSE(load.config.control.teaching);
   CHECK(load.config.memory.autosave_period_s == 60.0);
   CHECK(load.config.controller.navigator.place_recruitment_floor == 0.4F);
+  CHECK(load.config.controller.navigator.panorama_weight == 0.5F);
   CHECK(load.config.controller.teaching.dead_zone == 0.15F);
 }
 
@@ -73,6 +74,7 @@ TEST_CASE("Tuned controller parameters reach the controller's parameter structs"
   cruise_speed_mps: 0.1
   joystick_dead_zone: 0.2
   track_width_m: 0.3
+  panorama_weight: 0.7
 control:
   rate_hz: 50
   teaching: true
@@ -87,6 +89,7 @@ telemetry:
   CHECK(load.config.controller.navigator.heading.cruise_speed_mps == 0.1F);
   CHECK(load.config.controller.teaching.dead_zone == 0.2F);
   CHECK(load.config.controller.drive.track_width_m == 0.3F);
+  CHECK(load.config.controller.navigator.panorama_weight == 0.7F);
   CHECK(load.config.control.rate_hz == 50.0);
   CHECK(load.config.control.teaching);
   CHECK(load.config.telemetry.enabled);
