@@ -196,7 +196,7 @@ TEST_CASE("a couple recruited on a known place shares its place cell, and an unk
 
 TEST_CASE("PC^R integrates the recognition of the panoramas, the first after a reset taken whole") {
   const LandmarkWorld world;
-  NavigatorParameters parameters = scripted_navigator_parameters();
+  const NavigatorParameters parameters = scripted_navigator_parameters();
   const float weight = parameters.panorama_weight;
   REQUIRE(weight < 1.0F);
   auto navigator = std::make_unique<TestNavigator>(parameters);
@@ -213,7 +213,7 @@ TEST_CASE("PC^R integrates the recognition of the panoramas, the first after a r
     navigator->step(input, &panorama);
     time_s += 1.0;
   };
-  // A deflection with no place cell recruits one here; a copy of it comes with the next recruitment on this place.
+  // A deflection with no place cell recruits one here.
   const Pose2D here{2.0F, 2.0F, 0.0F};
   const Pose2D nearby{2.3F, 2.1F, 0.0F};
   step(here, true);
