@@ -132,8 +132,8 @@ TEST_CASE("repeated corrections in the same context raise V until a new couple i
   auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
   teach_until_clean(*scenario, GripperWidthClass::open, 30);
   // Switching to the small object makes every learned counter-clockwise couple wrong: watch V per context at each
-  // new correction (NC) and what happens on each recruitment (by V^PC, the floor or an exhausted place). Since the
-  // turn rate is clipped at 0.6 rad/s, the first V^PC recruitment comes after more than ten of these laps.
+  // new correction (NC) and what happens on each recruitment (by V^PC, the floor or an exhausted place). With the
+  // turn rate clipped at 0.6 rad/s the first V^PC recruitment came after more than ten of these laps, so twenty.
   std::map<int, std::vector<float>> vigilance_at_corrections;
   std::size_t rising_then_recruited = 0;
   std::size_t not_rising = 0;
