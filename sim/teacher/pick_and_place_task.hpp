@@ -33,7 +33,11 @@ struct PickAndPlaceParameters {
   /// Pick-and-place, corrections in rounds 31-40 summed over seeds 1-10, 11-20, 21-30, 31-40: 37, 59, 47, 42
   /// against 79, 57, 59, 77 with 0.6 m (docs/sil.md).
   float arrival_distance_m = 0.80F;
-  float dwell_s = 1.0F;  ///< stay this long at a block before the gripper button is pressed
+  /// Stay this long at a block before the gripper button is pressed, counted from the arrival even while the
+  /// teacher is still steering: the handling then ends that correction where the robot's heading is, and a couple
+  /// recruited in it keeps that heading. A teacher who waited for the correction to end measured worse
+  /// (docs/sil.md, tenth round).
+  float dwell_s = 1.0F;
   /// After a press, the teacher lets the gripper finish before asking for the next leg, as a teacher watching
   /// the jaws would: they travel 0.07 m at 0.1 m/s, and the controller's gripper state settles 0.2 s after. A
   /// teacher who wanted the turn at once would correct every robot at every block for not knowing yet what it holds.
