@@ -1,10 +1,14 @@
 #!/usr/bin/env python3
 """Runs leash_sil over several seeds and summarises them (median and worst), the way the SIL targets are stated.
 
-    host/tools/sil_seeds.py --scenario circuit --seeds 10 [--leash-sil build/release/sim/apps/leash_sil]
-                            [--out out/seeds] [-- extra leash_sil options]
+    host/tools/sil_seeds.py --scenario circuit --seeds 10 [--first-seed 1] [--jobs 1]
+                            [--leash-sil build/release/sim/apps/leash_sil] [--out out/seeds]
+                            [-- extra leash_sil options]
 
-Each seed's result.json stays in OUT/seed-N/. Only the standard library: it runs anywhere python3 does.
+A seed has learned the task when leash_sil says so (exit status 0: taught, then reproduced without a correction).
+Each seed's result.json stays in OUT/seed-N/. `--first-seed` measures a fresh set of seeds: a change chosen on seeds
+1-20 looks better there than it is (docs/sil.md, tenth round). With `--jobs` above 1 the runs share the CPU, and the
+real-time factors are lower than one run alone. Only the standard library: it runs anywhere python3 does.
 """
 
 import argparse
@@ -12,17 +16,21 @@ import json
 import statistics
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 
 def run_seed(leash_sil: Path, scenario: str, seed: int, out: Path, extra: list[str]) -> dict:
+    """The seed's result.json, with `learned` added from leash_sil's exit status."""
     folder = out / f"seed-{seed}"
     command = [str(leash_sil), "--scenario", scenario, "--seed", str(seed), "--out", str(folder), *extra]
     completed = subprocess.run(command, capture_output=True, text=True, check=False)
     if completed.returncode == 2:
         sys.exit(f"sil_seeds: leash_sil refused seed {seed}: {completed.stderr.strip()}")
     with open(folder / "result.json", encoding="utf-8") as file:
-        return json.load(file)
+        result = json.load(file)
+    result["learned"] = completed.returncode == 0
+    return result
 
 
 def describe(values: list[float], unit: str = "") -> str:
@@ -32,7 +40,9 @@ def describe(values: list[float], unit: str = "") -> str:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="circuit", choices=["circuit", "pick-and-place"])
-    parser.add_argument("--seeds", type=int, default=10, help="seeds 1..N")
+    parser.add_argument("--seeds", type=int, default=10, help="how many seeds")
+    parser.add_argument("--first-seed", type=int, default=1, help="the first seed (seeds FIRST..FIRST+N-1)")
+    parser.add_argument("--jobs", type=int, default=1, help="runs at the same time")
     parser.add_argument("--leash-sil", type=Path, default=Path("build/release/sim/apps/leash_sil"))
     parser.add_argument("--out", type=Path, default=Path("out/seeds"))
     parser.add_argument("extra", nargs="*", help="options passed on to leash_sil (after --)")
@@ -40,15 +50,22 @@ def main() -> int:
     if not arguments.leash_sil.exists():
         print(f"sil_seeds: {arguments.leash_sil} not found: build first", file=sys.stderr)
         return 2
+    if arguments.seeds < 1 or arguments.jobs < 1:
+        print("sil_seeds: --seeds and --jobs must be at least 1", file=sys.stderr)
+        return 2
 
-    results = [run_seed(arguments.leash_sil, arguments.scenario, seed, arguments.out, arguments.extra)
-               for seed in range(1, arguments.seeds + 1)]
-    print(f"{arguments.scenario}, seeds 1-{arguments.seeds}")
-    print(f"{'seed':>4} {'teaching':>8} {'repro corr':>10} {'free after':>20} {'cells':>5} {'contexts':>8} {'x real time':>11}")
-    for seed, result in enumerate(results, start=1):
-        print(f"{seed:>4} {result['learning_rounds']:>8} {result['reproduction']['corrections']:>10} "
-              f"{json.dumps(result['correction_free_after_rounds']):>20} {result['place_cells']:>5} "
-              f"{result['contexts']:>8} {result['real_time_factor']:>11.0f}")
+    seeds = list(range(arguments.first_seed, arguments.first_seed + arguments.seeds))
+    with ThreadPoolExecutor(max_workers=arguments.jobs) as pool:
+        results = list(pool.map(lambda seed: run_seed(arguments.leash_sil, arguments.scenario, seed, arguments.out,
+                                                      arguments.extra), seeds))
+    print(f"{arguments.scenario}, seeds {seeds[0]}-{seeds[-1]}")
+    print(f"{'seed':>4} {'learned':>7} {'teaching':>8} {'repro corr':>10} {'free after':>20} {'cells':>5} "
+          f"{'contexts':>8} {'x real time':>11}")
+    for seed, result in zip(seeds, results):
+        print(f"{seed:>4} {'yes' if result['learned'] else 'no':>7} {result['learning_rounds']:>8} "
+              f"{result['reproduction']['corrections']:>10} {json.dumps(result['correction_free_after_rounds']):>20} "
+              f"{result['place_cells']:>5} {result['contexts']:>8} {result['real_time_factor']:>11.0f}")
+    print(f"learned: {sum(r['learned'] for r in results)} of {len(results)} seeds")
     print("teaching rounds:", describe([r["learning_rounds"] for r in results]))
     print("reproduction corrections:", describe([r["reproduction"]["corrections"] for r in results]))
     print("real time factor: median", f"{statistics.median(r['real_time_factor'] for r in results):.0f}x,",

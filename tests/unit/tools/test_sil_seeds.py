@@ -10,7 +10,8 @@ from pathlib import Path
 
 TOOL = Path(os.environ.get("LEASH_SIL_SEEDS", Path(__file__).resolve().parents[3] / "host/tools/sil_seeds.py"))
 
-# Seed n teaches in 10 + n rounds, needs n corrections in reproduction and runs at 100 + n times real time.
+# Seed n teaches in 10 + n rounds, needs n corrections in reproduction and runs at 100 + n times real time; like
+# leash_sil, it exits 0 when the task was learned, here for the even seeds, and 1 otherwise.
 FAKE_LEASH_SIL = textwrap.dedent("""\
     #!/usr/bin/env python3
     import json, sys
@@ -23,6 +24,7 @@ FAKE_LEASH_SIL = textwrap.dedent("""\
         "learning_rounds": 10 + seed, "reproduction": {"rounds": 10, "corrections": seed},
         "correction_free_after_rounds": {"none": seed}, "place_cells": 40, "contexts": 2,
         "real_time_factor": 100.0 + seed}))
+    sys.exit(0 if seed % 2 == 0 else 1)
 """)
 
 
@@ -33,9 +35,9 @@ class SilSeedsTest(unittest.TestCase):
         self.fake.write_text(FAKE_LEASH_SIL)
         self.fake.chmod(0o755)
 
-    def run_tool(self, seeds):
+    def run_tool(self, seeds, *options):
         return subprocess.run([sys.executable, str(TOOL), "--seeds", str(seeds), "--leash-sil", str(self.fake),
-                               "--out", str(self.folder / "out")], capture_output=True, text=True, check=False)
+                               "--out", str(self.folder / "out"), *options], capture_output=True, text=True, check=False)
 
     def test_median_and_worst_over_the_seeds(self):
         completed = self.run_tool(4)
@@ -43,7 +45,23 @@ class SilSeedsTest(unittest.TestCase):
         self.assertIn("teaching rounds: median 12.5, worst 14", completed.stdout)
         self.assertIn("reproduction corrections: median 2.5, worst 4", completed.stdout)
         self.assertIn("real time factor: median 102x, slowest 101x", completed.stdout)
+        self.assertIn("learned: 2 of 4 seeds", completed.stdout)
         self.assertTrue((self.folder / "out/seed-4/result.json").exists())
+
+    def test_a_fresh_set_of_seeds_run_at_the_same_time(self):
+        completed = self.run_tool(3, "--first-seed", "41", "--jobs", "2")
+        self.assertEqual(completed.returncode, 0, completed.stderr)
+        self.assertIn("seeds 41-43", completed.stdout)
+        self.assertIn("teaching rounds: median 52, worst 53", completed.stdout)
+        self.assertIn("learned: 1 of 3 seeds", completed.stdout)
+        rows = [line.split() for line in completed.stdout.splitlines() if line.split()[:1] in (["41"], ["42"], ["43"])]
+        self.assertEqual([row[:2] for row in rows], [["41", "no"], ["42", "yes"], ["43", "no"]])
+        self.assertFalse((self.folder / "out/seed-1").exists())
+
+    def test_no_seeds_is_a_clear_error(self):
+        completed = self.run_tool(0)
+        self.assertEqual(completed.returncode, 2)
+        self.assertIn("at least 1", completed.stderr)
 
     def test_a_missing_program_is_a_clear_error(self):
         completed = subprocess.run([sys.executable, str(TOOL), "--leash-sil", str(self.folder / "nothing")],
