@@ -27,8 +27,12 @@ def run_seed(leash_sil: Path, scenario: str, seed: int, out: Path, extra: list[s
     completed = subprocess.run(command, capture_output=True, text=True, check=False)
     if completed.returncode == 2:
         sys.exit(f"sil_seeds: leash_sil refused seed {seed}: {completed.stderr.strip()}")
-    with open(folder / "result.json", encoding="utf-8") as file:
-        result = json.load(file)
+    try:
+        with open(folder / "result.json", encoding="utf-8") as file:
+            result = json.load(file)
+    except (OSError, json.JSONDecodeError) as error:
+        sys.exit(f"sil_seeds: seed {seed} left no readable result (leash_sil exit status {completed.returncode}): "
+                 f"{error}")
     result["learned"] = completed.returncode == 0
     return result
 

@@ -58,6 +58,12 @@ class SilSeedsTest(unittest.TestCase):
         self.assertEqual([row[:2] for row in rows], [["41", "no"], ["42", "yes"], ["43", "no"]])
         self.assertFalse((self.folder / "out/seed-1").exists())
 
+    def test_a_run_that_leaves_no_result_is_a_clear_error(self):
+        self.fake.write_text("#!/usr/bin/env python3\nimport sys\nsys.exit(-6 % 256)\n")
+        completed = self.run_tool(2)
+        self.assertEqual(completed.returncode, 1)
+        self.assertIn("seed 1 left no readable result (leash_sil exit status 250)", completed.stderr)
+
     def test_no_seeds_is_a_clear_error(self):
         completed = self.run_tool(0)
         self.assertEqual(completed.returncode, 2)
