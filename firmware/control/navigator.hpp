@@ -43,8 +43,9 @@ struct NavigatorParameters {
   /// last panorama alone). A place cell's recognition varies from one sweep to the next at the same spot (image
   /// noise, a few degrees of heading), so near the border of two places the raw winner flipped for one panorama, a
   /// couple with no context for the gripper state won for that second, and the teacher corrected a robot that the
-  /// next panorama would have put right. 0.5 about halved the late pick-and-place corrections against 1 (0.4 and
-  /// 0.7 kept fewer of the gain; docs/sil.md). The first panorama after a start or a reset is taken whole.
+  /// next panorama would have put right. 0.5 about halved the late pick-and-place corrections against 1 over forty
+  /// seeds; 0.4 and 0.7 gave more on twenty, but by less than twenty seeds scatter (docs/sil.md, ninth and tenth
+  /// rounds). The first panorama after a start or a reset is taken whole.
   float panorama_weight = 0.5F;
   /// US: an echo closer than this is a frontal obstacle.
   float obstacle_range_m = 0.5F;

@@ -46,8 +46,8 @@ PlaceField measure_place_field(const WorldDescription& world, const SimulationPa
                                const Network<DefaultCapacity>& learned, int cell, const Pose2D& spot,
                                const PlaceFieldParameters& parameters = {});
 
-/// Raw activity (one panorama) of `cell` with the robot standing at `spot` facing each of `directions` headings, evenly spaced
-/// from spot.heading_rad; each reading after `settle_s` of standing still (at least one full pan sweep).
+/// Raw activity (one panorama) of `cell` with the robot standing at `spot` facing each of `directions` headings,
+/// evenly spaced from spot.heading_rad; each reading after `settle_s` of standing still (at least one full pan sweep).
 std::vector<float> measure_heading_response(const WorldDescription& world, const SimulationParameters& simulation,
                                             const Network<DefaultCapacity>& learned, int cell, const Pose2D& spot,
                                             int directions = 12, double settle_s = 4.0);
