@@ -6,16 +6,21 @@
                             [-- extra leash_sil options]
 
 A seed has learned the task when leash_sil says so (exit status 0: taught, then reproduced without a correction).
-Each seed's result.json stays in OUT/seed-N/. `--first-seed` measures a fresh set of seeds: a change chosen on seeds
-1-20 looks better there than it is (docs/sil.md, tenth round). With `--jobs` above 1 the runs share the CPU, and the
-real-time factors are lower than one run alone. Only the standard library: it runs anywhere python3 does.
+Each seed's result.json stays in OUT/seed-N/. The summary ends with where the reproduction's corrections started:
+the leg (to_pick, to_drop, to_return; lap for the circuit), the block they were within `--near-m` of, and how many
+began where no context was active, taken from each seed's run-data.json. `--first-seed` measures a fresh set of
+seeds: a change chosen on seeds 1-20 looks better there than it is (docs/sil.md, tenth round). With `--jobs` above
+1 the runs share the CPU, and the real-time factors are lower than one run alone. Only the standard library: it
+runs anywhere python3 does.
 """
 
 import argparse
 import json
+import math
 import statistics
 import subprocess
 import sys
+from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -37,6 +42,47 @@ def run_seed(leash_sil: Path, scenario: str, seed: int, out: Path, extra: list[s
     return result
 
 
+def reproduction_corrections(folder: Path, result: dict, near_m: float) -> list[tuple[str, str, bool]] | None:
+    """(leg, place, context active) for each correction of the reproduction rounds (those after the teaching), from
+    the seed's run-data.json; the place is the block the correction started within `near_m` of, else "the way".
+    None when the seed left no readable run-data.json."""
+    try:
+        with open(folder / "run-data.json", encoding="utf-8") as file:
+            run_data = json.load(file)
+    except (OSError, json.JSONDecodeError):
+        return None
+    blocks = run_data.get("world", {}).get("blocks", [])
+    found = []
+    for correction in run_data.get("corrections", []):
+        if correction["round"] <= result["learning_rounds"]:
+            continue
+        near = [block["name"] for block in blocks
+                if math.hypot(correction["x_m"] - block["x_m"], correction["y_m"] - block["y_m"]) < near_m]
+        place = f"at {near[0]}" if near else "on the way"
+        found.append((correction["phase"], place, correction["active_context"] >= 0))
+    return found
+
+
+def print_where(folders: list[Path], results: list[dict], near_m: float) -> None:
+    counts: Counter = Counter()
+    without_context: Counter = Counter()
+    missing = []
+    for folder, result in zip(folders, results):
+        corrections = reproduction_corrections(folder, result, near_m)
+        if corrections is None:
+            missing.append(folder.name)
+            continue
+        for leg, place, context_active in corrections:
+            counts[(leg, place)] += 1
+            without_context[(leg, place)] += 0 if context_active else 1
+    print(f"where the reproduction corrections started (within {near_m:g} m of a block): {sum(counts.values())}, "
+          f"{sum(without_context.values())} with no context active")
+    for (leg, place), count in sorted(counts.items(), key=lambda item: (-item[1], item[0])):
+        print(f"  {leg} {place}: {count} ({without_context[(leg, place)]} with no context active)")
+    if missing:
+        print(f"  left out, no readable run-data.json: {', '.join(missing)}")
+
+
 def describe(values: list[float], unit: str = "") -> str:
     return f"median {statistics.median(values):g}{unit}, worst {max(values):g}{unit}"
 
@@ -49,6 +95,8 @@ def main() -> int:
     parser.add_argument("--jobs", type=int, default=1, help="runs at the same time")
     parser.add_argument("--leash-sil", type=Path, default=Path("build/release/sim/apps/leash_sil"))
     parser.add_argument("--out", type=Path, default=Path("out/seeds"))
+    parser.add_argument("--near-m", type=float, default=1.2,
+                        help="a correction this close to a block's centre is counted at that block (metres)")
     parser.add_argument("extra", nargs="*", help="options passed on to leash_sil (after --)")
     arguments = parser.parse_args()
     if not arguments.leash_sil.exists():
@@ -74,6 +122,7 @@ def main() -> int:
     print("reproduction corrections:", describe([r["reproduction"]["corrections"] for r in results]))
     print("real time factor: median", f"{statistics.median(r['real_time_factor'] for r in results):.0f}x,",
           f"slowest {min(r['real_time_factor'] for r in results):.0f}x")
+    print_where([arguments.out / f"seed-{seed}" for seed in seeds], results, arguments.near_m)
     return 0
 
 

@@ -11,7 +11,9 @@ from pathlib import Path
 TOOL = Path(os.environ.get("LEASH_SIL_SEEDS", Path(__file__).resolve().parents[3] / "host/tools/sil_seeds.py"))
 
 # Seed n teaches in 10 + n rounds, needs n corrections in reproduction and runs at 100 + n times real time; like
-# leash_sil, it exits 0 when the task was learned, here for the even seeds, and 1 otherwise.
+# leash_sil, it exits 0 when the task was learned, here for the even seeds, and 1 otherwise. Its run-data.json
+# (none for seeds from 40 on) has one correction in the teaching, the n of the reproduction 0.5 m in front of P
+# leaving it (every other one with no context active, starting with the first), and one more far from any block.
 FAKE_LEASH_SIL = textwrap.dedent("""\
     #!/usr/bin/env python3
     import json, sys
@@ -24,6 +26,14 @@ FAKE_LEASH_SIL = textwrap.dedent("""\
         "learning_rounds": 10 + seed, "reproduction": {"rounds": 10, "corrections": seed},
         "correction_free_after_rounds": {"none": seed}, "place_cells": 40, "contexts": 2,
         "real_time_factor": 100.0 + seed}))
+    first = 11 + seed
+    corrections = [{"round": 1, "phase": "to_drop", "x_m": 3.0, "y_m": 4.5, "active_context": -1}]
+    corrections += [{"round": first, "phase": "to_drop", "x_m": 3.0, "y_m": 4.5,
+                     "active_context": -1 if k % 2 == 0 else 3} for k in range(seed)]
+    corrections.append({"round": first + 1, "phase": "to_return", "x_m": 5.0, "y_m": 5.0, "active_context": 0})
+    blocks = [{"name": "P", "x_m": 3.0, "y_m": 5.0}, {"name": "A", "x_m": 1.0, "y_m": 2.5}]
+    if seed < 40:
+        (out / "run-data.json").write_text(json.dumps({"world": {"blocks": blocks}, "corrections": corrections}))
     sys.exit(0 if seed % 2 == 0 else 1)
 """)
 
@@ -48,6 +58,16 @@ class SilSeedsTest(unittest.TestCase):
         self.assertIn("learned: 2 of 4 seeds", completed.stdout)
         self.assertTrue((self.folder / "out/seed-4/result.json").exists())
 
+    def test_where_the_reproduction_corrections_started(self):
+        completed = self.run_tool(3)
+        self.assertEqual(completed.returncode, 0, completed.stderr)
+        self.assertIn("where the reproduction corrections started (within 1.2 m of a block): 9, 4 with no context "
+                      "active", completed.stdout)
+        self.assertIn("  to_drop at P: 6 (4 with no context active)\n  to_return on the way: 3 (0 with no context "
+                      "active)\n", completed.stdout)
+        narrow = self.run_tool(1, "--near-m", "0.4")
+        self.assertIn("  to_drop on the way: 1 (1 with no context active)", narrow.stdout)
+
     def test_a_fresh_set_of_seeds_run_at_the_same_time(self):
         completed = self.run_tool(3, "--first-seed", "41", "--jobs", "2")
         self.assertEqual(completed.returncode, 0, completed.stderr)
@@ -57,6 +77,7 @@ class SilSeedsTest(unittest.TestCase):
         rows = [line.split() for line in completed.stdout.splitlines() if line.split()[:1] in (["41"], ["42"], ["43"])]
         self.assertEqual([row[:2] for row in rows], [["41", "no"], ["42", "yes"], ["43", "no"]])
         self.assertFalse((self.folder / "out/seed-1").exists())
+        self.assertIn("left out, no readable run-data.json: seed-41, seed-42, seed-43", completed.stdout)
 
     def test_a_run_that_leaves_no_result_is_a_clear_error(self):
         self.fake.write_text("#!/usr/bin/env python3\nimport sys\nsys.exit(-6 % 256)\n")
