@@ -44,26 +44,27 @@ def run_seed(leash_sil: Path, scenario: str, seed: int, out: Path, extra: list[s
 
 def reproduction_corrections(folder: Path, result: dict, near_m: float) -> list[tuple[str, str, bool]] | None:
     """(leg, place, context active) for each correction of the reproduction rounds (those after the teaching), from
-    the seed's run-data.json; the place is the block the correction started within `near_m` of, else "the way".
-    None when the seed left no readable run-data.json."""
+    the seed's run-data.json; the place is "at" the block the correction started within `near_m` of, else "on the
+    way". None when the seed left no run-data.json, or one that cannot be read (not JSON, a field missing)."""
     try:
         with open(folder / "run-data.json", encoding="utf-8") as file:
             run_data = json.load(file)
-    except (OSError, json.JSONDecodeError):
+        blocks = run_data.get("world", {}).get("blocks", [])
+        found = []
+        for correction in run_data.get("corrections", []):
+            if correction["round"] <= result["learning_rounds"]:
+                continue
+            near = [block["name"] for block in blocks
+                    if math.hypot(correction["x_m"] - block["x_m"], correction["y_m"] - block["y_m"]) < near_m]
+            place = f"at {near[0]}" if near else "on the way"
+            found.append((correction["phase"], place, correction["active_context"] >= 0))
+        return found
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None
-    blocks = run_data.get("world", {}).get("blocks", [])
-    found = []
-    for correction in run_data.get("corrections", []):
-        if correction["round"] <= result["learning_rounds"]:
-            continue
-        near = [block["name"] for block in blocks
-                if math.hypot(correction["x_m"] - block["x_m"], correction["y_m"] - block["y_m"]) < near_m]
-        place = f"at {near[0]}" if near else "on the way"
-        found.append((correction["phase"], place, correction["active_context"] >= 0))
-    return found
 
 
 def print_where(folders: list[Path], results: list[dict], near_m: float) -> None:
+    """The counts of the seeds' reproduction corrections per leg and place, most first; names the seeds left out."""
     counts: Counter = Counter()
     without_context: Counter = Counter()
     missing = []

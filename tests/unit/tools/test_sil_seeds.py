@@ -11,9 +11,10 @@ from pathlib import Path
 TOOL = Path(os.environ.get("LEASH_SIL_SEEDS", Path(__file__).resolve().parents[3] / "host/tools/sil_seeds.py"))
 
 # Seed n teaches in 10 + n rounds, needs n corrections in reproduction and runs at 100 + n times real time; like
-# leash_sil, it exits 0 when the task was learned, here for the even seeds, and 1 otherwise. Its run-data.json
-# (none for seeds from 40 on) has one correction in the teaching, the n of the reproduction 0.5 m in front of P
-# leaving it (every other one with no context active, starting with the first), and one more far from any block.
+# leash_sil, it exits 0 when the task was learned, here for the even seeds, and 1 otherwise. Its run-data.json has
+# one correction in the teaching, the n of the reproduction 0.5 m in front of P leaving it (every other one with no
+# context active, starting with the first), and one more far from any block. From seed 40 on there is none, but for
+# seed 43, whose corrections have no position.
 FAKE_LEASH_SIL = textwrap.dedent("""\
     #!/usr/bin/env python3
     import json, sys
@@ -32,7 +33,9 @@ FAKE_LEASH_SIL = textwrap.dedent("""\
                      "active_context": -1 if k % 2 == 0 else 3} for k in range(seed)]
     corrections.append({"round": first + 1, "phase": "to_return", "x_m": 5.0, "y_m": 5.0, "active_context": 0})
     blocks = [{"name": "P", "x_m": 3.0, "y_m": 5.0}, {"name": "A", "x_m": 1.0, "y_m": 2.5}]
-    if seed < 40:
+    if seed == 43:
+        corrections = [{"round": first, "phase": "to_drop"}]
+    if seed < 40 or seed == 43:
         (out / "run-data.json").write_text(json.dumps({"world": {"blocks": blocks}, "corrections": corrections}))
     sys.exit(0 if seed % 2 == 0 else 1)
 """)
