@@ -14,8 +14,9 @@
 //                      u16 n <= landmarks_per_place
 //                      n x { u16 prototype < prototype_count, u8 azimuth neuron < 72 }
 //                      f32 orientation_rad, finite
-//                      u16 home context < context_count, or 0xFFFF: none }   (version 2; version 1 has no
+//                      u16 home context < context_count, or 0xFFFF: none    (version 2; version 1 has no
 //                                                                             home context: loaded as none)
+//                      3 x f32 in [0, 1]: w^G_ig, g = open, small, big }     (version 3; older: loaded as 0)
 //   context weights  context_count x context_inputs f32, finite: w^C_jk with k fastest
 //   inhibition       context_count x place_cell_count f32, finite: w^I_ij with i fastest
 //   vigilance        context_count f32, finite: w^V_j
@@ -50,7 +51,8 @@ inline constexpr std::size_t max_encoded_size =
     network_format::kHeaderBytes + Capacity::landmark_prototypes * network_format::kPrototypeBytes +
     Capacity::place_cells * (network_format::kLandmarkCountBytes +
                              Capacity::landmarks_per_place * network_format::kStoredLandmarkBytes +
-                             network_format::kFloatBytes + network_format::kHomeContextBytes) +
+                             network_format::kFloatBytes + network_format::kHomeContextBytes +
+                             network_format::kGripperInhibitionBytes) +
     Capacity::contexts * (context_input_size<Capacity> + Capacity::place_cells + 1) * network_format::kFloatBytes +
     network_format::kCrcBytes;
 
@@ -121,7 +123,10 @@ DecodeStatus walk_place_cell(ByteReader& reader, std::size_t cell, std::uint32_t
     target->couples.restore(cell, orientation_rad,
                             home_context == network_format::kNoHomeContext ? kNone : static_cast<int>(home_context));
   }
-  return DecodeStatus::ok;
+  if (format_version < network_format::kGripperContextVersion) return DecodeStatus::ok;
+  return walk_floats(reader, 1, kGripperNeurons, is_unit_value, [target, cell](std::size_t, std::size_t g) {
+    return target != nullptr ? &target->inhibition.gripper_weight(cell, g) : nullptr;
+  });
 }
 
 /// The one walk over the payload (the layout above). With target == nullptr it only checks; with a target, which
@@ -193,6 +198,7 @@ void write_payload(const Network<Capacity>& network, ByteWriter& writer) {
     writer.write(network.couples.orientation_rad(i));
     const int home_context = network.couples.home_context(i);
     writer.write(home_context == kNone ? network_format::kNoHomeContext : static_cast<std::uint16_t>(home_context));
+    for (std::size_t g = 0; g < kGripperNeurons; ++g) writer.write(network.inhibition.gripper_weight(i, g));
   }
   for (std::size_t j = 0; j < counts.contexts; ++j) {
     for (std::size_t k = 0; k < context_input_size<Capacity>; ++k) writer.write(network.contexts.weight(k, j));
@@ -211,7 +217,7 @@ template <class Capacity>
   std::size_t size = kHeaderBytes + network.landmarks.size() * kPrototypeBytes;
   for (std::size_t i = 0; i < network.place_cells.size(); ++i) {
     size += kLandmarkCountBytes + network.place_cells.cell(i).size() * kStoredLandmarkBytes + kFloatBytes +
-            kHomeContextBytes;
+            kHomeContextBytes + kGripperInhibitionBytes;
   }
   const std::size_t contexts = network.contexts.size();
   size += contexts * (context_input_size<Capacity> + network.place_cells.size() + 1) * kFloatBytes;

@@ -72,10 +72,12 @@ namespace network_format {
 
 inline constexpr std::array<std::uint8_t, 8> kMagic = {'L', 'E', 'A', 'S', 'H', 'N', 'E', 'T'};
 /// The version encode() writes; decode() reads every version from kOldestVersion on.
-inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kVersion = 3;
 inline constexpr std::uint32_t kOldestVersion = 1;
 /// The first version whose couples carry a home context (version 1 files load with none).
 inline constexpr std::uint32_t kHomeContextVersion = 2;
+/// The first version whose couples carry the gripper contexts' inhibitions (older files load with none).
+inline constexpr std::uint32_t kGripperContextVersion = 3;
 
 inline constexpr std::size_t kVersionOffset = 8;
 inline constexpr std::size_t kSizeOffset = 12;
@@ -100,6 +102,8 @@ inline constexpr std::size_t kPrototypeBytes = LocalView::kSize * kFloatBytes;
 inline constexpr std::size_t kLandmarkCountBytes = 2;   ///< u16 landmarks in a place cell
 inline constexpr std::size_t kStoredLandmarkBytes = 3;  ///< u16 prototype index, u8 azimuth neuron
 inline constexpr std::size_t kHomeContextBytes = 2;     ///< u16 home context of a couple (version 2)
+/// f32 w^G of a couple for each gripper width (version 3)
+inline constexpr std::size_t kGripperInhibitionBytes = kGripperNeurons * kFloatBytes;
 inline constexpr std::uint16_t kNoHomeContext = 0xFFFF;  ///< the couple was recruited with no context active
 
 }  // namespace network_format

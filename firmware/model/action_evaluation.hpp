@@ -6,7 +6,7 @@
 //   2. W from D^W, M^W(t - dt) and NI                          Eq. 7
 //   3. contexts: X, C, recruitment under lambda^C, C^a         Eq. 4-6
 //   4. C^C, then M^W(t) and NC                                 Eq. 8
-//   5. I and w^I                                               Eq. 9
+//   5. I, w^I and the gripper contexts' w^G                    Eq. 9
 //   6. V, w^V and V^PC                                         Eq. 10
 // C^C compares the context Eq. 6 recognises before any recruitment with the previous step's active context:
 // recruiting a context for a situation no context knew is not itself a change of context, and must not wipe the
@@ -79,7 +79,7 @@ class ActionEvaluation {
     result.new_correction = memory.new_correction;
     result.memory_active = memory.memory_active;
 
-    network.inhibition.update(memory_.wrong(), result.context.active, result.new_correction);
+    network.inhibition.update(memory_.wrong(), result.context.active, result.new_correction, input.gripper);
 
     network.vigilance.learn(result.context.active, result.new_correction, competition.winner_activity);
     result.vigilance = network.vigilance.vigilance(result.context.active);

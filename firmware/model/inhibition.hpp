@@ -1,8 +1,10 @@
 #pragma once
-// The inhibition layer I and the context-to-place-cell weights w^I (the paper, Sec. II-D, Eq. 9).
+// The inhibition layer I: the context-to-place-cell weights w^I (the paper, Sec. II-D, Eq. 9), and the gripper
+// contexts' weights w^G.
 //
-//   I_i = [W_i + sum_j w^I_ij C^a_j]+
+//   I_i = [W_i + sum_j w^I_ij C^a_j + sum_g w^G_ig GS_g]+
 //   Delta w^I_ij = W_i (C^a_j I_i - w^I_ij) - (NC + V^PC) C^a_j w^I_ij
+//   Delta w^G_ig = W_i GS_g (1 - w^G_ig)
 //
 // The V^PC term is not applied: a couple recruited in a context wins there by its home context (couples.hpp), and
 // the inhibitions it would erase let that context's old wrong couples back (docs/model.md, recruitment).
@@ -13,32 +15,56 @@
 //  - The Hebbian term is gated by the active context (C^a_j W_i (I_i - w^I_ij)). Read literally, W_i (-w^I_ij) for
 //    every inactive context j would erase the inhibition of couple i everywhere else each time it is wrong here,
 //    and a couple that is wrong in two situations (two gripper states, say) could never be inhibited in both.
+//
+// The gripper contexts (w^G) are the paper's other way to build categories, from its introduction: "start from a
+// general category (i.e. taking only a few modalities into account)". There is one per gripper width, active
+// whenever the gripper is at that width (GS alone, whatever the place or the obstacle), and it keeps every couple
+// detected wrong while it was active, with no reset: a couple wrong with a small object at one spot is not followed
+// with a small object anywhere. The specific contexts of Eq. 4-6 stay as they are; a couple the gripper context
+// silences where it is needed is replaced by a new couple, which starts with no inhibition. The contexts of the
+// paper are specific to one raw winner, and most of the corrections left after teaching began where no context
+// knew the situation: on pick-and-place the gripper contexts took the seeds that learn the task from 28 to 46 of
+// 180 (docs/sil.md, twelfth round).
 
 #include <array>
 #include <cstddef>
 
 #include "firmware/common/capacity.hpp"
 #include "firmware/common/neural.hpp"
+#include "firmware/model/contexts.hpp"
 
 namespace leash {
+
+struct InhibitionParameters {
+  /// The gripper contexts (w^G, above). Off: the paper's Eq. 9 alone.
+  bool gripper_contexts = true;
+};
 
 template <class Capacity>
 class InhibitionLayer {
  public:
   static constexpr std::size_t kPlaceCells = Capacity::place_cells;
   static constexpr std::size_t kContexts = Capacity::contexts;
+  static constexpr std::size_t kGripperWidths = kGripperNeurons;
   using Layer = std::array<float, kPlaceCells>;
 
-  /// One step of Eq. 9. `active_context` is the one neuron of C^a, or kNone. Returns I.
-  const Layer& update(const Layer& wrong, int active_context, bool new_correction) {
+  explicit InhibitionLayer(const InhibitionParameters& parameters = {}) : parameters_(parameters) {}
+
+  /// One step of Eq. 9 and of the gripper contexts. `active_context` is the one neuron of C^a, or kNone; `gripper`
+  /// is GS. Returns I.
+  const Layer& update(const Layer& wrong, int active_context, bool new_correction, GripperWidthClass gripper) {
+    const auto g = static_cast<std::size_t>(gripper);
+    if (parameters_.gripper_contexts) {
+      for (std::size_t i = 0; i < kPlaceCells; ++i) gripper_weight(i, g) += wrong[i] * (1.0F - gripper_weight(i, g));
+    }
     if (active_context == kNone) {
-      for (std::size_t i = 0; i < kPlaceCells; ++i) inhibition_[i] = clamp_unit(wrong[i]);
+      for (std::size_t i = 0; i < kPlaceCells; ++i) inhibition_[i] = clamp_unit(wrong[i] + gripper_weight(i, g));
       return inhibition_;
     }
     const auto j = static_cast<std::size_t>(active_context);
     if (new_correction) forget(j);
     for (std::size_t i = 0; i < kPlaceCells; ++i) {
-      inhibition_[i] = clamp_unit(wrong[i] + weight(i, j));
+      inhibition_[i] = clamp_unit(wrong[i] + weight(i, j) + gripper_weight(i, g));
       weight(i, j) += wrong[i] * (inhibition_[i] - weight(i, j));
     }
     return inhibition_;
@@ -53,10 +79,20 @@ class InhibitionLayer {
     for (std::size_t i = 0; i < kPlaceCells; ++i) count += weight(i, j) > 0.5F ? 1U : 0U;
     return count;
   }
+  /// w^G_ig: how much the gripper context of width g inhibits place cell i (stored width-major).
+  float gripper_weight(std::size_t i, std::size_t g) const { return gripper_weights_[g * kPlaceCells + i]; }
+  float& gripper_weight(std::size_t i, std::size_t g) { return gripper_weights_[g * kPlaceCells + i]; }
+  /// How many place cells the gripper context of `gripper` inhibits (weight above one half).
+  std::size_t gripper_inhibited_count(GripperWidthClass gripper) const {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < kPlaceCells; ++i) count += gripper_weight(i, static_cast<std::size_t>(gripper)) > 0.5F ? 1U : 0U;
+    return count;
+  }
   const Layer& inhibition() const { return inhibition_; }
 
   void clear() {
     weights_.fill(0.0F);
+    gripper_weights_.fill(0.0F);
     inhibition_.fill(0.0F);
   }
 
@@ -66,7 +102,9 @@ class InhibitionLayer {
     for (std::size_t i = 0; i < kPlaceCells; ++i) weight(i, j) = 0.0F;
   }
 
+  InhibitionParameters parameters_;
   std::array<float, kPlaceCells * kContexts> weights_{};
+  std::array<float, kPlaceCells * kGripperWidths> gripper_weights_{};
   Layer inhibition_{};
 };
 

@@ -15,6 +15,7 @@ struct NetworkParameters {
   LandmarkMemoryParameters landmarks;
   PlaceCellParameters place_cells;
   ContextParameters contexts;
+  InhibitionParameters inhibition;
   ContextualVigilanceParameters vigilance;
 };
 
@@ -24,6 +25,7 @@ struct Network {
       : landmarks(parameters.landmarks),
         place_cells(parameters.place_cells),
         contexts(parameters.contexts),
+        inhibition(parameters.inhibition),
         vigilance(parameters.vigilance) {}
 
   LandmarkMemory<Capacity> landmarks;

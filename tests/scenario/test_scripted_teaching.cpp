@@ -61,13 +61,19 @@ float probe_orientation(const TestNavigator& taught, const LandmarkWorld& world,
 
 }  // namespace
 
-TEST_CASE("the circuit is learned: corrections stop within 25 laps (measured: 5 to 10 over seeds 1-6)") {
+TEST_CASE("the circuit is learned: corrections stop within 25 laps, then ten laps need at most one") {
+  // Measured over seeds 1-6: two clean laps after 5-7 laps, then 0-3 corrections in the next fifteen (0-2 without
+  // the gripper contexts).
   auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
   const int laps = teach_until_clean(*scenario, GripperWidthClass::open, 25);
   CHECK(laps < 25);
-  const LapResult lap = scenario->run_lap(GripperWidthClass::open);
-  CHECK(lap.completed);
-  CHECK(lap.corrections == 0);
+  std::uint32_t corrections = 0;
+  for (int lap = 0; lap < 10; ++lap) {
+    const LapResult result = scenario->run_lap(GripperWidthClass::open);
+    CHECK(result.completed);
+    corrections += result.corrections;
+  }
+  CHECK(corrections <= 1);
 }
 
 TEST_CASE("after teaching, the same place gives different orientations for different gripper states") {
@@ -129,7 +135,11 @@ TEST_CASE("no context is recruited without a detected wrong action") {
 }
 
 TEST_CASE("repeated corrections in the same context raise V until a new couple is recruited") {
-  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
+  // Eq. 10 on its own: with the gripper contexts, a couple wrong with the small object is silenced at every place at
+  // once, and in these twenty laps the couples run out (an exhausted place recruits) before V reaches a winner.
+  NavigatorParameters parameters = scripted_navigator_parameters();
+  parameters.network.inhibition.gripper_contexts = false;
+  auto scenario = std::make_unique<Scenario>(ScriptedScenarioParameters{}, parameters);
   teach_until_clean(*scenario, GripperWidthClass::open, 30);
   // Switching to the small object makes every learned counter-clockwise couple wrong: watch V per context at each
   // new correction (NC) and what happens on each recruitment (by V^PC, the floor or an exhausted place). With the
@@ -314,7 +324,11 @@ TEST_CASE("a correction in one context inhibits the wrong couple there and only 
 
 TEST_CASE("capacity exhaustion is reported and handled: the robot keeps driving on what it has") {
   using Small = leash::test::SmallCapacity;
-  auto scenario = std::make_unique<ScriptedScenario<Small>>(ScriptedScenarioParameters{}, scripted_navigator_parameters());
+  const bool gripper_contexts = GENERATE(false, true);
+  INFO("gripper contexts " << gripper_contexts);
+  NavigatorParameters parameters = scripted_navigator_parameters();
+  parameters.network.inhibition.gripper_contexts = gripper_contexts;
+  auto scenario = std::make_unique<ScriptedScenario<Small>>(ScriptedScenarioParameters{}, parameters);
   bool finite = true;
   for (int lap = 0; lap < 8; ++lap) {
     scenario->run_lap(lap % 2 == 0 ? GripperWidthClass::open : GripperWidthClass::small_object,
@@ -330,7 +344,15 @@ TEST_CASE("capacity exhaustion is reported and handled: the robot keeps driving 
   CHECK(network.contexts.size() == Small::contexts);
   CHECK(network.landmarks.size() <= Small::landmark_prototypes);
   CHECK(counters.place_cells_full > 0);
-  CHECK(counters.contexts_full > 0);
+  if (gripper_contexts) {
+    // The degraded state docs/model.md describes: with no room for a new couple, the gripper contexts go on
+    // silencing the couples detected wrong, until none is left to win and nothing more can be judged wrong.
+    const std::size_t silenced = network.inhibition.gripper_inhibited_count(GripperWidthClass::open) +
+                                 network.inhibition.gripper_inhibited_count(GripperWidthClass::small_object);
+    CHECK(silenced > Small::place_cells);
+  } else {
+    CHECK(counters.contexts_full > 0);
+  }
   for (std::size_t i = 0; i < network.place_cells.size(); ++i) {
     for (const auto& stored : network.place_cells.cell(i)) CHECK(stored.prototype < network.landmarks.size());
   }

@@ -71,7 +71,8 @@ bool learn_synthetic(Network<Capacity>& network, const NetworkRecipe& recipe) {
     typename InhibitionLayer<Capacity>::Layer wrong{};
     wrong[j % recipe.place_cells] = 1.0F;
     wrong[(j + 1) % recipe.place_cells] = 0.5F;  // a partial inhibition: weight 0.25, not just 0 and 1
-    network.inhibition.update(wrong, static_cast<int>(j), true);
+    const auto gripper = static_cast<GripperWidthClass>((j + recipe.seed) % 3);
+    network.inhibition.update(wrong, static_cast<int>(j), true, gripper);
     network.vigilance.learn(static_cast<int>(j), true, 0.3F + 0.05F * static_cast<float>(j + recipe.seed));
   }
   for (std::size_t c = 0; c < recipe.place_cells; ++c) {

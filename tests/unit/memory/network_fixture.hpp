@@ -58,6 +58,11 @@ void require_same_network(const Network<Capacity>& a, const Network<Capacity>& b
     REQUIRE(a.couples.pending(i) == b.couples.pending(i));
     REQUIRE(a.couples.home_context(i) == b.couples.home_context(i));
   }
+  for (std::size_t i = 0; i < Capacity::place_cells; ++i) {
+    for (std::size_t g = 0; g < kGripperNeurons; ++g) {
+      REQUIRE(same_bits(a.inhibition.gripper_weight(i, g), b.inhibition.gripper_weight(i, g)));
+    }
+  }
   REQUIRE(a.contexts.size() == b.contexts.size());
   for (std::size_t j = 0; j < Capacity::contexts; ++j) {
     for (std::size_t k = 0; k < context_input_size<Capacity>; ++k) {

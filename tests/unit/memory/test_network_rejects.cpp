@@ -103,8 +103,11 @@ TEST_CASE("A flipped bit anywhere is caught") {
     flipped[offset] = static_cast<std::uint8_t>(flipped[offset] ^ (1U << (offset % 8)));
     DecodeStatus expected = DecodeStatus::bad_crc;
     if (offset < kVersionOffset) expected = DecodeStatus::bad_magic;
-    else if (offset < kSizeOffset) expected = DecodeStatus::unsupported_version;
-    else if (offset < kPlaceCellCapacityOffset) expected = DecodeStatus::size_mismatch;
+    else if (offset < kSizeOffset) {
+      // A flip that lands on another version this build reads (3 -> 2) is caught by the CRC instead.
+      const std::uint32_t version = load_le<std::uint32_t>(std::span<const std::uint8_t>(flipped), kVersionOffset);
+      if (version < kOldestVersion || version > kVersion) expected = DecodeStatus::unsupported_version;
+    } else if (offset < kPlaceCellCapacityOffset) expected = DecodeStatus::size_mismatch;
     running.expect_rejected(flipped, expected);
   }
 }
@@ -116,7 +119,7 @@ TEST_CASE("Another file format is refused by its magic or its version") {
     file.bytes[0] = 'X';
     running.expect_rejected(file.bytes, DecodeStatus::bad_magic);
   }
-  for (const std::uint32_t version : {0U, 3U, 0xFFFFFFFFU}) {
+  for (const std::uint32_t version : {0U, 4U, 0xFFFFFFFFU}) {
     SECTION("version " + std::to_string(version)) {
       overwrite(file.bytes, kVersionOffset, version);
       running.expect_rejected(file.bytes, DecodeStatus::unsupported_version);
@@ -182,6 +185,12 @@ TEST_CASE("Values the network cannot hold are refused, even with a correct CRC")
     overwrite(file.bytes, first_orientation + kFloatBytes, static_cast<std::uint16_t>(kFileRecipe.contexts));
   }
   SECTION("an infinite orientation") { overwrite(file.bytes, first_orientation, -infinity); }
+  SECTION("a gripper-context inhibition above 1") {
+    overwrite(file.bytes, first_orientation + kFloatBytes + kHomeContextBytes, 1.5F);
+  }
+  SECTION("a NaN gripper-context inhibition") {
+    overwrite(file.bytes, first_orientation + kFloatBytes + kHomeContextBytes + 2 * kFloatBytes, nan);
+  }
   SECTION("a prototype value above 1") { overwrite(file.bytes, kHeaderBytes, 1.5F); }
   SECTION("a negative prototype value") { overwrite(file.bytes, kHeaderBytes + 4 * kFloatBytes, -0.25F); }
   SECTION("a NaN prototype value") { overwrite(file.bytes, kHeaderBytes + kPrototypeBytes - kFloatBytes, nan); }

@@ -22,26 +22,48 @@ namespace {
 const NetworkRecipe kRecipeA{6, 12, 3, 1};
 const NetworkRecipe kRecipeB{5, 10, 4, 2};
 
-/// The version 1 file of the network `version2` holds: the same bytes without each couple's home context.
-std::vector<std::uint8_t> as_version_1(std::vector<std::uint8_t> version2) {
+/// The file of an older `version` (1 or 2) for the network the current file `bytes` holds: the same bytes without
+/// each couple's gripper-context inhibitions (versions 1 and 2) and home context (version 1).
+std::vector<std::uint8_t> as_version(const std::vector<std::uint8_t>& bytes, std::uint32_t version) {
   using namespace network_format;
-  const std::span<const std::uint8_t> view(version2);
+  const std::span<const std::uint8_t> view(bytes);
   const std::uint32_t prototypes = load_le<std::uint32_t>(view, kPrototypeCountOffset);
   const std::uint32_t cells = load_le<std::uint32_t>(view, kPlaceCellCountOffset);
-  std::vector<std::uint8_t> version1(version2.begin(), version2.begin() + kHeaderBytes + prototypes * kPrototypeBytes);
-  std::size_t offset = version1.size();
+  std::vector<std::uint8_t> older(bytes.begin(), bytes.begin() + kHeaderBytes + prototypes * kPrototypeBytes);
+  std::size_t offset = older.size();
   for (std::uint32_t i = 0; i < cells; ++i) {
-    const std::size_t landmarks = load_le<std::uint16_t>(std::span<const std::uint8_t>(version2), offset);
-    const std::size_t cell_bytes = kLandmarkCountBytes + landmarks * kStoredLandmarkBytes + kFloatBytes;
-    version1.insert(version1.end(), version2.begin() + static_cast<std::ptrdiff_t>(offset),
-                    version2.begin() + static_cast<std::ptrdiff_t>(offset + cell_bytes));
-    offset += cell_bytes + kHomeContextBytes;
+    const std::size_t landmarks = load_le<std::uint16_t>(view, offset);
+    const std::size_t kept_bytes = kLandmarkCountBytes + landmarks * kStoredLandmarkBytes + kFloatBytes +
+                                   (version >= kHomeContextVersion ? kHomeContextBytes : 0U);
+    older.insert(older.end(), bytes.begin() + static_cast<std::ptrdiff_t>(offset),
+                 bytes.begin() + static_cast<std::ptrdiff_t>(offset + kept_bytes));
+    offset += kLandmarkCountBytes + landmarks * kStoredLandmarkBytes + kFloatBytes + kHomeContextBytes +
+              kGripperInhibitionBytes;
   }
-  version1.insert(version1.end(), version2.begin() + static_cast<std::ptrdiff_t>(offset), version2.end());
-  overwrite(version1, kVersionOffset, std::uint32_t{1});
-  overwrite(version1, kSizeOffset, static_cast<std::uint32_t>(version1.size()));
-  reseal(version1);
-  return version1;
+  older.insert(older.end(), bytes.begin() + static_cast<std::ptrdiff_t>(offset), bytes.end());
+  overwrite(older, kVersionOffset, version);
+  overwrite(older, kSizeOffset, static_cast<std::uint32_t>(older.size()));
+  reseal(older);
+  return older;
+}
+
+/// How many couples of `network` some gripper context inhibits.
+std::size_t couples_with_gripper_inhibition(const Small& network) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < network.place_cells.size(); ++i) {
+    bool inhibited = false;
+    for (std::size_t g = 0; g < kGripperNeurons; ++g) inhibited = inhibited || network.inhibition.gripper_weight(i, g) > 0.0F;
+    count += inhibited ? 1U : 0U;
+  }
+  return count;
+}
+
+/// `network` as an older file holds it: no gripper-context inhibitions, and with `keep_homes` false no home context.
+void as_older_network(Small& network, bool keep_homes) {
+  for (std::size_t i = 0; i < network.place_cells.size(); ++i) {
+    for (std::size_t g = 0; g < kGripperNeurons; ++g) network.inhibition.gripper_weight(i, g) = 0.0F;
+    if (!keep_homes) network.couples.restore(i, network.couples.orientation_rad(i), kNone);
+  }
 }
 }  // namespace
 
@@ -86,19 +108,31 @@ TEST_CASE("A pending couple is saved with its current orientation and loaded set
   CHECK(loaded.couples.home_context(5) == 1);
 }
 
+TEST_CASE("A version 2 file loads with every learned field, its couples without gripper-context inhibitions") {
+  Small original;
+  learn(original, kRecipeA);
+  REQUIRE(couples_with_gripper_inhibition(original) > 0);  // which version 2 cannot hold
+  const std::vector<std::uint8_t> version2 = as_version(encode_to_bytes(original), 2);
+  CHECK(version2.size() ==
+        encoded_size(original) - kRecipeA.place_cells * network_format::kGripperInhibitionBytes);
+  Small loaded;
+  REQUIRE(decode(std::span<const std::uint8_t>(version2), loaded) == DecodeStatus::ok);
+  as_older_network(original, true);
+  require_same_network(original, loaded);
+}
+
 TEST_CASE("A version 1 file loads with every learned field, its couples without a home context") {
   Small original;
   learn(original, kRecipeA);
-  const std::vector<std::uint8_t> version1 = as_version_1(encode_to_bytes(original));
-  CHECK(version1.size() == encoded_size(original) - kRecipeA.place_cells * network_format::kHomeContextBytes);
+  const std::vector<std::uint8_t> version1 = as_version(encode_to_bytes(original), 1);
+  CHECK(version1.size() == encoded_size(original) - kRecipeA.place_cells * (network_format::kHomeContextBytes +
+                                                                            network_format::kGripperInhibitionBytes));
   Small loaded;
   REQUIRE(decode(std::span<const std::uint8_t>(version1), loaded) == DecodeStatus::ok);
   std::size_t homes = 0;
-  for (std::size_t i = 0; i < original.place_cells.size(); ++i) {
-    homes += original.couples.home_context(i) != kNone ? 1U : 0U;
-    original.couples.restore(i, original.couples.orientation_rad(i), kNone);
-  }
+  for (std::size_t i = 0; i < original.place_cells.size(); ++i) homes += original.couples.home_context(i) != kNone ? 1U : 0U;
   CHECK(homes > 0);  // the recipe gives couples home contexts, which version 1 cannot hold
+  as_older_network(original, false);
   require_same_network(original, loaded);
 }
 
@@ -121,7 +155,7 @@ TEST_CASE("The header holds its fields at the documented offsets") {
   using namespace network_format;
   CHECK(std::equal(kMagic.begin(), kMagic.end(), bytes.begin()));
   CHECK(std::string(bytes.begin(), bytes.begin() + 8) == "LEASHNET");
-  CHECK(u32_at(kVersionOffset) == 2);
+  CHECK(u32_at(kVersionOffset) == 3);
   CHECK(u32_at(kSizeOffset) == bytes.size());
   CHECK(u32_at(kPlaceCellCapacityOffset) == SmallCapacity::place_cells);
   CHECK(u32_at(kPrototypeCapacityOffset) == SmallCapacity::landmark_prototypes);
@@ -177,12 +211,12 @@ TEST_CASE("DefaultCapacity: 300 prototypes, 100 place cells of N_L = 48 landmark
   learn(*original, NetworkRecipe{100, 300, 200, 3});
   REQUIRE(original->landmarks.size() == 300);
   const std::vector<std::uint8_t> bytes = encode_to_bytes(*original);
-  // 52 header + 300 x 1024 prototypes + 100 x (2 + 48 x 3 + 4 + 2) place cells
+  // 52 header + 300 x 1024 prototypes + 100 x (2 + 48 x 3 + 4 + 2 + 3 x 4) place cells
   // + 200 x (261 + 100 + 1) x 4 weights + 4 CRC
-  CHECK(bytes.size() == 52 + 300 * 1024 + 100 * 152 + 200 * 362 * 4 + 4);
-  CHECK(bytes.size() == 612'056);
-  // 52 + 1024 x 1024 + 256 x 152 + 512 x (261 + 256 + 1) x 4 + 4
-  CHECK(max_encoded_size<DefaultCapacity> == 2'148'408);
+  CHECK(bytes.size() == 52 + 300 * 1024 + 100 * 164 + 200 * 362 * 4 + 4);
+  CHECK(bytes.size() == 613'256);
+  // 52 + 1024 x 1024 + 256 x 164 + 512 x (261 + 256 + 1) x 4 + 4
+  CHECK(max_encoded_size<DefaultCapacity> == 2'151'480);
 
   const auto loaded = std::make_unique<Network<DefaultCapacity>>();
   REQUIRE(decode(std::span<const std::uint8_t>(bytes), *loaded) == DecodeStatus::ok);

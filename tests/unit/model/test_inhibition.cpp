@@ -1,4 +1,4 @@
-// Eq. 9.
+// Eq. 9, and the gripper contexts.
 #include <catch2/catch.hpp>
 
 #include "firmware/model/inhibition.hpp"
@@ -14,39 +14,85 @@ Inhibition::Layer wrong_layer(std::initializer_list<std::size_t> cells) {
   for (std::size_t i : cells) w[i] = 1.0F;
   return w;
 }
+constexpr GripperWidthClass kOpen = GripperWidthClass::open;
+constexpr GripperWidthClass kSmall = GripperWidthClass::small_object;
+constexpr GripperWidthClass kBig = GripperWidthClass::big_object;
+/// The paper's Eq. 9 alone.
+Inhibition paper_layer() { return Inhibition(InhibitionParameters{.gripper_contexts = false}); }
 }  // namespace
 
 TEST_CASE("Eq. 9: W inhibits directly and is associated with the active context") {
-  Inhibition layer;
-  const Inhibition::Layer& i = layer.update(wrong_layer({2}), 1, true);
+  Inhibition layer = paper_layer();
+  const Inhibition::Layer& i = layer.update(wrong_layer({2}), 1, true, kOpen);
   CHECK(i[2] == 1.0F);
   CHECK(i[3] == 0.0F);
   CHECK(layer.weight(2, 1) == 1.0F);
   // Later, without W, the context alone inhibits couple 2, and only in context 1.
-  CHECK(layer.update(wrong_layer({}), 1, false)[2] == 1.0F);
-  CHECK(layer.update(wrong_layer({}), 0, false)[2] == 0.0F);
-  CHECK(layer.update(wrong_layer({}), kNone, false)[2] == 0.0F);
+  CHECK(layer.update(wrong_layer({}), 1, false, kOpen)[2] == 1.0F);
+  CHECK(layer.update(wrong_layer({}), 0, false, kOpen)[2] == 0.0F);
+  CHECK(layer.update(wrong_layer({}), kNone, false, kOpen)[2] == 0.0F);
 }
 
 TEST_CASE("Eq. 9: NC resets the active context's inhibitions before learning the new ones") {
-  Inhibition layer;
-  layer.update(wrong_layer({2}), 1, true);
-  layer.update(wrong_layer({5}), 1, true);
+  Inhibition layer = paper_layer();
+  layer.update(wrong_layer({2}), 1, true, kOpen);
+  layer.update(wrong_layer({5}), 1, true, kOpen);
   CHECK(layer.weight(2, 1) == 0.0F);
   CHECK(layer.weight(5, 1) == 1.0F);
   // A couple wrong again at the start of a new phase stays inhibited (not flipped back to 0).
-  layer.update(wrong_layer({5}), 1, true);
+  layer.update(wrong_layer({5}), 1, true, kOpen);
   CHECK(layer.weight(5, 1) == 1.0F);
 }
 
 TEST_CASE("Eq. 9: learning in one context leaves the other contexts' inhibitions alone") {
-  Inhibition layer;
-  layer.update(wrong_layer({2}), 0, true);
-  layer.update(wrong_layer({2}), 3, true);
+  Inhibition layer = paper_layer();
+  layer.update(wrong_layer({2}), 0, true, kOpen);
+  layer.update(wrong_layer({2}), 3, true, kOpen);
   CHECK(layer.weight(2, 0) == 1.0F);
   CHECK(layer.weight(2, 3) == 1.0F);
-  layer.update(wrong_layer({}), 3, true);  // NC in context 3 with nothing wrong yet: context 3 unlearns
+  layer.update(wrong_layer({}), 3, true, kOpen);  // NC in context 3 with nothing wrong yet: context 3 unlearns
   CHECK(layer.weight(2, 3) == 0.0F);
   CHECK(layer.weight(2, 0) == 1.0F);
   CHECK(layer.inhibited_count(0) == 1);
+}
+
+TEST_CASE("a gripper context inhibits a couple wrong with its gripper width everywhere, with no reset") {
+  Inhibition layer;
+  layer.update(wrong_layer({2}), 1, true, kSmall);
+  CHECK(layer.gripper_weight(2, 1) == 1.0F);
+  CHECK(layer.gripper_inhibited_count(kSmall) == 1);
+  // With a small object, couple 2 is inhibited with no context active and in a context that never saw it...
+  CHECK(layer.update(wrong_layer({}), kNone, false, kSmall)[2] == 1.0F);
+  CHECK(layer.update(wrong_layer({}), 4, false, kSmall)[2] == 1.0F);
+  // ...even after that context's NC reset, which empties only what the context itself learned...
+  layer.update(wrong_layer({}), 1, true, kSmall);
+  CHECK(layer.weight(2, 1) == 0.0F);
+  CHECK(layer.update(wrong_layer({}), 1, false, kSmall)[2] == 1.0F);
+  // ...but not with the gripper open or holding a big object, and no other couple.
+  CHECK(layer.update(wrong_layer({}), kNone, false, kOpen)[2] == 0.0F);
+  CHECK(layer.update(wrong_layer({}), 1, false, kBig)[2] == 0.0F);
+  CHECK(layer.update(wrong_layer({}), kNone, false, kSmall)[3] == 0.0F);
+  CHECK(layer.gripper_inhibited_count(kOpen) == 0);
+  CHECK(layer.gripper_inhibited_count(kBig) == 0);
+}
+
+TEST_CASE("a gripper context learns at the rate of W, and clear() forgets it") {
+  Inhibition layer;
+  Inhibition::Layer half{};
+  half[5] = 0.5F;
+  layer.update(half, kNone, false, kBig);
+  CHECK(layer.gripper_weight(5, 2) == Approx(0.5F));
+  layer.update(half, kNone, false, kBig);
+  CHECK(layer.gripper_weight(5, 2) == Approx(0.75F));
+  CHECK(layer.update(wrong_layer({}), kNone, false, kBig)[5] == Approx(0.75F));
+  layer.clear();
+  CHECK(layer.gripper_weight(5, 2) == 0.0F);
+  CHECK(layer.update(wrong_layer({}), kNone, false, kBig)[5] == 0.0F);
+}
+
+TEST_CASE("without gripper contexts, nothing is learned beyond Eq. 9") {
+  Inhibition layer = paper_layer();
+  layer.update(wrong_layer({2}), kNone, true, kSmall);
+  CHECK(layer.gripper_weight(2, 1) == 0.0F);
+  CHECK(layer.update(wrong_layer({}), kNone, false, kSmall)[2] == 0.0F);
 }

@@ -66,6 +66,7 @@ TEST_CASE("Keys left out keep their documented defaults") {
   CHECK(load.config.memory.autosave_period_s == 60.0);
   CHECK(load.config.controller.navigator.place_recruitment_floor == 0.4F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.5F);
+  CHECK(load.config.controller.navigator.network.inhibition.gripper_contexts);
   CHECK(load.config.controller.teaching.dead_zone == 0.15F);
 }
 
@@ -75,6 +76,7 @@ TEST_CASE("Tuned controller parameters reach the controller's parameter structs"
   joystick_dead_zone: 0.2
   track_width_m: 0.3
   panorama_weight: 0.7
+  gripper_contexts: false
 control:
   rate_hz: 50
   teaching: true
@@ -90,6 +92,7 @@ telemetry:
   CHECK(load.config.controller.teaching.dead_zone == 0.2F);
   CHECK(load.config.controller.drive.track_width_m == 0.3F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.7F);
+  CHECK_FALSE(load.config.controller.navigator.network.inhibition.gripper_contexts);
   CHECK(load.config.control.rate_hz == 50.0);
   CHECK(load.config.control.teaching);
   CHECK(load.config.telemetry.enabled);
