@@ -72,8 +72,8 @@ TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and co
 }
 
 // Not yet the issue's "learned, then reproduced without a correction" (docs/sil.md), but the learning itself: over
-// 40 rounds, seeds 1-40 needed 0-24 % (median 4 %) as many corrections in rounds 31-40 as in rounds 1-10, 39 of
-// them at most a fifth (seed 1: 3 against 34).
+// 40 rounds, seeds 1-40 needed 0-33 % (median 4 %) as many corrections in rounds 31-40 as in rounds 1-10, 38 of
+// them at most a fifth (seed 1: 1 against 27).
 TEST_CASE("pick-and-place is being learned: rounds 31-40 need at most a fifth of the corrections of rounds 1-10") {
   auto run = scenario(ScenarioKind::pick_and_place, 1);
   std::uint32_t first_ten = 0;
