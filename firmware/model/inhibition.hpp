@@ -85,7 +85,8 @@ class InhibitionLayer {
   /// How many place cells the gripper context of `gripper` inhibits (weight above one half).
   std::size_t gripper_inhibited_count(GripperWidthClass gripper) const {
     std::size_t count = 0;
-    for (std::size_t i = 0; i < kPlaceCells; ++i) count += gripper_weight(i, static_cast<std::size_t>(gripper)) > 0.5F ? 1U : 0U;
+    const auto g = static_cast<std::size_t>(gripper);
+    for (std::size_t i = 0; i < kPlaceCells; ++i) count += gripper_weight(i, g) > 0.5F ? 1U : 0U;
     return count;
   }
   const Layer& inhibition() const { return inhibition_; }

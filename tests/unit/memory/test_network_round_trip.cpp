@@ -52,7 +52,7 @@ std::size_t couples_with_gripper_inhibition(const Small& network) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < network.place_cells.size(); ++i) {
     bool inhibited = false;
-    for (std::size_t g = 0; g < kGripperNeurons; ++g) inhibited = inhibited || network.inhibition.gripper_weight(i, g) > 0.0F;
+    for (std::size_t g = 0; g < kGripperNeurons; ++g) inhibited |= network.inhibition.gripper_weight(i, g) > 0.0F;
     count += inhibited ? 1U : 0U;
   }
   return count;
@@ -130,7 +130,9 @@ TEST_CASE("A version 1 file loads with every learned field, its couples without 
   Small loaded;
   REQUIRE(decode(std::span<const std::uint8_t>(version1), loaded) == DecodeStatus::ok);
   std::size_t homes = 0;
-  for (std::size_t i = 0; i < original.place_cells.size(); ++i) homes += original.couples.home_context(i) != kNone ? 1U : 0U;
+  for (std::size_t i = 0; i < original.place_cells.size(); ++i) {
+    homes += original.couples.home_context(i) != kNone ? 1U : 0U;
+  }
   CHECK(homes > 0);  // the recipe gives couples home contexts, which version 1 cannot hold
   as_older_network(original, false);
   require_same_network(original, loaded);
