@@ -179,8 +179,8 @@ void read_control(const Field& field, ControlConfig& out) {
 void read_controller(const Field& field, ControllerParameters& out) {
   const Mapping controller(field, {"cruise_speed_mps", "turn_gain_radps", "max_turn_rate_radps", "slow_down_range_m",
                                    "stop_range_m", "obstacle_range_m", "place_recruitment_floor", "panorama_weight",
-                                   "gripper_contexts", "joystick_dead_zone", "joystick_turn_rate_radps", "wheel_radius_m", "track_width_m",
-                                   "max_wheel_speed_radps"});
+                                   "gripper_contexts", "joystick_dead_zone", "joystick_turn_rate_radps",
+                                   "wheel_radius_m", "track_width_m", "max_wheel_speed_radps"});
   HeadingControlParameters& heading = out.navigator.heading;
   optional_within(controller, "cruise_speed_mps", 0.0F, 2.0F, heading.cruise_speed_mps);
   optional_within(controller, "turn_gain_radps", 0.0F, 20.0F, heading.turn_gain_radps);

@@ -346,10 +346,10 @@ TEST_CASE("capacity exhaustion is reported and handled: the robot keeps driving 
   CHECK(counters.place_cells_full > 0);
   if (gripper_contexts) {
     // The degraded state docs/model.md describes: with no room for a new couple, the gripper contexts go on
-    // silencing the couples detected wrong, until none is left to win and nothing more can be judged wrong.
-    const std::size_t silenced = network.inhibition.gripper_inhibited_count(GripperWidthClass::open) +
-                                 network.inhibition.gripper_inhibited_count(GripperWidthClass::small_object);
-    CHECK(silenced > Small::place_cells);
+    // silencing the couples detected wrong, until none is left to win at either width (from the third lap on) and
+    // nothing more can be judged wrong.
+    CHECK(network.inhibition.gripper_inhibited_count(GripperWidthClass::open) == Small::place_cells);
+    CHECK(network.inhibition.gripper_inhibited_count(GripperWidthClass::small_object) == Small::place_cells);
   } else {
     CHECK(counters.contexts_full > 0);
   }
