@@ -40,6 +40,12 @@ packages=(
   g++-aarch64-linux-gnu qemu-user
 )
 
+# Two set-ups at once (run-main.sh and run-tests.sh from two clones, say) take turns: the second waits here, then
+# finds the packages the first installed (apt-get does not inherit the lock, so no daemon a package starts can keep
+# it). apt-get itself waits for a lock held by any other apt process.
+exec 9> "${TMPDIR:-/tmp}/leash-setup.lock"
+flock -w 1800 9 || { echo "setup: another set-up held ${TMPDIR:-/tmp}/leash-setup.lock for 30 min" >&2; exit 1; }
+
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
@@ -53,8 +59,8 @@ elif [ "$(id -u)" -ne 0 ]; then
 else
   echo "setup: installing ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
-  timeout 900 apt-get update -qq
-  timeout 1800 apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  timeout 900 apt-get -o DPkg::Lock::Timeout=600 update -qq 9>&-
+  timeout 1800 apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}" 9>&-
 fi
 
 # The venv is stamped with the requirements it was made from; other requirements make a new one.
