@@ -15,7 +15,9 @@
 //      recruited in becomes its home context and forgets its vigilance (the V^PC term of Eq. 10); its inhibitions
 //      are kept (inhibition.hpp). Where the place is known (the raw winner is above the floor) the new couple is put
 //      on the raw winner's place: a copy of its place cell, so the place code the contexts are learned on does not
-//      change under them (docs/model.md, recruitment); elsewhere it gets a new place cell on the current panorama;
+//      change under them (docs/model.md, recruitment); elsewhere it gets a new place cell on the current panorama.
+//      When the place-cell memory is full, the gripper context of the current width releases the raw winner's
+//      place instead (inhibition.hpp), so its old couples compete again;
 //   5. couples recruited in this interaction follow the heading, and keep it when the interaction ends;
 //   6. the teacher's turn rate, or the turn toward theta_d, sets the motion; obstacles slow it.
 
@@ -224,7 +226,10 @@ class Navigator {
                                              ? network_.place_cells.recruit_copy(source, index)
                                              : network_.place_cells.recruit(panorama_, network_.landmarks, index);
     switch (recruitment) {
-      case PlaceRecruitment::place_cells_full: ++state_.counters.place_cells_full; return;
+      case PlaceRecruitment::place_cells_full:
+        ++state_.counters.place_cells_full;
+        release_raw_winner_place();
+        return;
       case PlaceRecruitment::too_few_landmarks: ++state_.counters.too_few_landmarks; return;
       case PlaceRecruitment::recruited: break;
     }
@@ -239,6 +244,18 @@ class Navigator {
     if (context != kNone) network_.vigilance.reset_context(static_cast<std::size_t>(context));
     state_.recruited_place_cell = index;
     ++state_.counters.place_cells;
+  }
+
+  /// No couple can be recruited: the gripper context of the current width lets every couple on the raw winner's
+  /// place (the cell and its copies) compete again, so that the specific contexts of Eq. 9, which a new correction
+  /// resets, choose among them. Without this a full memory ends with every couple silenced at a width and nothing
+  /// to follow (docs/model.md, capacities).
+  void release_raw_winner_place() {
+    if (state_.raw_winner == kNone) return;
+    const auto place = static_cast<std::size_t>(state_.raw_winner);
+    for (std::size_t i = 0; i < network_.place_cells.size(); ++i) {
+      if (network_.place_cells.same_place(i, place)) network_.inhibition.release_gripper(i, state_.gripper);
+    }
   }
 
   void count(const EvaluationResult& evaluation) {

@@ -24,7 +24,9 @@
 // silences where it is needed is replaced by a new couple, which starts with no inhibition. The contexts of the
 // paper are specific to one raw winner, and most of the corrections left after teaching began where no context
 // knew the situation: on pick-and-place the gripper contexts took the seeds that learn the task from 28 to 46 of
-// 180 (docs/sil.md, twelfth round).
+// 180 (docs/sil.md, twelfth round). Where no new couple can be recruited (a full place-cell memory), the navigator
+// releases the raw winner's place from the gripper context of the current width (release_gripper), and the
+// specific contexts choose among its couples again; without that, a full memory ends with every couple silenced.
 
 #include <array>
 #include <cstddef>
@@ -88,6 +90,11 @@ class InhibitionLayer {
     const auto g = static_cast<std::size_t>(gripper);
     for (std::size_t i = 0; i < kPlaceCells; ++i) count += gripper_weight(i, g) > 0.5F ? 1U : 0U;
     return count;
+  }
+  /// The gripper context of `gripper` lets place cell i compete again: w^G_ig = 0. For a place where no new couple
+  /// can be recruited (docs/model.md, capacities).
+  void release_gripper(std::size_t i, GripperWidthClass gripper) {
+    gripper_weight(i, static_cast<std::size_t>(gripper)) = 0.0F;
   }
   const Layer& inhibition() const { return inhibition_; }
 

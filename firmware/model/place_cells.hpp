@@ -7,6 +7,7 @@
 // recognition(prototype | current view) x tuning(stored azimuth, current azimuth) among the current landmarks:
 // 1 at the learned spot, falling off smoothly as the robot moves and the azimuths drift.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -86,6 +87,11 @@ class PlaceCells {
     cells_.push_back(copy);
     index = static_cast<int>(cells_.size() - 1);
     return PlaceRecruitment::recruited;
+  }
+
+  /// Cells a and b (< size()) store the same pairs: one is a copy of the other, or both of a third.
+  bool same_place(std::size_t a, std::size_t b) const {
+    return std::equal(cells_[a].begin(), cells_[a].end(), cells_[b].begin(), cells_[b].end());
   }
 
   /// PC^R for every cell on `panorama`; cells beyond size() get 0.

@@ -329,28 +329,41 @@ TEST_CASE("capacity exhaustion is reported and handled: the robot keeps driving 
   NavigatorParameters parameters = scripted_navigator_parameters();
   parameters.network.inhibition.gripper_contexts = gripper_contexts;
   auto scenario = std::make_unique<ScriptedScenario<Small>>(ScriptedScenarioParameters{}, parameters);
+  constexpr int kLaps = 8;
+  constexpr int kLastLaps = 3;
   bool finite = true;
-  for (int lap = 0; lap < 8; ++lap) {
+  int own_steps = 0;       // steps of the last laps the robot drove itself (no interaction)
+  int following = 0;       // of which it followed a couple (a winner)
+  for (int lap = 0; lap < kLaps; ++lap) {
+    const bool last = lap >= kLaps - kLastLaps;
     scenario->run_lap(lap % 2 == 0 ? GripperWidthClass::open : GripperWidthClass::small_object,
                       [&](const Navigator<Small>& navigator) {
-                        const Motion& motion = navigator.state().motion;
-                        finite = finite && std::isfinite(motion.forward_mps) && std::isfinite(motion.turn_radps);
+                        const NavigatorState& state = navigator.state();
+                        finite = finite && std::isfinite(state.motion.forward_mps) &&
+                                 std::isfinite(state.motion.turn_radps);
+                        if (!last || state.interaction) return;
+                        ++own_steps;
+                        following += state.competition.winner != kNone ? 1 : 0;
                       });
   }
   const auto& network = scenario->navigator().network();
   const RecruitmentCounters& counters = scenario->navigator().state().counters;
   CHECK(finite);
   CHECK(network.place_cells.size() == Small::place_cells);
-  CHECK(network.contexts.size() == Small::contexts);
   CHECK(network.landmarks.size() <= Small::landmark_prototypes);
   CHECK(counters.place_cells_full > 0);
+  // The degraded state docs/model.md describes: with no room for a new couple, a refused recruitment releases the
+  // raw winner's place from the gripper context, so couples are left to follow at both widths (without the release
+  // none was, from the third lap on). Measured: a couple on 63 % of the robot's own steps in the last three laps;
+  // Eq. 9 alone, whose full context memory keeps inhibiting, 36 %.
+  REQUIRE(own_steps > 0);
+  INFO("followed a couple on " << following << " of " << own_steps << " own steps");
+  CHECK(following > own_steps / (gripper_contexts ? 2 : 4));
   if (gripper_contexts) {
-    // The degraded state docs/model.md describes: with no room for a new couple, the gripper contexts go on
-    // silencing the couples detected wrong, until none is left to win at either width (from the third lap on) and
-    // nothing more can be judged wrong.
-    CHECK(network.inhibition.gripper_inhibited_count(GripperWidthClass::open) == Small::place_cells);
-    CHECK(network.inhibition.gripper_inhibited_count(GripperWidthClass::small_object) == Small::place_cells);
+    CHECK(network.inhibition.gripper_inhibited_count(GripperWidthClass::open) < Small::place_cells);
+    CHECK(network.inhibition.gripper_inhibited_count(GripperWidthClass::small_object) < Small::place_cells);
   } else {
+    CHECK(network.contexts.size() == Small::contexts);
     CHECK(counters.contexts_full > 0);
   }
   for (std::size_t i = 0; i < network.place_cells.size(); ++i) {

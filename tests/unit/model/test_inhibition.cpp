@@ -96,3 +96,16 @@ TEST_CASE("without gripper contexts, nothing is learned beyond Eq. 9") {
   CHECK(layer.gripper_weight(2, 1) == 0.0F);
   CHECK(layer.update(wrong_layer({}), kNone, false, kSmall)[2] == 0.0F);
 }
+
+TEST_CASE("releasing a place cell from a gripper context leaves the other widths and Eq. 9 alone") {
+  Inhibition layer;
+  layer.update(wrong_layer({2, 3}), 1, true, kSmall);
+  layer.update(wrong_layer({2}), kNone, false, kBig);
+  layer.release_gripper(2, kSmall);
+  CHECK(layer.gripper_weight(2, 1) == 0.0F);
+  CHECK(layer.gripper_weight(3, 1) == 1.0F);
+  CHECK(layer.gripper_weight(2, 2) == 1.0F);
+  CHECK(layer.weight(2, 1) == 1.0F);  // context 1's own inhibition of couple 2 stays
+  CHECK(layer.update(wrong_layer({}), kNone, false, kSmall)[2] == 0.0F);
+  CHECK(layer.update(wrong_layer({}), 1, false, kSmall)[2] == 1.0F);
+}

@@ -41,6 +41,10 @@ TEST_CASE("a copied place cell stores its source's landmarks and answers exactly
   const auto& copy_cell = network->place_cells.cell(static_cast<std::size_t>(copy));
   CHECK(source_cell.size() == Capacity::landmarks_per_place);
   CHECK(std::equal(copy_cell.begin(), copy_cell.end(), source_cell.begin(), source_cell.end()));
+  CHECK(network->place_cells.same_place(2, static_cast<std::size_t>(copy)));
+  CHECK(network->place_cells.same_place(static_cast<std::size_t>(copy), 2));
+  CHECK_FALSE(network->place_cells.same_place(1, static_cast<std::size_t>(copy)));
+  CHECK_FALSE(network->place_cells.same_place(1, 2));
   // At the source's own spot and at every other learned spot the two activities are equal, bit for bit.
   Layer raw{};
   for (std::size_t c = 0; c < kCells; ++c) {
