@@ -13,7 +13,7 @@
 //      the recruitment floor (trajectory learning, the paper's ref [10]), or when the place is known but every
 //      couple on it is inhibited, so that a couple of another place wins (docs/model.md). The context it was
 //      recruited in becomes its home context and forgets its vigilance (the V^PC term of Eq. 10); its inhibitions
-//      are kept (inhibition.hpp). Where the place is known (the raw winner is above the floor) the new couple is put
+//      are kept, and the new couple starts inhibited at the gripper widths it was not taught at (inhibition.hpp). Where the place is known (the raw winner is above the floor) the new couple is put
 //      on the raw winner's place: a copy of its place cell, so the place code the contexts are learned on does not
 //      change under them (docs/model.md, recruitment); elsewhere it gets a new place cell on the current panorama.
 //      When the place-cell memory is full, the gripper context of the current width releases the raw winner's
@@ -236,6 +236,7 @@ class Navigator {
     const auto cell = static_cast<std::size_t>(index);
     const int context = state_.evaluation.context.active;
     network_.couples.add_pending(cell, heading_rad, context);
+    network_.inhibition.recruited(cell, state_.gripper);
     // A copy takes its source's PC^R, history included; a new place cell starts from its recognition now.
     recognition_[cell] = on_known_place ? recognition_[source]
                                         : network_.place_cells.activity_of(cell, panorama_, network_.landmarks);

@@ -21,10 +21,13 @@
 // whenever the gripper is at that width (GS alone, whatever the place or the obstacle), and it keeps every couple
 // detected wrong while it was active, with no reset: a couple wrong with a small object at one spot is not followed
 // with a small object anywhere. The specific contexts of Eq. 4-6 stay as they are; a couple the gripper context
-// silences where it is needed is replaced by a new couple, which starts with no inhibition. The contexts of the
-// paper are specific to one raw winner, and most of the corrections left after teaching began where no context
-// knew the situation: on pick-and-place the gripper contexts took the seeds that learn the task from 28 to 46 of
-// 180 (docs/sil.md, twelfth round). Where no new couple can be recruited (a full place-cell memory), the navigator
+// silences where it is needed is replaced by a new couple. A new couple is known right only at the gripper width
+// it is taught at, so it starts uninhibited there and, with width_specific_couples, inhibited at the other widths:
+// a couple taught on the way to P, gripper open, is not followed away from P with the object before the teacher
+// has shown the way there. The contexts of the paper are specific to one raw winner, and most of the corrections
+// left after teaching began where no context knew the situation: on pick-and-place the gripper contexts took the
+// seeds that learn the task from 28 to 46 of 180, and width-specific couples to 106 (docs/sil.md, twelfth and
+// thirteenth rounds). Where no new couple can be recruited (a full place-cell memory), the navigator
 // releases the raw winner's place from the gripper context of the current width (release_gripper), and the
 // specific contexts choose among its couples again; without that, a full memory ends with every couple silenced.
 
@@ -40,6 +43,10 @@ namespace leash {
 struct InhibitionParameters {
   /// The gripper contexts (w^G, above). Off: the paper's Eq. 9 alone.
   bool gripper_contexts = true;
+  /// With the gripper contexts: a couple is recruited for the gripper width it was taught at, and the gripper
+  /// contexts of the other widths inhibit it from its recruitment on (recruited(), below). Off: a new couple is
+  /// free at every width until it is detected wrong there.
+  bool width_specific_couples = true;
 };
 
 template <class Capacity>
@@ -90,6 +97,15 @@ class InhibitionLayer {
     const auto g = static_cast<std::size_t>(gripper);
     for (std::size_t i = 0; i < kPlaceCells; ++i) count += gripper_weight(i, g) > 0.5F ? 1U : 0U;
     return count;
+  }
+  /// A couple was recruited on place cell i with the gripper at `gripper`: it starts uninhibited at that width and,
+  /// with width_specific_couples, inhibited at the others.
+  void recruited(std::size_t i, GripperWidthClass gripper) {
+    if (!parameters_.gripper_contexts) return;
+    const auto taught = static_cast<std::size_t>(gripper);
+    for (std::size_t g = 0; g < kGripperWidths; ++g) {
+      gripper_weight(i, g) = g != taught && parameters_.width_specific_couples ? 1.0F : 0.0F;
+    }
   }
   /// The gripper context of `gripper` lets place cell i compete again: w^G_ig = 0. For a place where no new couple
   /// can be recruited (docs/model.md, capacities).

@@ -179,7 +179,8 @@ void read_control(const Field& field, ControlConfig& out) {
 void read_controller(const Field& field, ControllerParameters& out) {
   const Mapping controller(field, {"cruise_speed_mps", "turn_gain_radps", "max_turn_rate_radps", "slow_down_range_m",
                                    "stop_range_m", "obstacle_range_m", "place_recruitment_floor", "panorama_weight",
-                                   "gripper_contexts", "joystick_dead_zone", "joystick_turn_rate_radps",
+                                   "gripper_contexts", "width_specific_couples", "joystick_dead_zone",
+                                   "joystick_turn_rate_radps",
                                    "wheel_radius_m", "track_width_m", "max_wheel_speed_radps"});
   HeadingControlParameters& heading = out.navigator.heading;
   optional_within(controller, "cruise_speed_mps", 0.0F, 2.0F, heading.cruise_speed_mps);
@@ -195,6 +196,7 @@ void read_controller(const Field& field, ControllerParameters& out) {
   optional_within(controller, "place_recruitment_floor", 0.0F, 1.0F, out.navigator.place_recruitment_floor);
   optional_within(controller, "panorama_weight", 0.05F, 1.0F, out.navigator.panorama_weight);
   optional_bool(controller, "gripper_contexts", out.navigator.network.inhibition.gripper_contexts);
+  optional_bool(controller, "width_specific_couples", out.navigator.network.inhibition.width_specific_couples);
   optional_within(controller, "joystick_dead_zone", 0.0F, 0.9F, out.teaching.dead_zone);
   optional_within(controller, "joystick_turn_rate_radps", 0.0F, 10.0F, out.teaching.max_turn_rate_radps);
   optional_within(controller, "wheel_radius_m", 0.005F, 0.5F, out.drive.wheel_radius_m);

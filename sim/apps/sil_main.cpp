@@ -5,6 +5,7 @@
 // Teaches the scenario until every object size has gone two rounds without a correction (or --max-rounds),
 // reproduces it for --reproduce rounds, then writes out/result.json and out/run-data.json (plot it with
 // host/plots/leash_plot.py), with the attraction basins (--basins) and a place-field measurement (--place-field).
+// --inhibition paper|gripper|width-specific picks the inhibition model (sim/runner/inhibition_model.hpp).
 // --telemetry publishes every control step and the learning events over DDS (--domain-id, --dds-config;
 // docs/telemetry.md); faster than real time it waits for the publisher rather than drop a sample, and
 // --wait-for-subscribers S lets a recorder started beside it join before the first step.
@@ -17,12 +18,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "sim/apps/sil_telemetry.hpp"
+#include "sim/runner/inhibition_model.hpp"
 #include "sim/runner/probes.hpp"
 #include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"
@@ -35,6 +37,7 @@ using namespace leash::sim;
 struct Options {
   std::string scenario = "pick-and-place";
   std::string world = "sim/worlds/fig4.yaml";
+  std::string inhibition = "width-specific";
   std::uint64_t seed = 1;
   std::string out = "out/sil";
   int max_rounds = 80;
@@ -48,20 +51,6 @@ struct Options {
   leash::telemetry::ParticipantParameters dds;
   double wait_for_subscribers_s = 0.0;
 };
-
-/// Learning ends when the last `clean` rounds of every object kind seen needed no correction.
-bool learned(const std::vector<RoundReport>& rounds, int clean) {
-  std::map<std::string, int> clean_tail;
-  for (const RoundReport& round : rounds) {
-    int& tail = clean_tail[round.object];
-    tail = (round.completed && round.corrections == 0) ? tail + 1 : 0;
-  }
-  if (clean_tail.empty()) return false;
-  for (const auto& [object, tail] : clean_tail) {
-    if (tail < clean) return false;
-  }
-  return true;
-}
 
 void print_round(const char* phase, const RoundReport& round) {
   std::printf("%-12s round %3d  object %-5s  corrections %3u  %-9s  place cells %3zu  contexts %3zu  sim time %8.1f s\n",
@@ -96,6 +85,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"circuit", "pick-and-place"}));
   app.add_option("--world", options.world, "world file (YAML, docs/world-format.md)");
   app.add_option("--seed", options.seed, "seed of every random stream");
+  app.add_option("--inhibition", options.inhibition,
+                 "paper (Eq. 9 alone), gripper (and the gripper contexts) or width-specific (and each new couple "
+                 "inhibited at the gripper widths it was not taught at); docs/model.md")
+      ->check(CLI::IsMember(std::vector<std::string>(kInhibitionModels.begin(), kInhibitionModels.end())));
   app.add_option("--out", options.out, "folder for result.json and run-data.json");
   app.add_option("--max-rounds", options.max_rounds, "give up teaching after this many rounds")->check(CLI::PositiveNumber);
   app.add_option("--clean-rounds", options.clean_rounds, "rounds without correction, per object size, that end the teaching")
@@ -128,6 +121,7 @@ int main(int argc, char** argv) {
 
   SimulationParameters simulation;
   simulation.devices.seed = options.seed;
+  simulation.controller.navigator.network.inhibition = *inhibition_model(options.inhibition);
   SilScenarioParameters parameters;
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
   std::unique_ptr<SilScenario> scenario;
@@ -169,24 +163,25 @@ int main(int argc, char** argv) {
     scenario->set_step_observer(telemetry.get());
   }
 
-  std::printf("leash_sil: %s in %s, seed %llu\n", options.scenario.c_str(), options.world.c_str(),
-              static_cast<unsigned long long>(options.seed));
+  std::printf("leash_sil: %s in %s, seed %llu, inhibition %s\n", options.scenario.c_str(), options.world.c_str(),
+              static_cast<unsigned long long>(options.seed), options.inhibition.c_str());
   RunSummary summary;
   summary.kind = parameters.kind;
   summary.seed = options.seed;
   summary.world_file = options.world;
+  summary.inhibition = options.inhibition;
   const auto wall_start = std::chrono::steady_clock::now();
   auto pace = [&] {
     if (!options.realtime) return;
     std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(scenario->simulation().time_s()));
   };
 
-  while (static_cast<int>(summary.learning.size()) < options.max_rounds && !learned(summary.learning, options.clean_rounds)) {
+  while (static_cast<int>(summary.learning.size()) < options.max_rounds && !teaching_complete(summary.learning, options.clean_rounds)) {
     summary.learning.push_back(scenario->run_round());
     print_round("teaching", summary.learning.back());
     pace();
   }
-  const bool taught = learned(summary.learning, options.clean_rounds);
+  const bool taught = teaching_complete(summary.learning, options.clean_rounds);
   scenario->start_reproduction();
   for (int round = 0; round < options.reproduce; ++round) {
     summary.reproduction.push_back(scenario->run_round());

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 
 namespace leash::sim {
 
@@ -34,6 +35,19 @@ nlohmann::json points_json(const std::vector<FloorPoint>& points) {
 }
 
 }  // namespace
+
+bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds) {
+  std::map<std::string, int> clean_tail;
+  for (const RoundReport& round : rounds) {
+    int& tail = clean_tail[round.object];
+    tail = (round.completed && round.corrections == 0) ? tail + 1 : 0;
+  }
+  if (clean_tail.empty()) return false;
+  for (const auto& [object, tail] : clean_tail) {
+    if (tail < clean_rounds) return false;
+  }
+  return true;
+}
 
 std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds, const std::string& object) {
   int seen = 0;
@@ -74,6 +88,7 @@ nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenari
   return {{"scenario", to_string(summary.kind)},
           {"seed", summary.seed},
           {"world", summary.world_file},
+          {"inhibition", summary.inhibition},
           {"learning_rounds", summary.learning.size()},
           {"learning_curve", curve},
           {"correction_free_after_rounds", free_after},

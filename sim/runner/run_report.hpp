@@ -18,10 +18,14 @@ struct RunSummary {
   ScenarioKind kind = ScenarioKind::pick_and_place;
   std::uint64_t seed = 1;
   std::string world_file;
+  std::string inhibition;  ///< the inhibition model's name (inhibition_model.hpp)
   std::vector<RoundReport> learning;
   std::vector<RoundReport> reproduction;
   double wall_time_s = 0.0;
 };
+
+/// Teaching ends when the last `clean_rounds` rounds of every object kind seen were completed without a correction.
+bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds);
 
 /// Rounds of one object kind ("none", "small", "big") after which none needed a correction: the count of that
 /// kind's rounds up to and including its last corrected one (0: never corrected). nullopt when the kind's last

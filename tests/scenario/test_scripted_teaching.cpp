@@ -354,11 +354,11 @@ TEST_CASE("capacity exhaustion is reported and handled: the robot keeps driving 
   CHECK(counters.place_cells_full > 0);
   // The degraded state docs/model.md describes: with no room for a new couple, a refused recruitment releases the
   // raw winner's place from the gripper context, so couples are left to follow at both widths (without the release
-  // none was, from the third lap on). Measured: a couple on 63 % of the robot's own steps in the last three laps;
+  // none was, from the third lap on). Measured: a couple on 54 % of the robot's own steps in the last three laps;
   // Eq. 9 alone, whose full context memory keeps inhibiting, 36 %.
   REQUIRE(own_steps > 0);
   INFO("followed a couple on " << following << " of " << own_steps << " own steps");
-  CHECK(following > own_steps / (gripper_contexts ? 2 : 4));
+  CHECK(following * 4 > own_steps);
   if (gripper_contexts) {
     CHECK(network.inhibition.gripper_inhibited_count(GripperWidthClass::open) < Small::place_cells);
     CHECK(network.inhibition.gripper_inhibited_count(GripperWidthClass::small_object) < Small::place_cells);

@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "sim/runner/inhibition_model.hpp"
+#include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"
 #include "sim/world/world_file.hpp"
 
@@ -18,9 +20,10 @@ WorldDescription fig4_world() {
   return world.world();
 }
 
-std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed) {
+std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed, const char* inhibition = "width-specific") {
   SimulationParameters simulation;
   simulation.devices.seed = seed;
+  simulation.controller.navigator.network.inhibition = inhibition_model(inhibition).value();
   SilScenarioParameters parameters;
   parameters.kind = kind;
   return std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
@@ -71,11 +74,36 @@ TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and co
   CHECK(run->simulation().controller().navigator().network().place_cells.size() > 0);
 }
 
-// Not yet the issue's "learned, then reproduced without a correction" (docs/sil.md), but the learning itself: over
-// 40 rounds, seeds 1-40 needed 0-33 % (median 4 %) as many corrections in rounds 31-40 as in rounds 1-10, 38 of
-// them at most a fifth (seed 1: 1 against 27).
-TEST_CASE("pick-and-place is being learned: rounds 31-40 need at most a fifth of the corrections of rounds 1-10") {
+// The issue's test, on the default seed: taught (two clean rounds per object size) within 40 rounds, then ten
+// rounds reproduced without a correction. Not every seed does it: 106 of seeds 1-180 do (docs/sil.md); seed 1 is
+// taught in 8 rounds.
+TEST_CASE("pick-and-place is learned, then 10 consecutive rounds are reproduced with zero corrections") {
   auto run = scenario(ScenarioKind::pick_and_place, 1);
+  std::vector<RoundReport> teaching;
+  while (teaching.size() < 40 && !teaching_complete(teaching, 2)) {
+    teaching.push_back(run->run_round());
+    CHECK(teaching.back().completed);
+  }
+  REQUIRE(teaching_complete(teaching, 2));
+  CHECK(teaching.front().corrections > 3);  // there was something to learn
+  run->start_reproduction();
+  std::uint32_t reproduction_corrections = 0;
+  for (int round = 0; round < 10; ++round) {
+    const RoundReport report = run->run_round();
+    CHECK(report.completed);
+    reproduction_corrections += report.corrections;
+  }
+  CAPTURE(teaching.size());
+  CHECK(reproduction_corrections == 0);
+}
+
+// The paper's own model (Eq. 9 alone, the specific contexts) on the same task: not learned to that standard, but
+// learning, through contexts. Over 40 rounds, seeds 1-40 needed 0-24 % (median 4 %) as many corrections in rounds
+// 31-40 as in rounds 1-10, 39 of them at most a fifth (seed 1: 3 against 34).
+// (No colon in the name: Catch2 2.13 indents a wrapped name at its colon, and loops forever on a long enough tail.)
+TEST_CASE("with the paper's inhibition alone, pick-and-place is learned through contexts, rounds 31-40 needing at "
+          "most a fifth of the corrections of rounds 1-10") {
+  auto run = scenario(ScenarioKind::pick_and_place, 1, "paper");
   std::uint32_t first_ten = 0;
   std::uint32_t fourth_ten = 0;
   for (int round = 1; round <= 40; ++round) {
@@ -87,4 +115,5 @@ TEST_CASE("pick-and-place is being learned: rounds 31-40 need at most a fifth of
   CAPTURE(first_ten, fourth_ten);
   CHECK(first_ten > 20);  // there was something to learn
   CHECK(fourth_ten * 5 <= first_ten);
+  CHECK(run->simulation().controller().navigator().network().contexts.size() > 3);
 }

@@ -18,7 +18,9 @@ constexpr GripperWidthClass kOpen = GripperWidthClass::open;
 constexpr GripperWidthClass kSmall = GripperWidthClass::small_object;
 constexpr GripperWidthClass kBig = GripperWidthClass::big_object;
 /// The paper's Eq. 9 alone.
-Inhibition paper_layer() { return Inhibition(InhibitionParameters{.gripper_contexts = false}); }
+Inhibition paper_layer() {
+  return Inhibition(InhibitionParameters{.gripper_contexts = false, .width_specific_couples = false});
+}
 }  // namespace
 
 TEST_CASE("Eq. 9: W inhibits directly and is associated with the active context") {
@@ -108,4 +110,28 @@ TEST_CASE("releasing a place cell from a gripper context leaves the other widths
   CHECK(layer.weight(2, 1) == 1.0F);  // context 1's own inhibition of couple 2 stays
   CHECK(layer.update(wrong_layer({}), kNone, false, kSmall)[2] == 0.0F);
   CHECK(layer.update(wrong_layer({}), 1, false, kSmall)[2] == 1.0F);
+}
+
+TEST_CASE("a new couple starts free at the gripper width it is taught at, inhibited at the others") {
+  Inhibition layer;
+  layer.update(wrong_layer({4}), kNone, true, kOpen);  // what place cell 4 held before: reset by the recruitment
+  layer.recruited(4, kSmall);
+  CHECK(layer.gripper_weight(4, 0) == 1.0F);
+  CHECK(layer.gripper_weight(4, 1) == 0.0F);
+  CHECK(layer.gripper_weight(4, 2) == 1.0F);
+  CHECK(layer.update(wrong_layer({}), kNone, false, kSmall)[4] == 0.0F);
+  CHECK(layer.update(wrong_layer({}), 3, false, kBig)[4] == 1.0F);
+  CHECK(layer.gripper_weight(5, 0) == 0.0F);  // no other couple
+
+  SECTION("without width-specific couples, a new couple is free at every width") {
+    Inhibition general(InhibitionParameters{.gripper_contexts = true, .width_specific_couples = false});
+    general.update(wrong_layer({4}), kNone, true, kOpen);
+    general.recruited(4, kSmall);
+    for (std::size_t g = 0; g < Inhibition::kGripperWidths; ++g) CHECK(general.gripper_weight(4, g) == 0.0F);
+  }
+  SECTION("with Eq. 9 alone, a recruitment leaves the gripper weights at zero") {
+    Inhibition paper = paper_layer();
+    paper.recruited(4, kSmall);
+    CHECK(paper.update(wrong_layer({}), kNone, false, kOpen)[4] == 0.0F);
+  }
 }

@@ -67,6 +67,7 @@ TEST_CASE("Keys left out keep their documented defaults") {
   CHECK(load.config.controller.navigator.place_recruitment_floor == 0.4F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.5F);
   CHECK(load.config.controller.navigator.network.inhibition.gripper_contexts);
+  CHECK(load.config.controller.navigator.network.inhibition.width_specific_couples);
   CHECK(load.config.controller.teaching.dead_zone == 0.15F);
 }
 
@@ -77,6 +78,7 @@ TEST_CASE("Tuned controller parameters reach the controller's parameter structs"
   track_width_m: 0.3
   panorama_weight: 0.7
   gripper_contexts: false
+  width_specific_couples: false
 control:
   rate_hz: 50
   teaching: true
@@ -93,6 +95,7 @@ telemetry:
   CHECK(load.config.controller.drive.track_width_m == 0.3F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.7F);
   CHECK_FALSE(load.config.controller.navigator.network.inhibition.gripper_contexts);
+  CHECK_FALSE(load.config.controller.navigator.network.inhibition.width_specific_couples);
   CHECK(load.config.control.rate_hz == 50.0);
   CHECK(load.config.control.teaching);
   CHECK(load.config.telemetry.enabled);
