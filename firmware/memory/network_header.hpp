@@ -4,7 +4,7 @@
 //
 //   offset  size  field
 //        0     8  magic "LEASHNET"
-//        8     4  format version (2; version 1 files are read too)
+//        8     4  format version (3; versions 1 and 2 are read too)
 //       12     4  size of the whole file in bytes, CRC included
 //       16     4  capacity: place cells
 //       20     4  capacity: landmark prototypes

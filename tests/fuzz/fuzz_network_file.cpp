@@ -6,9 +6,10 @@
 // at size_mismatch or bad_crc, short of the payload walk (30 s from the seeds: 595 coverage features with the CRC
 // sealed alone, 704 with both). tests/unit/memory covers those two checks.
 //
-// Checked on each input: a file decode() accepts re-encodes to exactly its bytes, and a file it refuses leaves the
-// network it was loaded into exactly as it was (it starts as the reference network, not empty, so that a partial
-// load would show). A violation aborts, so libFuzzer records the input as a crash.
+// Checked on each input: a file decode() accepts re-encodes to exactly its bytes (an older version: to a current
+// file that decodes to the same network), and a file it refuses leaves the network it was loaded into exactly as it
+// was (it starts as the reference network, not empty, so that a partial load would show). A violation aborts, so
+// libFuzzer records the input as a crash.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -55,7 +56,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const leash::DecodeStatus status = leash::decode(std::span<const std::uint8_t>(file), network);
   require(status == leash::validate<leash::fuzz::FuzzCapacity>(file), "validate() and decode() disagree");
   if (status == leash::DecodeStatus::ok) {
-    require(leash::fuzz::file_of(network) == file, "an accepted file does not re-encode to its own bytes");
+    const std::vector<std::uint8_t> encoded = leash::fuzz::file_of(network);
+    const auto version = leash::load_le<std::uint32_t>(std::span<const std::uint8_t>(file),
+                                                       leash::network_format::kVersionOffset);
+    if (version == leash::network_format::kVersion) {
+      require(encoded == file, "an accepted file does not re-encode to its own bytes");
+    } else {
+      // An older version loads with the newer fields at their defaults and is saved as the current version.
+      FuzzNetwork upgraded = reference();
+      require(leash::decode(std::span<const std::uint8_t>(encoded), upgraded) == leash::DecodeStatus::ok &&
+                  leash::fuzz::file_of(upgraded) == encoded,
+              "an accepted older file does not upgrade to a current file of the same network");
+    }
   } else {
     require(leash::fuzz::file_of(network) == reference_file(), "a refused file changed the network");
   }
