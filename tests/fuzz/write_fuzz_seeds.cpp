@@ -2,7 +2,8 @@
 //   <folder>/can/      every CAN message's typical frame (tests/support/can_messages.hpp), at the default node ids
 //                      and at node 63, in the input layout of fuzz_frame_input.hpp; every decoder target reads them
 //                      all, so it starts from its own valid frames and from its neighbours'
-//   <folder>/network/  the reference network's file and an empty network's (network_file_reference.hpp)
+//   <folder>/network/  the reference network's file, as versions 1 and 2 too, and an empty network's
+//                      (network_file_reference.hpp)
 // Usage: write_fuzz_seeds <folder>. Exit status 1 when a seed does not encode or cannot be written.
 #include <cstdint>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "hal/can/codec/node_ids.hpp"
 #include "tests/fuzz/fuzz_frame_input.hpp"
 #include "tests/fuzz/network_file_reference.hpp"
+#include "tests/support/older_network_file.hpp"
 #include "tests/support/can_messages.hpp"
 
 namespace {
@@ -61,7 +63,9 @@ bool write_network_seeds(const fs::path& folder) {
     std::fprintf(stderr, "write_fuzz_seeds: the reference or the empty network does not encode\n");
     return false;
   }
-  return write_file(folder / "reference", reference) && write_file(folder / "empty", empty);
+  return write_file(folder / "reference", reference) && write_file(folder / "empty", empty) &&
+         write_file(folder / "reference-v1", leash::test::older_network_file(reference, 1)) &&
+         write_file(folder / "reference-v2", leash::test::older_network_file(reference, 2));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "firmware/memory/crc32.hpp"
 #include "firmware/memory/network_codec.hpp"
+#include "tests/support/older_network_file.hpp"
 #include "tests/support/small_capacity.hpp"
 #include "tests/unit/memory/network_fixture.hpp"
 
@@ -21,31 +22,6 @@ using Small = Network<SmallCapacity>;
 namespace {
 const NetworkRecipe kRecipeA{6, 12, 3, 1};
 const NetworkRecipe kRecipeB{5, 10, 4, 2};
-
-/// The file of an older `version` (1 or 2) for the network the current file `bytes` holds: the same bytes without
-/// each couple's gripper-context inhibitions (versions 1 and 2) and home context (version 1).
-std::vector<std::uint8_t> as_version(const std::vector<std::uint8_t>& bytes, std::uint32_t version) {
-  using namespace network_format;
-  const std::span<const std::uint8_t> view(bytes);
-  const std::uint32_t prototypes = load_le<std::uint32_t>(view, kPrototypeCountOffset);
-  const std::uint32_t cells = load_le<std::uint32_t>(view, kPlaceCellCountOffset);
-  std::vector<std::uint8_t> older(bytes.begin(), bytes.begin() + kHeaderBytes + prototypes * kPrototypeBytes);
-  std::size_t offset = older.size();
-  for (std::uint32_t i = 0; i < cells; ++i) {
-    const std::size_t landmarks = load_le<std::uint16_t>(view, offset);
-    const std::size_t kept_bytes = kLandmarkCountBytes + landmarks * kStoredLandmarkBytes + kFloatBytes +
-                                   (version >= kHomeContextVersion ? kHomeContextBytes : 0U);
-    older.insert(older.end(), bytes.begin() + static_cast<std::ptrdiff_t>(offset),
-                 bytes.begin() + static_cast<std::ptrdiff_t>(offset + kept_bytes));
-    offset += kLandmarkCountBytes + landmarks * kStoredLandmarkBytes + kFloatBytes + kHomeContextBytes +
-              kGripperInhibitionBytes;
-  }
-  older.insert(older.end(), bytes.begin() + static_cast<std::ptrdiff_t>(offset), bytes.end());
-  overwrite(older, kVersionOffset, version);
-  overwrite(older, kSizeOffset, static_cast<std::uint32_t>(older.size()));
-  reseal(older);
-  return older;
-}
 
 /// How many couples of `network` some gripper context inhibits.
 std::size_t couples_with_gripper_inhibition(const Small& network) {
@@ -112,7 +88,7 @@ TEST_CASE("A version 2 file loads with every learned field, its couples without 
   Small original;
   learn(original, kRecipeA);
   REQUIRE(couples_with_gripper_inhibition(original) > 0);  // which version 2 cannot hold
-  const std::vector<std::uint8_t> version2 = as_version(encode_to_bytes(original), 2);
+  const std::vector<std::uint8_t> version2 = older_network_file(encode_to_bytes(original), 2);
   CHECK(version2.size() ==
         encoded_size(original) - kRecipeA.place_cells * network_format::kGripperInhibitionBytes);
   Small loaded;
@@ -124,7 +100,7 @@ TEST_CASE("A version 2 file loads with every learned field, its couples without 
 TEST_CASE("A version 1 file loads with every learned field, its couples without a home context") {
   Small original;
   learn(original, kRecipeA);
-  const std::vector<std::uint8_t> version1 = as_version(encode_to_bytes(original), 1);
+  const std::vector<std::uint8_t> version1 = older_network_file(encode_to_bytes(original), 1);
   CHECK(version1.size() == encoded_size(original) - kRecipeA.place_cells * (network_format::kHomeContextBytes +
                                                                             network_format::kGripperInhibitionBytes));
   Small loaded;
