@@ -13,9 +13,10 @@
 //      the recruitment floor (trajectory learning, the paper's ref [10]), or when the place is known but every
 //      couple on it is inhibited, so that a couple of another place wins (docs/model.md). The context it was
 //      recruited in becomes its home context and forgets its vigilance (the V^PC term of Eq. 10); its inhibitions
-//      are kept, and the new couple starts inhibited at the gripper widths it was not taught at (inhibition.hpp). Where the place is known (the raw winner is above the floor) the new couple is put
-//      on the raw winner's place: a copy of its place cell, so the place code the contexts are learned on does not
-//      change under them (docs/model.md, recruitment); elsewhere it gets a new place cell on the current panorama.
+//      are kept, and the new couple starts inhibited at the gripper widths it was not taught at (inhibition.hpp).
+//      Where the place is known (the raw winner is above the floor) the new couple is put on the raw winner's
+//      place: a copy of its place cell, so the place code the contexts are learned on does not change under them
+//      (docs/model.md, recruitment); elsewhere it gets a new place cell on the current panorama.
 //      When the place-cell memory is full, the gripper context of the current width releases the raw winner's
 //      place instead (inhibition.hpp), so its old couples compete again;
 //   5. couples recruited in this interaction follow the heading, and keep it when the interaction ends;

@@ -176,7 +176,8 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(scenario->simulation().time_s()));
   };
 
-  while (static_cast<int>(summary.learning.size()) < options.max_rounds && !teaching_complete(summary.learning, options.clean_rounds)) {
+  while (static_cast<int>(summary.learning.size()) < options.max_rounds &&
+         !teaching_complete(summary.learning, options.clean_rounds)) {
     summary.learning.push_back(scenario->run_round());
     print_round("teaching", summary.learning.back());
     pace();

@@ -19,7 +19,7 @@ inline constexpr std::array<std::string_view, 3> kInhibitionModels{"paper", "gri
 inline std::optional<InhibitionParameters> inhibition_model(std::string_view name) {
   if (name == "paper") return InhibitionParameters{.gripper_contexts = false, .width_specific_couples = false};
   if (name == "gripper") return InhibitionParameters{.gripper_contexts = true, .width_specific_couples = false};
-  if (name == "width-specific") return InhibitionParameters{.gripper_contexts = true, .width_specific_couples = true};
+  if (name == "width-specific") return InhibitionParameters{};  // the controller's defaults
   return std::nullopt;
 }
 

@@ -20,10 +20,11 @@ WorldDescription fig4_world() {
   return world.world();
 }
 
-std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed, const char* inhibition = "width-specific") {
+std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed,
+                                      const leash::InhibitionParameters& inhibition = {}) {
   SimulationParameters simulation;
   simulation.devices.seed = seed;
-  simulation.controller.navigator.network.inhibition = inhibition_model(inhibition).value();
+  simulation.controller.navigator.network.inhibition = inhibition;
   SilScenarioParameters parameters;
   parameters.kind = kind;
   return std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
@@ -103,7 +104,7 @@ TEST_CASE("pick-and-place is learned, then 10 consecutive rounds are reproduced 
 // (No colon in the name: Catch2 2.13 indents a wrapped name at its colon, and loops forever on a long enough tail.)
 TEST_CASE("with the paper's inhibition alone, pick-and-place is learned through contexts, rounds 31-40 needing at "
           "most a fifth of the corrections of rounds 1-10") {
-  auto run = scenario(ScenarioKind::pick_and_place, 1, "paper");
+  auto run = scenario(ScenarioKind::pick_and_place, 1, inhibition_model("paper").value());
   std::uint32_t first_ten = 0;
   std::uint32_t fourth_ten = 0;
   for (int round = 1; round <= 40; ++round) {
