@@ -26,6 +26,13 @@ class SplitMix64 {
     return low + static_cast<int>(offset);
   }
 
+  /// A real in [low, high) (`high` itself only by rounding); `low` <= `high`. The top 53 bits fill a double's
+  /// mantissa exactly, so the only rounding is IEEE's in the scaling, the same with every compiler.
+  double uniform(double low, double high) {
+    const double unit = static_cast<double>(next() >> 11U) * 0x1.0p-53;
+    return low + (high - low) * unit;
+  }
+
  private:
   std::uint64_t state_;
 };
