@@ -49,6 +49,8 @@ LEARNING_GRAY = "0.78"
 CORRECTION_COLOUR = "crimson"
 REPRODUCTION_GRAY = "0.35"
 BASIN_GRAY = "0.45"
+BASIN_REACHED_COLOUR = "tab:green"
+BASIN_MISSED_COLOUR = "tab:red"
 PLACE_CELL_COLORMAP = "turbo"
 
 
@@ -183,6 +185,20 @@ class PlaceField:
 
 
 @dataclass(frozen=True)
+class BasinTrajectory:
+    points_m: np.ndarray       # (n, 2), the first point is the start
+    first_block: str           # the first block it arrived at, "" for none
+    reached_target: bool
+
+
+@dataclass(frozen=True)
+class BasinMap:
+    target_block: str          # "" when the scenario has no goal block
+    coverage: float | None     # share of the starts that reached the target first
+    trajectories: list[BasinTrajectory]
+
+
+@dataclass(frozen=True)
 class RunData:
     scenario: str
     seed: int
@@ -191,7 +207,7 @@ class RunData:
     contexts: list[Context]
     learning_xy_m: np.ndarray
     reproduction_xy_m: np.ndarray
-    basins_xy_m: dict[str, list[np.ndarray]] | None  # keyed by gripper state: open, small, big
+    basins: dict[str, BasinMap] | None  # keyed by gripper state: open, small, big
     place_field: PlaceField | None
     corrections: list[Correction] | None
 
@@ -257,16 +273,28 @@ def _context(node: _Node, place_cell_indices: set[int]) -> Context:
     )
 
 
-def _basins(node: _Node) -> dict[str, list[np.ndarray]]:
+def _basin_trajectory(node: _Node) -> BasinTrajectory:
+    points_node = node.key("points")
+    points = points_node.points_m()
+    if len(points) == 0:
+        raise points_node.fail("expected at least one point (the start)")
+    reached_node = node.key("reached_target")
+    if not isinstance(reached_node.value, bool):
+        raise reached_node.fail("expected true or false")
+    return BasinTrajectory(points_m=points, first_block=node.key("first_block").string(),
+                           reached_target=reached_node.value)
+
+
+def _basins(node: _Node) -> dict[str, BasinMap]:
     basins = {}
     for state, _ in BASIN_PANELS:
-        polylines = []
-        for polyline in node.key(state).items():
-            points = polyline.points_m()
-            if len(points) == 0:
-                raise polyline.fail("expected at least one point (the start)")
-            polylines.append(points)
-        basins[state] = polylines
+        map_node = node.key(state)
+        coverage_node = map_node.key("coverage")
+        coverage = None if coverage_node.value is None else coverage_node.number()
+        if coverage is not None and not 0.0 <= coverage <= 1.0:
+            raise coverage_node.fail("expected a share in [0, 1] or null")
+        basins[state] = BasinMap(target_block=map_node.key("target_block").string(), coverage=coverage,
+                                 trajectories=[_basin_trajectory(item) for item in map_node.key("trajectories").items()])
     return basins
 
 
@@ -347,7 +375,7 @@ def parse_run_data(document: object) -> RunData:
         contexts=contexts,
         learning_xy_m=learning_xy_m,
         reproduction_xy_m=reproduction_xy_m,
-        basins_xy_m=_basins(basins) if basins is not None else None,
+        basins=_basins(basins) if basins is not None else None,
         place_field=_place_field(place_field) if place_field is not None else None,
         corrections=_corrections(corrections) if corrections is not None else None,
     )
@@ -525,20 +553,32 @@ def map_figure(run: RunData, include_learning: bool, title: str) -> Figure:
     return fig
 
 
+def _start_colour(basin: BasinMap, trajectory: BasinTrajectory) -> str:
+    if not basin.target_block:
+        return "white"
+    return BASIN_REACHED_COLOUR if trajectory.reached_target else BASIN_MISSED_COLOUR
+
+
 def basins_figure(run: RunData) -> Figure:
-    """Fig. 7: after learning, one map per gripper state of the trajectories from a set of start positions."""
+    """Fig. 7: after learning, one map per gripper state of the trajectories from a set of start positions, each
+    start coloured by whether the first block it reached was the one the task wants in that gripper state."""
     fig = Figure(figsize=(15.0, 5.6), dpi=DPI, layout="constrained")
     axes = fig.subplots(1, len(BASIN_PANELS))
     for ax, (state, panel_title) in zip(axes, BASIN_PANELS):
         draw_world(ax, run.world)
-        polylines = run.basins_xy_m[state]
-        for points_m in polylines:
+        basin = run.basins[state]
+        for trajectory in basin.trajectories:
+            points_m = trajectory.points_m
             ax.plot(points_m[:, 0], points_m[:, 1], color=BASIN_GRAY, linewidth=0.8, zorder=1)
-        starts_m = np.array([points_m[0] for points_m in polylines]).reshape(-1, 2)
-        ax.scatter(starts_m[:, 0], starts_m[:, 1], s=14, facecolors="white", edgecolors="black", linewidths=0.7,
-                   zorder=2)
-        ax.set_title(f"{panel_title} ({len(polylines)} starts)")
-    fig.suptitle(f"Attraction basins by gripper state (open circles: start positions): {run.scenario}, seed {run.seed}")
+            ax.scatter(points_m[0, 0], points_m[0, 1], s=22, facecolors=_start_colour(basin, trajectory),
+                       edgecolors="black", linewidths=0.7, zorder=2)
+        if basin.target_block and basin.coverage is not None:
+            reached = sum(trajectory.reached_target for trajectory in basin.trajectories)
+            ax.set_title(f"{panel_title}: {reached} of {len(basin.trajectories)} starts reach {basin.target_block}")
+        else:
+            ax.set_title(f"{panel_title} ({len(basin.trajectories)} starts)")
+    fig.suptitle("Attraction basins by gripper state (start positions: green reached the right block first, red did "
+                 f"not): {run.scenario}, seed {run.seed}")
     return fig
 
 
@@ -566,7 +606,7 @@ def figures_for(run: RunData) -> dict[str, Figure]:
         "fig5_learning.png": map_figure(run, include_learning=True, title="Learning and reproduction (Fig. 5)"),
         "fig6_reproduction.png": map_figure(run, include_learning=False, title="Reproduction (Fig. 6)"),
     }
-    if run.basins_xy_m is not None:
+    if run.basins is not None:
         figures["fig7_basins.png"] = basins_figure(run)
     if run.place_field is not None:
         figures["place_field.png"] = place_field_figure(run)

@@ -6,6 +6,8 @@
 // reproduces it for --reproduce rounds, then writes out/result.json and out/run-data.json (plot it with
 // host/plots/leash_plot.py), with the attraction basins (--basins) and a place-field measurement (--place-field).
 // --inhibition paper|gripper|width-specific picks the inhibition model (sim/runner/inhibition_model.hpp).
+// --teacher scripted|varied: the scripted teacher (0.6 rad, 1 s), or one drawing each correction's threshold and
+// reaction time from a human's ranges, its hand trembling a little, from the run's seed (docs/sil.md).
 // --telemetry publishes every control step and the learning events over DDS (--domain-id, --dds-config;
 // docs/telemetry.md); faster than real time it waits for the publisher rather than drop a sample, and
 // --wait-for-subscribers S lets a recorder started beside it join before the first step.
@@ -13,12 +15,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,6 +42,7 @@ struct Options {
   std::string scenario = "pick-and-place";
   std::string world = "sim/worlds/fig4.yaml";
   std::string inhibition = "width-specific";
+  std::string teacher = "scripted";
   std::uint64_t seed = 1;
   std::string out = "out/sil";
   int max_rounds = 80;
@@ -53,10 +58,25 @@ struct Options {
 };
 
 void print_round(const char* phase, const RoundReport& round) {
-  std::printf("%-12s round %3d  object %-5s  corrections %3u  %-9s  place cells %3zu  contexts %3zu  sim time %8.1f s\n",
-              phase, round.round, round.object.c_str(), round.corrections, round.completed ? "" : "TIMEOUT",
-              round.place_cells, round.contexts, round.sim_time_s);
+  std::printf("%-12s round %3d  object %-5s  corrections %3u  collisions %2u  %-9s  place cells %3zu  contexts %3zu  "
+              "sim time %8.1f s\n",
+              phase, round.round, round.object.c_str(), round.corrections, round.collisions,
+              round.completed ? "" : "TIMEOUT", round.place_cells, round.contexts, round.sim_time_s);
   std::fflush(stdout);
+}
+
+/// Per gripper state, how many of the grid's starts first reached the block the task wants there.
+void print_basin_coverage(const BasinMaps& basins) {
+  constexpr std::array<const char*, 3> kStates{"open", "small", "big"};
+  for (std::size_t state = 0; state < basins.size(); ++state) {
+    if (basins[state].target_block.empty()) continue;
+    const BasinCoverage coverage = basin_coverage(basins[state]);
+    std::printf("basin %-5s -> %s: %zu of %zu starts\n", kStates[state], basins[state].target_block.c_str(),
+                coverage.reached, coverage.starts);
+  }
+  if (const BasinCoverage overall = basin_coverage(basins); overall.share) {
+    std::printf("basin coverage: %.0f %% of the starts reach the right block first\n", 100.0F * *overall.share);
+  }
 }
 
 /// The place cell recruited farthest from walls and blocks: its field is not cut by the room.
@@ -89,6 +109,10 @@ int main(int argc, char** argv) {
                  "paper (Eq. 9 alone), gripper (and the gripper contexts) or width-specific (and each new couple "
                  "inhibited at the gripper widths it was not taught at); docs/model.md")
       ->check(CLI::IsMember(std::vector<std::string>(kInhibitionModels.begin(), kInhibitionModels.end())));
+  app.add_option("--teacher", options.teacher,
+                 "scripted (the same threshold and reaction time every correction) or varied (drawn per correction, "
+                 "as a human's; docs/sil.md)")
+      ->check(CLI::IsMember({"scripted", "varied"}));
   app.add_option("--out", options.out, "folder for result.json and run-data.json");
   app.add_option("--max-rounds", options.max_rounds, "give up teaching after this many rounds")->check(CLI::PositiveNumber);
   app.add_option("--clean-rounds", options.clean_rounds, "rounds without correction, per object size, that end the teaching")
@@ -123,6 +147,7 @@ int main(int argc, char** argv) {
   simulation.devices.seed = options.seed;
   simulation.controller.navigator.network.inhibition = *inhibition_model(options.inhibition);
   SilScenarioParameters parameters;
+  if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
   std::unique_ptr<SilScenario> scenario;
   try {
@@ -170,6 +195,7 @@ int main(int argc, char** argv) {
   summary.seed = options.seed;
   summary.world_file = options.world;
   summary.inhibition = options.inhibition;
+  summary.teacher = options.teacher;
   const auto wall_start = std::chrono::steady_clock::now();
   auto pace = [&] {
     if (!options.realtime) return;
@@ -182,7 +208,7 @@ int main(int argc, char** argv) {
     print_round("teaching", summary.learning.back());
     pace();
   }
-  const bool taught = teaching_complete(summary.learning, options.clean_rounds);
+  summary.taught = teaching_complete(summary.learning, options.clean_rounds);
   scenario->start_reproduction();
   for (int round = 0; round < options.reproduce; ++round) {
     summary.reproduction.push_back(scenario->run_round());
@@ -202,7 +228,16 @@ int main(int argc, char** argv) {
   std::unique_ptr<BasinMaps> basins;
   if (options.basins) {
     std::printf("tracing attraction basins...\n");
-    basins = std::make_unique<BasinMaps>(trace_attraction_basins(world.world(), simulation, learned_network));
+    BasinParameters basin_parameters;
+    if (parameters.kind == ScenarioKind::circuit) {
+      basin_parameters.target_blocks = {};
+    } else {
+      const PickAndPlaceParameters& task = parameters.pick_and_place;
+      basin_parameters.target_blocks = {task.pick_block, task.small_drop_block, task.big_drop_block};
+    }
+    basins = std::make_unique<BasinMaps>(
+        trace_attraction_basins(world.world(), simulation, learned_network, basin_parameters));
+    print_basin_coverage(*basins);
   }
   std::unique_ptr<PlaceField> field;
   if (options.place_field) {
@@ -218,7 +253,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  const nlohmann::json result = result_json(summary, *scenario);
+  const nlohmann::json result = result_json(summary, *scenario, basins.get());
   std::string failure;
   const std::string result_path = options.out + "/result.json";
   const std::string data_path = options.out + "/run-data.json";
@@ -227,15 +262,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "leash_sil: %s\n", failure.c_str());
     return 2;
   }
-  std::uint32_t reproduction_corrections = 0;
-  for (const RoundReport& round : summary.reproduction) reproduction_corrections += round.corrections;
+  const std::uint32_t reproduction_corrections = total(summary.reproduction, &RoundReport::corrections);
   // Learned means taught (clean rounds for every object size) and then reproduced without a correction; a robot
   // that met the teaching end but needed corrections in reproduction has not learned the task.
-  const bool learned_task = taught && reproduction_corrections == 0;
+  const bool learned_task = summary.taught && reproduction_corrections == 0;
   std::printf("\n%s: %s %zu rounds, then %zu reproduction rounds with %u corrections\n",
-              learned_task ? "LEARNED" : "NOT LEARNED", taught ? "taught in" : "not taught after",
+              learned_task ? "LEARNED" : "NOT LEARNED", summary.taught ? "taught in" : "not taught after",
               summary.learning.size(), summary.reproduction.size(), reproduction_corrections);
   std::printf("correction-free after rounds: %s\n", result["correction_free_after_rounds"].dump().c_str());
+  std::printf("collisions with walls or blocks: %u teaching, %u reproducing\n",
+              total(summary.learning, &RoundReport::collisions), total(summary.reproduction, &RoundReport::collisions));
   std::printf("sim %.1f s in %.1f s wall: %.1fx real time\n", result["sim_time_s"].get<double>(), summary.wall_time_s,
               result["real_time_factor"].get<double>());
   std::printf("wrote %s and %s\n", result_path.c_str(), data_path.c_str());

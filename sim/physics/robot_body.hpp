@@ -48,6 +48,8 @@ class RobotBody {
   const WheelState& wheels() const { return wheels_; }
 
   const RobotBodyParameters& parameters() const { return parameters_; }
+  /// The body as Bullet knows it, to tell its contacts from the scene's own (walls overlap at the corners).
+  const btCollisionObject& collision_object() const { return *body_; }
 
  private:
   RobotBodyParameters parameters_;

@@ -43,13 +43,72 @@ bool free_spot(const WorldDescription& world, float x_m, float y_m, float wall_c
   return true;
 }
 
+/// Follows which block a basin trajectory arrives at first (BasinTrajectory::first_block).
+class FirstArrival {
+ public:
+  FirstArrival(const WorldDescription& world, float reach_m, const FloorPoint& start) : world_(world), reach_m_(reach_m) {
+    for (const Block& block : world.blocks) left_.push_back(!within_reach(block, start));
+  }
+
+  /// The robot is at `point`: records the first block it arrives at, once it has left that block's reach.
+  void observe(const FloorPoint& point) {
+    if (!first_.empty()) return;
+    for (std::size_t b = 0; b < world_.blocks.size(); ++b) {
+      const bool near = within_reach(world_.blocks[b], point);
+      if (near && left_[b]) {
+        first_ = world_.blocks[b].name;
+        return;
+      }
+      if (!near) left_[b] = true;
+    }
+  }
+
+  const std::string& first_block() const { return first_; }
+
+ private:
+  bool within_reach(const Block& block, const FloorPoint& point) const {
+    return std::hypot(block.x_m - point.x_m, block.y_m - point.y_m) < reach_m_;
+  }
+
+  const WorldDescription& world_;
+  float reach_m_;
+  std::vector<bool> left_;  ///< per block: the robot has been out of its reach
+  std::string first_;
+};
+
 }  // namespace
+
+BasinCoverage basin_coverage(const BasinMap& map) {
+  BasinCoverage coverage;
+  for (const BasinTrajectory& trajectory : map.trajectories) coverage.reached += trajectory.reached_target ? 1U : 0U;
+  coverage.starts = map.trajectories.size();
+  if (!map.target_block.empty() && coverage.starts > 0) {
+    coverage.share = static_cast<float>(coverage.reached) / static_cast<float>(coverage.starts);
+  }
+  return coverage;
+}
+
+BasinCoverage basin_coverage(const BasinMaps& maps) {
+  BasinCoverage coverage;
+  bool every_map_has_a_target = true;
+  for (const BasinMap& map : maps) {
+    const BasinCoverage one = basin_coverage(map);
+    coverage.reached += one.reached;
+    coverage.starts += one.starts;
+    every_map_has_a_target = every_map_has_a_target && !map.target_block.empty();
+  }
+  if (every_map_has_a_target && coverage.starts > 0) {
+    coverage.share = static_cast<float>(coverage.reached) / static_cast<float>(coverage.starts);
+  }
+  return coverage;
+}
 
 BasinMaps trace_attraction_basins(const WorldDescription& world, const SimulationParameters& simulation,
                                   const Network<DefaultCapacity>& learned, const BasinParameters& parameters) {
   BasinMaps maps;
   constexpr std::array<GripperAction, 3> kGrip{GripperAction::open, GripperAction::close_small, GripperAction::close_big};
   for (std::size_t state = 0; state < kGrip.size(); ++state) {
+    maps[state].target_block = parameters.target_blocks[state];
     for (int row = 0; row < parameters.rows; ++row) {
       for (int column = 0; column < parameters.columns; ++column) {
         const float fx = parameters.columns > 1 ? static_cast<float>(column) / static_cast<float>(parameters.columns - 1) : 0.5F;
@@ -61,19 +120,24 @@ BasinMaps trace_attraction_basins(const WorldDescription& world, const Simulatio
         const float heading_rad =
             wrap_to_two_pi(std::atan2(world.room_depth_m / 2.0F - y_m, world.room_width_m / 2.0F - x_m));
         auto probe = probe_simulation(world, simulation, learned, {x_m, y_m, heading_rad});
-        std::vector<FloorPoint> trajectory;
+        BasinTrajectory trajectory;
+        FirstArrival arrival(world, parameters.reach_m, {x_m, y_m});
         double next_sample_s = 0.0;
         bool first = true;
         while (probe->time_s() < parameters.duration_s) {
           probe->set_joystick(0.0F, first ? kGrip[state] : GripperAction::hold_current);
           first = false;
           probe->step();
+          const FloorPoint at{probe->pose().x_m, probe->pose().y_m};
+          arrival.observe(at);
           if (probe->time_s() >= next_sample_s) {
             next_sample_s += parameters.sample_period_s;
-            trajectory.push_back({probe->pose().x_m, probe->pose().y_m});
+            trajectory.points.push_back(at);
           }
         }
-        maps[state].push_back(std::move(trajectory));
+        trajectory.first_block = arrival.first_block();
+        trajectory.reached_target = !maps[state].target_block.empty() && trajectory.first_block == maps[state].target_block;
+        maps[state].trajectories.push_back(std::move(trajectory));
       }
     }
   }

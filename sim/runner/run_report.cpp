@@ -1,5 +1,6 @@
 #include "sim/runner/run_report.hpp"
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -9,9 +10,10 @@ namespace leash::sim {
 namespace {
 
 nlohmann::json round_json(const RoundReport& round) {
-  return {{"round", round.round},           {"object", round.object},   {"corrections", round.corrections},
-          {"completed", round.completed},   {"place_cells", round.place_cells}, {"contexts", round.contexts},
-          {"sim_time_s", round.sim_time_s}};
+  return {{"round", round.round},           {"object", round.object},
+          {"corrections", round.corrections}, {"collisions", round.collisions},
+          {"completed", round.completed},   {"place_cells", round.place_cells},
+          {"contexts", round.contexts},     {"sim_time_s", round.sim_time_s}};
 }
 
 std::vector<RoundReport> all_rounds(const RunSummary& summary) {
@@ -34,7 +36,50 @@ nlohmann::json points_json(const std::vector<FloorPoint>& points) {
   return array;
 }
 
+constexpr std::array<const char*, 3> kGripperStateNames{"open", "small", "big"};
+
+nlohmann::json share_json(const BasinCoverage& coverage) {
+  return coverage.share ? nlohmann::json(*coverage.share) : nlohmann::json();
+}
+
+nlohmann::json coverage_json(const BasinCoverage& coverage) {
+  return {{"reached", coverage.reached}, {"starts", coverage.starts}, {"share", share_json(coverage)}};
+}
+
+/// result.json's basin coverage: per gripper state its target block and counts, and the three together.
+nlohmann::json basin_coverage_json(const BasinMaps& basins) {
+  nlohmann::json coverage = nlohmann::json::object();
+  for (std::size_t state = 0; state < basins.size(); ++state) {
+    coverage[kGripperStateNames[state]] = coverage_json(basin_coverage(basins[state]));
+    coverage[kGripperStateNames[state]]["target_block"] = basins[state].target_block;
+  }
+  coverage["overall"] = coverage_json(basin_coverage(basins));
+  return coverage;
+}
+
+nlohmann::json basins_json(const BasinMaps& basins) {
+  nlohmann::json maps = nlohmann::json::object();
+  for (std::size_t state = 0; state < basins.size(); ++state) {
+    nlohmann::json trajectories = nlohmann::json::array();
+    for (const BasinTrajectory& trajectory : basins[state].trajectories) {
+      trajectories.push_back({{"points", points_json(trajectory.points)},
+                              {"first_block", trajectory.first_block},
+                              {"reached_target", trajectory.reached_target}});
+    }
+    maps[kGripperStateNames[state]] = {{"target_block", basins[state].target_block},
+                                       {"coverage", share_json(basin_coverage(basins[state]))},
+                                       {"trajectories", trajectories}};
+  }
+  return maps;
+}
+
 }  // namespace
+
+std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundReport::*count) {
+  std::uint32_t sum = 0;
+  for (const RoundReport& round : rounds) sum += round.*count;
+  return sum;
+}
 
 bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds) {
   std::map<std::string, int> clean_tail;
@@ -63,7 +108,7 @@ std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds,
   return last_corrected;
 }
 
-nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenario) {
+nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenario, const BasinMaps* basins) {
   const std::vector<RoundReport> rounds = all_rounds(summary);
   const std::vector<std::string> objects =
       summary.kind == ScenarioKind::circuit ? std::vector<std::string>{"none"} : std::vector<std::string>{"small", "big"};
@@ -77,8 +122,6 @@ nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenari
     curve[object] = corrections;
     free_after[object] = optional_json(correction_free_after(rounds, object));
   }
-  std::uint32_t reproduction_corrections = 0;
-  for (const RoundReport& round : summary.reproduction) reproduction_corrections += round.corrections;
   const auto& network = scenario.simulation().controller().navigator().network();
   const double sim_time_s = scenario.simulation().time_s();
   char hash[32];
@@ -89,10 +132,17 @@ nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenari
           {"seed", summary.seed},
           {"world", summary.world_file},
           {"inhibition", summary.inhibition},
+          {"teacher", summary.teacher},
           {"learning_rounds", summary.learning.size()},
+          {"taught", summary.taught},
           {"learning_curve", curve},
           {"correction_free_after_rounds", free_after},
-          {"reproduction", {{"rounds", summary.reproduction.size()}, {"corrections", reproduction_corrections}}},
+          {"reproduction",
+           {{"rounds", summary.reproduction.size()},
+            {"corrections", total(summary.reproduction, &RoundReport::corrections)},
+            {"collisions", total(summary.reproduction, &RoundReport::collisions)}}},
+          {"teaching_collisions", total(summary.learning, &RoundReport::collisions)},
+          {"basin_coverage", basins != nullptr ? basin_coverage_json(*basins) : nlohmann::json()},
           {"place_cells", network.place_cells.size()},
           {"contexts", network.contexts.size()},
           {"landmark_prototypes", network.landmarks.size()},
@@ -152,16 +202,7 @@ nlohmann::json run_data_json(const SilScenario& scenario, const RunSummary& summ
       {"trajectories",
        {{"learning", points_json(scenario.learning_trajectory())},
         {"reproduction", points_json(scenario.reproduction_trajectory())}}}};
-  if (basins != nullptr) {
-    constexpr std::array<const char*, 3> kNames{"open", "small", "big"};
-    nlohmann::json maps = nlohmann::json::object();
-    for (std::size_t state = 0; state < kNames.size(); ++state) {
-      nlohmann::json trajectories = nlohmann::json::array();
-      for (const auto& trajectory : (*basins)[state]) trajectories.push_back(points_json(trajectory));
-      maps[kNames[state]] = trajectories;
-    }
-    data["basins"] = maps;
-  }
+  if (basins != nullptr) data["basins"] = basins_json(*basins);
   if (place_field != nullptr && place_field->cell != kNone) {
     data["place_field"] = {{"cell", place_field->cell},
                            {"distance_m", place_field->distance_m},

@@ -19,7 +19,9 @@ struct RunSummary {
   std::uint64_t seed = 1;
   std::string world_file;
   std::string inhibition;  ///< the inhibition model's name (inhibition_model.hpp)
+  std::string teacher = "scripted";  ///< "scripted" or "varied" (HeadingTeacherParameters::variability set)
   std::vector<RoundReport> learning;
+  bool taught = false;  ///< the teaching ended by teaching_complete(), not by the round limit
   std::vector<RoundReport> reproduction;
   double wall_time_s = 0.0;
 };
@@ -32,7 +34,11 @@ bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds)
 /// round still needed a correction, or when there is no round of that kind.
 std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds, const std::string& object);
 
-nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenario);
+/// Sums one count of the rounds (e.g. &RoundReport::corrections).
+std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundReport::*count);
+
+/// `basins` (nullptr: not traced) adds each gripper state's basin coverage and the overall one.
+nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenario, const BasinMaps* basins);
 
 nlohmann::json run_data_json(const SilScenario& scenario, const RunSummary& summary, const BasinMaps* basins,
                              const PlaceField* place_field);

@@ -88,6 +88,7 @@ RoundReport SilScenario::run_round() {
   RoundReport report;
   report.round = ++rounds_;
   const std::uint32_t corrections_before = teacher_.corrections();
+  const std::uint32_t collisions_before = simulation_.collisions();
   const double end_s = simulation_.time_s() + parameters_.max_round_time_s;
   if (parameters_.kind == ScenarioKind::circuit && rounds_ == 1) circuit_.restart_round();
   // For pick-and-place, the first round starts with the approach to P and its first pick.
@@ -98,6 +99,7 @@ RoundReport SilScenario::run_round() {
     report.object = to_string(pick_and_place_.object());
   }
   report.corrections = teacher_.corrections() - corrections_before;
+  report.collisions = simulation_.collisions() - collisions_before;
   report.place_cells = simulation_.controller().navigator().network().place_cells.size();
   report.contexts = simulation_.controller().navigator().network().contexts.size();
   report.sim_time_s = simulation_.time_s();

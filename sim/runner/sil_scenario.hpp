@@ -35,6 +35,7 @@ struct RoundReport {
   int round = 0;
   std::string object = "none";  ///< "none" (circuit), "small", "big"
   std::uint32_t corrections = 0;
+  std::uint32_t collisions = 0;  ///< times the robot met a wall or a block in the round
   bool completed = false;
   std::size_t place_cells = 0;
   std::size_t contexts = 0;

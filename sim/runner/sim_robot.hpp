@@ -48,6 +48,8 @@ class SimRobot {
   /// Ground truth: for the teacher, the figures and the tests, never for the controller.
   Pose2D pose() const { return physics_.robot().pose(); }
   const WorldDescription& world() const { return physics_.scene().world(); }
+  /// Ground truth: times the body has met a wall or a block since the start (SimPhysics::collisions).
+  std::uint32_t collisions() const { return physics_.collisions(); }
 
   SimWheelMotors& wheels() { return wheels_; }
   SimCompass& compass() { return compass_; }

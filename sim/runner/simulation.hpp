@@ -40,6 +40,8 @@ class Simulation {
 
   double time_s() const { return robot_.time_s(); }
   Pose2D pose() const { return robot_.pose(); }
+  /// Ground truth: times the robot has met a wall or a block since the start.
+  std::uint32_t collisions() const { return robot_.collisions(); }
   const ControllerCommand& command() const { return command_; }
   /// What the controller saw in the last step (its camera image pointer is only valid during that step).
   const SensorSnapshot& snapshot() const { return snapshot_; }

@@ -67,3 +67,30 @@ TEST_CASE("Contacts: a block turned 45 degrees holds the robot off its corner, m
   check_held_off(
       push_into(room(6.0F, 6.0F, {1.0F, 3.0F + offset_m, 0.0F}, {square_block("P", 3.0F, 3.0F, 0.4F, 0.7853982F)})));
 }
+
+TEST_CASE("Contacts: each time the body meets a surface counts one collision, however long it stays") {
+  SimRig rig(room(6.0F, 6.0F, {5.0F, 3.0F, 0.0F}, {square_block("P", 3.0F, 3.0F, 0.4F)}));
+  // Standing 0.88 m from the east wall and 1.8 m from the block's face: no contact.
+  rig.run_for(1.0F);
+  CHECK(rig.physics.collisions() == 0);
+  CHECK_FALSE(rig.physics.in_contact());
+  // Into the east wall, and held against it for 3 s: one collision.
+  rig.wheels.command(12.0F, 12.0F);
+  rig.run_for(3.0F);
+  CHECK(rig.physics.collisions() == 1);
+  CHECK(rig.physics.in_contact());
+  // Backing off 0.4 m, then into the wall again: a second one.
+  rig.wheels.command(-12.0F, -12.0F);
+  rig.run_for(1.0F);
+  CHECK_FALSE(rig.physics.in_contact());
+  CHECK(rig.physics.collisions() == 1);
+  rig.wheels.command(12.0F, 12.0F);
+  rig.run_for(2.0F);
+  CHECK(rig.physics.collisions() == 2);
+  // Backing into the block, whose east face is 2.56 m behind the body at the wall (8 s at 0.42 m/s is 3.4 m):
+  // a third, on a block this time.
+  rig.wheels.command(-12.0F, -12.0F);
+  rig.run_for(8.0F);
+  CHECK(rig.physics.collisions() == 3);
+  CHECK(clearance_m(rig.physics.scene().world(), rig.robot().pose()) < RobotBodyParameters{}.body_radius_m + 0.005F);
+}

@@ -76,7 +76,7 @@ TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and co
 }
 
 // The issue's test, on the default seed: taught (two clean rounds per object size) within 40 rounds, then ten
-// rounds reproduced without a correction. Not every seed does it: 106 of seeds 1-180 do (docs/sil.md); seed 1 is
+// rounds reproduced without a correction. Not every seed does it: 106 of seeds 1-180 do (docs/experiment-log.md); seed 1 is
 // taught in 8 rounds.
 TEST_CASE("pick-and-place is learned, then 10 consecutive rounds are reproduced with zero corrections") {
   auto run = scenario(ScenarioKind::pick_and_place, 1);
@@ -117,4 +117,25 @@ TEST_CASE("with the paper's inhibition alone, pick-and-place is learned through 
   CHECK(first_ten > 20);  // there was something to learn
   CHECK(fourth_ten * 5 <= first_ten);
   CHECK(run->simulation().controller().navigator().network().contexts.size() > 3);
+}
+
+// The varied teacher (each correction's threshold drawn in 0.4-0.9 rad and reaction time in 0.5-2 s, the hand
+// trembling; docs/experiment-log.md) on the default seed. Measured 2026-12-20 with --max-rounds 40: 9 of seeds 1-10 are taught
+// within 40 rounds (6-19), seed 1 in 10; seed 7 is not, its robot stopped facing P with the heading 0.53 rad off,
+// under the drawn threshold, and no one corrects it.
+TEST_CASE("pick-and-place is taught by the varied teacher within 40 rounds") {
+  SimulationParameters simulation;
+  simulation.devices.seed = 1;
+  SilScenarioParameters parameters;
+  parameters.kind = ScenarioKind::pick_and_place;
+  parameters.teacher.variability = TeacherVariability{.seed = simulation.devices.seed};
+  auto run = std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
+  std::vector<RoundReport> teaching;
+  while (teaching.size() < 40 && !teaching_complete(teaching, 2)) {
+    teaching.push_back(run->run_round());
+    CHECK(teaching.back().completed);
+  }
+  CAPTURE(teaching.size());
+  REQUIRE(teaching_complete(teaching, 2));
+  CHECK(teaching.front().corrections > 3);  // there was something to learn
 }

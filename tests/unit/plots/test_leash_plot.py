@@ -71,8 +71,15 @@ def synthetic_run(with_basins: bool = True, with_place_field: bool = True) -> di
     }
     if with_basins:
         starts_m = [(0.5 + 1.0 * i, 0.5 + 1.0 * j) for i in range(6) for j in range(6)]
-        run["basins"] = {state: [_straight_m(start_m, goal_m, 30) for start_m in starts_m]
-                         for state, goal_m in (("open", (3.0, 5.1)), ("small", (0.9, 3.0)), ("big", (5.2, 1.0)))}
+        run["basins"] = {}
+        for state, target, goal_m in (("open", "P", (3.0, 5.1)), ("small", "A", (0.9, 3.0)), ("big", "B", (5.2, 1.0))):
+            # The starts of the first column go to B whatever the gripper holds: a wrong basin for open and small.
+            trajectories = [{"points": _straight_m(start_m, goal_m if start_m[0] > 1.0 else (5.2, 1.0), 30),
+                             "first_block": target if start_m[0] > 1.0 else "B",
+                             "reached_target": start_m[0] > 1.0 or target == "B"} for start_m in starts_m]
+            reached = sum(trajectory["reached_target"] for trajectory in trajectories)
+            run["basins"][state] = {"target_block": target, "coverage": reached / len(trajectories),
+                                    "trajectories": trajectories}
     if with_place_field:
         distance_m = [0.02 * k for k in range(150)]
         run["place_field"] = {"cell": 3, "distance_m": distance_m,
@@ -139,6 +146,15 @@ class WritesFigures(ToolCase):
         width_px, height_px = png_size_px(self.out_dir / "fig7_basins.png")
         self.assertGreater(width_px, 2 * height_px)
 
+    def test_basin_coverage_and_each_start_outcome_are_read(self) -> None:
+        parsed = load_tool_module().parse_run_data(synthetic_run())
+        self.assertAlmostEqual(parsed.basins["open"].coverage, 30 / 36)
+        self.assertAlmostEqual(parsed.basins["big"].coverage, 1.0)
+        self.assertEqual(parsed.basins["small"].target_block, "A")
+        missed = [t for t in parsed.basins["small"].trajectories if not t.reached_target]
+        self.assertEqual(len(missed), 6)
+        self.assertEqual({t.first_block for t in missed}, {"B"})
+
     def test_optional_figures_are_absent_without_their_keys(self) -> None:
         run = synthetic_run(with_basins=False, with_place_field=False)
         run["scenario"] = "circuit"
@@ -195,6 +211,16 @@ class RejectsBadInput(ToolCase):
 
     def test_missing_basin_panel(self) -> None:
         self.assert_bad_input(self.run_with(lambda run: run["basins"].pop("small")), "missing key 'basins.small'")
+
+    def test_basin_coverage_outside_zero_one(self) -> None:
+        def edit(run):
+            run["basins"]["big"]["coverage"] = 1.5
+        self.assert_bad_input(self.run_with(edit), "basins.big.coverage", "[0, 1]")
+
+    def test_basin_outcome_must_be_a_boolean(self) -> None:
+        def edit(run):
+            run["basins"]["open"]["trajectories"][3]["reached_target"] = "yes"
+        self.assert_bad_input(self.run_with(edit), "basins.open.trajectories[3].reached_target", "true or false")
 
     def test_wrong_type_names_the_key(self) -> None:
         def edit(run):
