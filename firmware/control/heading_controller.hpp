@@ -15,7 +15,7 @@ struct HeadingControlParameters {
   /// Clip on |omega|. A wrong couple that wins for a moment turns the robot at most this fast, so a short one
   /// leaves it within the teacher's tolerance, and a turn between couples is a smooth arc. Pick-and-place,
   /// corrections in rounds 31-40 over seeds 1-10, 11-20, 21-30, 31-40: 25, 26, 25, 48 against 37, 59, 47, 42 with
-  /// 1.0 rad/s; 0.4 and 0.7 rad/s gave more (127 and 61 on seeds 1-10; docs/sil.md).
+  /// 1.0 rad/s; 0.4 and 0.7 rad/s gave more (127 and 61 on seeds 1-10; docs/experiment-log.md).
   float max_turn_rate_radps = 0.6F;
   float cruise_speed_mps = 0.15F;     ///< forward speed with nothing ahead
   float slow_down_range_m = 0.60F;    ///< below this range the forward speed falls linearly...

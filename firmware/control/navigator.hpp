@@ -39,7 +39,7 @@ struct NavigatorParameters {
   HeadingControlParameters heading;
   /// During an interaction, a couple is recruited on a new place cell when no place cell's raw activity reaches
   /// this; above it the place is known, and a V^PC couple shares the raw winner's place. 0.4 halved the late
-  /// pick-and-place corrections against 0.5, with half as many place cells (docs/sil.md); 0.3 was too few places
+  /// pick-and-place corrections against 0.5, with half as many place cells (docs/experiment-log.md); 0.3 was too few places
   /// to hold the routes.
   float place_recruitment_floor = 0.4F;
   /// The weight of a new panorama in PC^R: PC^R <- w * recognition + (1 - w) * PC^R, once per panorama (1: the
@@ -47,7 +47,7 @@ struct NavigatorParameters {
   /// noise, a few degrees of heading), so near the border of two places the raw winner flipped for one panorama, a
   /// couple with no context for the gripper state won for that second, and the teacher corrected a robot that the
   /// next panorama would have put right. 0.5 about halved the late pick-and-place corrections against 1 over forty
-  /// seeds; 0.4 and 0.7 gave more on twenty, but by less than twenty seeds scatter (docs/sil.md, ninth and tenth
+  /// seeds; 0.4 and 0.7 gave more on twenty, but by less than twenty seeds scatter (docs/experiment-log.md, ninth and tenth
   /// rounds). The first panorama after a start or a reset is taken whole.
   float panorama_weight = 0.5F;
   /// US: an echo closer than this is a frontal obstacle.

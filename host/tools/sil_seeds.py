@@ -9,7 +9,7 @@ A seed has learned the task when leash_sil says so (exit status 0: taught, then 
 Each seed's result.json stays in OUT/seed-N/. The summary ends with where the reproduction's corrections started:
 the leg (to_pick, to_drop, to_return; lap for the circuit), the block they were within `--near-m` of, and how many
 began where no context was active, taken from each seed's run-data.json. `--first-seed` measures a fresh set of
-seeds: a change chosen on seeds 1-20 looks better there than it is (docs/sil.md, tenth round). With `--jobs` above
+seeds: a change chosen on seeds 1-20 looks better there than it is (docs/experiment-log.md, tenth round). With `--jobs` above
 1 the runs share the CPU, and the real-time factors are lower than one run alone. Only the standard library: it
 runs anywhere python3 does.
 """

@@ -18,7 +18,7 @@ struct RouteFollowerParameters {
   /// corrected there round after round, half a second before the next place cell would have turned it (seed 9,
   /// the via point before B).
   /// Pick-and-place, corrections in rounds 31-40 summed over seeds 1-10, 11-20, 21-30: 79, 57, 59 against 94,
-  /// 110, 108 with 0.6 m (docs/sil.md).
+  /// 110, 108 with 0.6 m (docs/experiment-log.md).
   float look_ahead_m = 1.2F;
   /// The nearest point is searched only this far beyond the progress so far: enough for any step of a robot at
   /// 0.2 m/s, short enough not to reach a later stretch of a route that doubles back.

@@ -1,0 +1,405 @@
+#!/usr/bin/env python3
+"""Runs the learning measurements and writes the results page (docs/results.md) from what the runs wrote.
+
+    host/tools/results.py [--jobs 2] [--suites default,worlds,circuit,varied] [--seeds 60] [--first-seed 1]
+                          [--worlds 20] [--first-world 1] [--seeds-per-world 5] [--out out/results]
+                          [--page docs/results.md] [--readme README.md]
+
+The suites (each run: taught for at most --max-rounds rounds, then --reproduce rounds reproduced):
+
+- default: pick-and-place in the default world (sim/worlds/fig4.yaml), --seeds seeds, with the basins;
+- worlds:  pick-and-place in --worlds generated worlds (leash_world_gen, world seeds from --first-world), each with
+           --seeds-per-world seeds, with the basins;
+- circuit: the circuit in the default world, --seeds seeds;
+- varied:  pick-and-place in the default world with the varied teacher (--teacher varied), --seeds seeds, with the
+           basins.
+
+A run is learned when leash_sil says so (exit status 0: taught, then every reproduction round without a
+correction). The page holds the targets and, per suite, the numbers they are judged on; its header says the
+command, the date, the commit and the machine. With --readme the block between the README's
+`<!-- results:begin -->` and `<!-- results:end -->` is rewritten with the one-line summary of each suite, so the
+README never carries a number the page does not. Every run's result.json stays under OUT/SUITE/. Only the standard
+library: it runs anywhere python3 does.
+"""
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import shlex
+import statistics
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from sil_seeds import run_seed  # noqa: E402  (the one way a run is started and read)
+
+DEFAULT_WORLD = Path("sim/worlds/fig4.yaml")
+GRIPPER_STATES = ("open", "small", "big")
+README_BEGIN = "<!-- results:begin -->"
+README_END = "<!-- results:end -->"
+
+
+@dataclass(frozen=True)
+class Run:
+    suite: str
+    scenario: str
+    world: Path
+    seed: int
+    folder: Path
+    options: tuple[str, ...]
+
+
+@dataclass
+class Suite:
+    name: str
+    title: str
+    scenario: str
+    runs: list[Run] = field(default_factory=list)
+    results: list[dict] = field(default_factory=list)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Running
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def generate_worlds(world_gen: Path, first: int, count: int, folder: Path) -> list[Path]:
+    folder.mkdir(parents=True, exist_ok=True)
+    worlds = []
+    for world_seed in range(first, first + count):
+        path = folder / f"world-{world_seed}.yaml"
+        completed = subprocess.run([str(world_gen), "--seed", str(world_seed), "--out", str(path)],
+                                   capture_output=True, text=True, check=False)
+        if completed.returncode != 0:
+            sys.exit(f"results: leash_world_gen failed on world seed {world_seed}: {completed.stderr.strip()}")
+        worlds.append(path)
+    return worlds
+
+
+def plan(arguments: argparse.Namespace, worlds: list[Path]) -> list[Suite]:
+    common = ("--max-rounds", str(arguments.max_rounds), "--reproduce", str(arguments.reproduce))
+    seeds = range(arguments.first_seed, arguments.first_seed + arguments.seeds)
+    out = arguments.out
+    suites = {
+        "default": Suite("default", "Pick-and-place, default world", "pick-and-place",
+                         [Run("default", "pick-and-place", DEFAULT_WORLD, seed, out / "default", common + ("--basins",))
+                          for seed in seeds]),
+        "worlds": Suite("worlds", "Pick-and-place, generated worlds", "pick-and-place",
+                        [Run("worlds", "pick-and-place", world, seed, out / "worlds" / world.stem, common + ("--basins",))
+                         for world in worlds
+                         for seed in range(arguments.first_seed, arguments.first_seed + arguments.seeds_per_world)]),
+        "circuit": Suite("circuit", "Circuit, default world", "circuit",
+                         [Run("circuit", "circuit", DEFAULT_WORLD, seed, out / "circuit", common) for seed in seeds]),
+        "varied": Suite("varied", "Pick-and-place, default world, varied teacher", "pick-and-place",
+                        [Run("varied", "pick-and-place", DEFAULT_WORLD, seed, out / "varied",
+                             common + ("--basins", "--teacher", "varied")) for seed in seeds]),
+    }
+    return [suites[name] for name in arguments.suites]
+
+
+def run_all(leash_sil: Path, suites: list[Suite], jobs: int) -> None:
+    """Every run of every suite through one pool, so the cores stay busy across suites; results keep their order."""
+    runs = [run for suite in suites for run in suite.runs]
+    done = [0]
+
+    def one(run: Run) -> dict:
+        result = run_seed(leash_sil, run.scenario, run.seed, run.folder, ["--world", str(run.world), *run.options])
+        done[0] += 1
+        print(f"results: {done[0]}/{len(runs)} {run.suite} {run.world.stem} seed {run.seed}: "
+              f"{'learned' if result['learned'] else 'not learned'}", flush=True)
+        return result
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        results = list(pool.map(one, runs))
+    position = 0
+    for suite in suites:
+        suite.results = results[position:position + len(suite.runs)]
+        position += len(suite.runs)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Summarising
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def median_worst(values: list[float]) -> tuple[float, float] | None:
+    return (statistics.median(values), max(values)) if values else None
+
+
+@dataclass
+class Summary:
+    runs: int
+    taught: int
+    learned: int
+    reproduction_rounds: int
+    reproduction_corrections: int
+    teaching_rounds: tuple[float, float] | None
+    free_after: dict[str, tuple[float, float] | None]
+    free_after_missing: dict[str, int]
+    basins: dict[str, tuple[int, int]]          # state -> (reached, starts), pooled over the runs
+    runs_basins_at_least_80: dict[str, int]      # state -> runs whose own share is >= 0.8
+    runs_with_basins: int
+    collisions_teaching: int
+    collisions_reproduction: int
+    place_cells: tuple[float, float]
+    contexts: tuple[float, float]
+    runs_without_contexts: int
+    contexts_changing_winner: tuple[float, float]
+    real_time_factor: float
+
+
+def summarise(suite: Suite) -> Summary:
+    results = suite.results
+    objects = ("none",) if suite.scenario == "circuit" else ("small", "big")
+    free_after = {}
+    missing = {}
+    for obj in objects:
+        values = [r["correction_free_after_rounds"][obj] for r in results]
+        free_after[obj] = median_worst([v for v in values if v is not None])
+        missing[obj] = sum(v is None for v in values)
+    basins: dict[str, tuple[int, int]] = {}
+    at_least_80 = {}
+    with_basins = [r for r in results if r.get("basin_coverage")]
+    for state in GRIPPER_STATES:
+        reached = sum(r["basin_coverage"][state]["reached"] for r in with_basins)
+        starts = sum(r["basin_coverage"][state]["starts"] for r in with_basins)
+        basins[state] = (reached, starts)
+        at_least_80[state] = sum((r["basin_coverage"][state]["share"] or 0.0) >= 0.8 for r in with_basins)
+    return Summary(
+        runs=len(results),
+        taught=sum(r["taught"] for r in results),
+        learned=sum(r["learned"] for r in results),
+        reproduction_rounds=sum(r["reproduction"]["rounds"] for r in results),
+        reproduction_corrections=sum(r["reproduction"]["corrections"] for r in results),
+        teaching_rounds=median_worst([r["learning_rounds"] for r in results]),
+        free_after=free_after,
+        free_after_missing=missing,
+        basins=basins,
+        runs_basins_at_least_80=at_least_80,
+        runs_with_basins=len(with_basins),
+        collisions_teaching=sum(r["teaching_collisions"] for r in results),
+        collisions_reproduction=sum(r["reproduction"]["collisions"] for r in results),
+        place_cells=median_worst([r["place_cells"] for r in results]),
+        contexts=median_worst([r["contexts"] for r in results]),
+        runs_without_contexts=sum(r["contexts"] == 0 for r in results),
+        contexts_changing_winner=median_worst([r["contexts_changing_winner"] for r in results]),
+        real_time_factor=statistics.median(r["real_time_factor"] for r in results),
+    )
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Writing
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def percent(part: int, whole: int) -> str:
+    return f"{100.0 * part / whole:.0f} %" if whole else "n/a"
+
+
+def pair(values: tuple[float, float] | None) -> str:
+    return "n/a" if values is None else f"{values[0]:g} / {values[1]:g}"
+
+
+def mark(ok: bool) -> str:
+    return "met" if ok else "**not met**"
+
+
+def per_100(summary: Summary) -> float:
+    return 100.0 * summary.reproduction_corrections / summary.reproduction_rounds if summary.reproduction_rounds else 0.0
+
+
+def target_rows(summary: Summary, scenario: str) -> list[tuple[str, str, str]]:
+    """(target, measured, met) for one suite, the targets of the learning as the project states them."""
+    rows = [("runs taught and then reproduced with zero corrections >= 95 %",
+             f"{summary.learned} of {summary.runs} ({percent(summary.learned, summary.runs)})",
+             mark(summary.learned >= 0.95 * summary.runs)),
+            ("reproduction corrections <= 1 per 100 rounds",
+             f"{per_100(summary):.1f} ({summary.reproduction_corrections} in {summary.reproduction_rounds})",
+             mark(per_100(summary) <= 1.0))]
+    if scenario == "circuit":
+        return rows + [("collisions = 0", f"{summary.collisions_teaching + summary.collisions_reproduction}",
+                        mark(summary.collisions_teaching + summary.collisions_reproduction == 0))]
+    teaching = summary.teaching_rounds
+    rows.append(("teaching rounds median <= 8, worst <= 15",
+                 f"{pair(teaching)} ({summary.runs - summary.taught} runs not taught within the rounds allowed)",
+                 mark(teaching is not None and teaching[0] <= 8 and teaching[1] <= 15)))
+    for obj in ("small", "big"):
+        values = summary.free_after[obj]
+        ok = values is not None and values[0] <= 5 and values[1] <= 12 and summary.free_after_missing[obj] == 0
+        rows.append((f"correction-free after ({obj}) median <= 5, worst <= 12",
+                     f"{pair(values)} ({summary.free_after_missing[obj]} runs still corrected in their last)",
+                     mark(ok)))
+    if summary.runs_with_basins:
+        for state in GRIPPER_STATES:
+            reached, starts = summary.basins[state]
+            rows.append((f"basin starts reaching the right block ({state}) >= 80 %",
+                         f"{reached} of {starts} ({percent(reached, starts)})",
+                         mark(starts > 0 and reached >= 0.8 * starts)))
+    collisions = summary.collisions_teaching + summary.collisions_reproduction
+    rows.append(("collisions with walls or blocks = 0",
+                 f"{collisions} ({summary.collisions_teaching} teaching, {summary.collisions_reproduction} reproducing)",
+                 mark(collisions == 0)))
+    return rows
+
+
+def one_line(suite: Suite, summary: Summary) -> str:
+    """The suite in one sentence, for the README."""
+    text = (f"{suite.title}: {summary.learned} of {summary.runs} runs learned "
+            f"({percent(summary.learned, summary.runs)}), {per_100(summary):.1f} corrections per 100 reproduction "
+            f"rounds")
+    if summary.teaching_rounds is not None and suite.scenario != "circuit":
+        text += f", teaching median {summary.teaching_rounds[0]:g} rounds (worst {summary.teaching_rounds[1]:g})"
+    if summary.runs_with_basins:
+        reached = sum(r for r, _ in summary.basins.values())
+        starts = sum(s for _, s in summary.basins.values())
+        text += f", basin starts reaching the right block {percent(reached, starts)}"
+    return text + "."
+
+
+def suite_section(suite: Suite, summary: Summary) -> list[str]:
+    runs = suite.runs
+    worlds = sorted({run.world.stem for run in runs})
+    seeds = sorted({run.seed for run in runs})
+    where = str(DEFAULT_WORLD) if worlds == [DEFAULT_WORLD.stem] else f"{len(worlds)} generated worlds ({worlds[0]} .. {worlds[-1]})"
+    lines = [f"## {suite.title}", "",
+             f"{len(runs)} runs: {where}, seeds {seeds[0]}-{seeds[-1]}, options `{' '.join(runs[0].options)}`.", "",
+             "| target | measured | |", "|---|---|---|"]
+    lines += [f"| {target} | {measured} | {met} |" for target, measured, met in target_rows(summary, suite.scenario)]
+    lines += ["", "| also measured | median / worst |", "|---|---|",
+              f"| place cells | {pair(summary.place_cells)} |",
+              f"| contexts | {pair(summary.contexts)} ({summary.runs_without_contexts} runs recruit none) |",
+              f"| contexts that change the winner in reproduction | {pair(summary.contexts_changing_winner)} |"]
+    if suite.scenario == "circuit":
+        lines.append(f"| teaching rounds | {pair(summary.teaching_rounds)} |")
+        lines.append(f"| correction-free after | {pair(summary.free_after['none'])} "
+                     f"({summary.free_after_missing['none']} runs still corrected in their last round) |")
+    if summary.runs_with_basins:
+        lines.append("| runs whose own basins reach the right block from >= 80 % of starts (open, small, big) | "
+                     + ", ".join(str(summary.runs_basins_at_least_80[s]) for s in GRIPPER_STATES)
+                     + f" of {summary.runs_with_basins} |")
+    lines.append(f"| real-time factor (median, with --jobs runs sharing the CPU) | {summary.real_time_factor:.0f}x |")
+    return lines + [""]
+
+
+def machine_line(jobs: int) -> str:
+    cpu = "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8").splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    return (f"{platform.system()} {platform.machine()}, {os.cpu_count()} cores ({cpu}), {jobs} runs at a time; "
+            f"load average {load:.2f} when it started")
+
+
+def commit_line() -> str:
+    def git(*command: str) -> str:
+        completed = subprocess.run(["git", *command], capture_output=True, text=True, check=False)
+        return completed.stdout.strip() if completed.returncode == 0 else ""
+    commit = git("rev-parse", "--short=12", "HEAD") or "unknown"
+    dirty = git("status", "--porcelain", "--untracked-files=no")
+    return commit + (" with uncommitted changes" if dirty else "")
+
+
+def write_page(path: Path, suites: list[Suite], summaries: list[Summary], command: str, started: str,
+               machine: str, minutes: float) -> None:
+    lines = ["# Results", "",
+             "What the robot learns, measured by the runs themselves. This page is written by `host/tools/results.py`",
+             "and by nothing else: do not edit it by hand, run the command again. How the runs work: "
+             "[sil.md](sil.md); the model: [model.md](model.md); what was tried before: "
+             "[experiment-log.md](experiment-log.md).", "",
+             f"- command: `{command}`",
+             f"- date: {started} (UTC), {minutes:.0f} min",
+             f"- commit: {commit_line()}",
+             f"- machine: {machine}", "",
+             "A run is learned when it is taught (two rounds in a row without a correction for each object size, "
+             "within the rounds allowed) and then reproduces every reproduction round without a correction. "
+             "Correction-free after: for each object, the count of its rounds up to its last corrected one (the "
+             "paper: about 15 small and 11 big, one run). Basins (the paper's Fig. 7): after teaching, the robot starts "
+             "with no teacher from a 4 x 4 grid, once per gripper state; a start reaches the right block when the "
+             "first block it arrives at (within 0.6 m) is the one the task wants with that gripper state (P open, A "
+             "small, B big). Collisions: the times the robot's body met a wall or a block.", "",
+             "## Summary", ""]
+    lines += [f"- {one_line(suite, summary)}" for suite, summary in zip(suites, summaries)]
+    lines.append("")
+    for suite, summary in zip(suites, summaries):
+        lines += suite_section(suite, summary)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join(lines), encoding="utf-8")
+
+
+def update_readme(path: Path, suites: list[Suite], summaries: list[Summary], page: Path) -> None:
+    text = path.read_text(encoding="utf-8")
+    begin = text.find(README_BEGIN)
+    end = text.find(README_END)
+    if begin < 0 or end < begin:
+        sys.exit(f"results: {path} has no {README_BEGIN} ... {README_END} block to rewrite")
+    block = [README_BEGIN, f"Measured by `host/tools/results.py` ([{page.name}]({page.as_posix()})):", ""]
+    block += [f"- {one_line(suite, summary)}" for suite, summary in zip(suites, summaries)]
+    path.write_text(text[:begin] + "\n".join(block) + "\n" + text[end:], encoding="utf-8")
+
+
+# ----------------------------------------------------------------------------------------------------------------
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--suites", default="default,worlds,circuit,varied",
+                        help="comma-separated, of default, worlds, circuit, varied")
+    parser.add_argument("--seeds", type=int, default=60, help="seeds of the default-world suites")
+    parser.add_argument("--first-seed", type=int, default=1)
+    parser.add_argument("--worlds", type=int, default=20, help="generated worlds")
+    parser.add_argument("--first-world", type=int, default=1, help="the first generated world's seed")
+    parser.add_argument("--seeds-per-world", type=int, default=5)
+    parser.add_argument("--max-rounds", type=int, default=40)
+    parser.add_argument("--reproduce", type=int, default=20)
+    parser.add_argument("--jobs", type=int, default=2, help="runs at the same time")
+    parser.add_argument("--leash-sil", type=Path, default=Path("build/release/sim/apps/leash_sil"))
+    parser.add_argument("--leash-world-gen", type=Path, default=Path("build/release/sim/apps/leash_world_gen"))
+    parser.add_argument("--out", type=Path, default=Path("out/results"))
+    parser.add_argument("--page", type=Path, default=Path("docs/results.md"))
+    parser.add_argument("--readme", type=Path, default=None, help="rewrite this README's results block")
+    arguments = parser.parse_args()
+    arguments.suites = [name.strip() for name in arguments.suites.split(",") if name.strip()]
+    unknown = sorted(set(arguments.suites) - {"default", "worlds", "circuit", "varied"})
+    if unknown or not arguments.suites:
+        print(f"results: unknown suite {', '.join(unknown) or '(none given)'}", file=sys.stderr)
+        return 2
+    for name in ("seeds", "worlds", "seeds_per_world", "max_rounds", "jobs"):
+        if getattr(arguments, name) < 1:
+            print(f"results: --{name.replace('_', '-')} must be at least 1", file=sys.stderr)
+            return 2
+    needed = [arguments.leash_sil] + ([arguments.leash_world_gen] if "worlds" in arguments.suites else [])
+    for program in needed:
+        if not program.exists():
+            print(f"results: {program} not found: build first", file=sys.stderr)
+            return 2
+
+    started = datetime.datetime.now(datetime.timezone.utc)
+    machine = machine_line(arguments.jobs)
+    worlds = (generate_worlds(arguments.leash_world_gen, arguments.first_world, arguments.worlds,
+                              arguments.out / "world-files") if "worlds" in arguments.suites else [])
+    suites = plan(arguments, worlds)
+    run_all(arguments.leash_sil, suites, arguments.jobs)
+    summaries = [summarise(suite) for suite in suites]
+    minutes = (datetime.datetime.now(datetime.timezone.utc) - started).total_seconds() / 60.0
+    command = " ".join(["host/tools/results.py", *map(shlex.quote, sys.argv[1:])])
+    write_page(arguments.page, suites, summaries, command, started.strftime("%Y-%m-%d %H:%M"), machine, minutes)
+    if arguments.readme is not None:
+        update_readme(arguments.readme, suites, summaries, arguments.page)
+    for suite, summary in zip(suites, summaries):
+        print(one_line(suite, summary))
+    print(f"results: wrote {arguments.page}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

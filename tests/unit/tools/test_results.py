@@ -1,0 +1,139 @@
+"""host/tools/results.py against stand-ins for leash_sil and leash_world_gen that write known results."""
+
+import os
+import subprocess
+import sys
+import tempfile
+import textwrap
+import unittest
+from pathlib import Path
+
+TOOL = Path(os.environ.get("LEASH_RESULTS", Path(__file__).resolve().parents[3] / "host/tools/results.py"))
+
+# Seed n: learned (exit 0, no reproduction correction) for even n, else n corrections in its 20 reproduction
+# rounds; taught in 6 + n rounds, but seed 3 is not taught within its 40; correction-free after n small rounds and
+# n + 1 big ones, except seed 1 whose last big round was corrected; with --basins, 12 of 15 open starts reach P,
+# 15 - n small ones reach A and all 15 big ones B; one collision in seed 2's teaching. The varied teacher's runs
+# (--teacher varied) are all learned. Each call appends its arguments to calls.txt.
+FAKE_LEASH_SIL = textwrap.dedent("""\
+    #!/usr/bin/env python3
+    import json, sys
+    from pathlib import Path
+    argv = sys.argv[1:]
+    value = lambda name: argv[argv.index(name) + 1]
+    seed = int(value("--seed"))
+    out = Path(value("--out"))
+    out.mkdir(parents=True, exist_ok=True)
+    with open(Path(__file__).parent / "calls.txt", "a") as calls:
+        calls.write(" ".join(argv) + "\\n")
+    varied = "--teacher" in argv and value("--teacher") == "varied"
+    learned = seed % 2 == 0 or varied
+    result = {
+        "taught": seed != 3, "learning_rounds": 40 if seed == 3 else 6 + seed,
+        "reproduction": {"rounds": 20, "corrections": 0 if learned else seed, "collisions": 0},
+        "teaching_collisions": 1 if seed == 2 else 0,
+        "correction_free_after_rounds": {"small": seed, "big": None if seed == 1 else seed + 1, "none": seed},
+        "place_cells": 10 + seed, "contexts": seed - 1, "contexts_changing_winner": 0, "real_time_factor": 150.0,
+        "basin_coverage": None}
+    if "--basins" in argv:
+        def counts(reached, target):
+            return {"reached": reached, "starts": 15, "share": reached / 15, "target_block": target}
+        result["basin_coverage"] = {"open": counts(12, "P"), "small": counts(15 - seed, "A"), "big": counts(15, "B"),
+                                    "overall": {"reached": 42 - seed, "starts": 45, "share": (42 - seed) / 45}}
+    (out / "result.json").write_text(json.dumps(result))
+    sys.exit(0 if learned else 1)
+""")
+
+FAKE_WORLD_GEN = textwrap.dedent("""\
+    #!/usr/bin/env python3
+    import sys
+    argv = sys.argv[1:]
+    seed = int(argv[argv.index("--seed") + 1])
+    if seed == 99:
+        sys.exit("leash_world_gen: no layout found")
+    open(argv[argv.index("--out") + 1], "w").write(f"# world {seed}\\n")
+""")
+
+
+class ResultsTest(unittest.TestCase):
+    def setUp(self):
+        self.folder = Path(tempfile.mkdtemp())
+        for name, text in (("leash_sil", FAKE_LEASH_SIL), ("leash_world_gen", FAKE_WORLD_GEN)):
+            (self.folder / name).write_text(text)
+            (self.folder / name).chmod(0o755)
+        self.page = self.folder / "results.md"
+        self.readme = self.folder / "README.md"
+        self.readme.write_text("# leash\n\nintro\n\n<!-- results:begin -->\nold numbers\n<!-- results:end -->\n\nrest\n")
+
+    def run_tool(self, *options):
+        return subprocess.run([sys.executable, str(TOOL), "--leash-sil", str(self.folder / "leash_sil"),
+                               "--leash-world-gen", str(self.folder / "leash_world_gen"),
+                               "--out", str(self.folder / "out"), "--page", str(self.page), *options],
+                              capture_output=True, text=True, check=False)
+
+    def test_default_world_suite_page(self):
+        completed = self.run_tool("--suites", "default", "--seeds", "4", "--jobs", "2", "--readme", str(self.readme))
+        self.assertEqual(completed.returncode, 0, completed.stderr)
+        page = self.page.read_text()
+        self.assertIn("command: `host/tools/results.py --leash-sil ", page)
+        self.assertIn("--suites default --seeds 4 --jobs 2", page)
+        self.assertIn("| runs taught and then reproduced with zero corrections >= 95 % | 2 of 4 (50 %) | **not met** |",
+                      page)
+        self.assertIn("| reproduction corrections <= 1 per 100 rounds | 5.0 (4 in 80) | **not met** |", page)
+        self.assertIn("| teaching rounds median <= 8, worst <= 15 | 9 / 40 (1 runs not taught within the rounds "
+                      "allowed) | **not met** |", page)
+        self.assertIn("| correction-free after (small) median <= 5, worst <= 12 | 2.5 / 4 (0 runs still corrected in "
+                      "their last) | met |", page)
+        self.assertIn("| correction-free after (big) median <= 5, worst <= 12 | 4 / 5 (1 runs still corrected in "
+                      "their last) | **not met** |", page)
+        self.assertIn("| basin starts reaching the right block (open) >= 80 % | 48 of 60 (80 %) | met |", page)
+        self.assertIn("| basin starts reaching the right block (small) >= 80 % | 50 of 60 (83 %) | met |", page)
+        self.assertIn("| collisions with walls or blocks = 0 | 1 (1 teaching, 0 reproducing) | **not met** |", page)
+        self.assertIn("| contexts | 1.5 / 3 (1 runs recruit none) |", page)
+        readme = self.readme.read_text()
+        self.assertTrue(readme.startswith("# leash\n\nintro\n\n<!-- results:begin -->\n"))
+        self.assertTrue(readme.endswith("<!-- results:end -->\n\nrest\n"))
+        self.assertNotIn("old numbers", readme)
+        self.assertIn("- Pick-and-place, default world: 2 of 4 runs learned (50 %), 5.0 corrections per 100 "
+                      "reproduction rounds, teaching median 9 rounds (worst 40), basin starts reaching the right "
+                      "block 88 %.", readme)
+
+    def test_every_suite_runs_with_its_own_options(self):
+        completed = self.run_tool("--seeds", "2", "--worlds", "3", "--first-world", "7", "--seeds-per-world", "2")
+        self.assertEqual(completed.returncode, 0, completed.stderr)
+        calls = (self.folder / "calls.txt").read_text().splitlines()
+        # 2 default + 3 worlds x 2 + 2 circuit + 2 varied.
+        self.assertEqual(len(calls), 12)
+        self.assertEqual(sum("--teacher varied" in call for call in calls), 2)
+        self.assertEqual(sum("--scenario circuit" in call for call in calls), 2)
+        self.assertEqual(sum("world-9.yaml" in call for call in calls), 2)
+        self.assertTrue(all("--reproduce 20" in call and "--max-rounds 40" in call for call in calls))
+        self.assertFalse(any("--basins" in call for call in calls if "--scenario circuit" in call))
+        page = self.page.read_text()
+        self.assertIn("6 runs: 3 generated worlds (world-7 .. world-9), seeds 1-2", page)
+        self.assertIn("## Pick-and-place, default world, varied teacher", page)
+        self.assertIn("| runs taught and then reproduced with zero corrections >= 95 % | 2 of 2 (100 %) | met |", page)
+
+    def test_bad_arguments_are_refused_before_any_run(self):
+        for options, message in ((("--suites", "default,nope"), "unknown suite nope"),
+                                 (("--seeds", "0"), "--seeds must be at least 1"),
+                                 (("--leash-sil", str(self.folder / "missing")), "not found: build first")):
+            completed = self.run_tool(*options)
+            self.assertEqual(completed.returncode, 2, completed.stdout)
+            self.assertIn(message, completed.stderr)
+        self.assertFalse((self.folder / "calls.txt").exists())
+
+    def test_a_world_the_generator_refuses_stops_the_measurement(self):
+        completed = self.run_tool("--suites", "worlds", "--worlds", "1", "--first-world", "99")
+        self.assertNotEqual(completed.returncode, 0)
+        self.assertIn("leash_world_gen failed on world seed 99", completed.stderr)
+
+    def test_readme_without_the_block_is_a_clear_error(self):
+        self.readme.write_text("# leash\n")
+        completed = self.run_tool("--suites", "circuit", "--seeds", "1", "--readme", str(self.readme))
+        self.assertNotEqual(completed.returncode, 0)
+        self.assertIn("has no <!-- results:begin -->", completed.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
