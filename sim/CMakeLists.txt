@@ -13,7 +13,7 @@ find_package(yaml-cpp REQUIRED)
 # Ground-truth geometry, tasks and the teacher that knows them: shared by the scripted and the Bullet platforms.
 add_library(leash_sim_teacher STATIC
   geometry/pose.cpp teacher/circuit_task.cpp teacher/heading_teacher.cpp teacher/pick_and_place_task.cpp
-  teacher/route_follower.cpp teacher/block_detour.cpp)
+  teacher/route_follower.cpp teacher/block_detour.cpp teacher/guidance.cpp)
 target_include_directories(leash_sim_teacher PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_sim_teacher PUBLIC leash_firmware leash_sim_world PRIVATE leash_warnings)
 

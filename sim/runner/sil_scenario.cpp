@@ -33,14 +33,16 @@ void SilScenario::step() {
   const Guidance guidance = guide();
   round_completed_ = round_completed_ || guidance.round_completed;
   const std::uint32_t corrections_before = teacher_.corrections();
-  const float axis = teacher_.turn_axis(simulation_.pose().heading_rad, guidance.desired_heading_rad, simulation_.time_s());
+  const float heading_rad = simulation_.pose().heading_rad;
+  const float right_heading_rad = nearest_right_heading_rad(heading_rad, guidance);
+  const float axis = teacher_.turn_axis(heading_rad, right_heading_rad, simulation_.time_s(), guidance.may_correct);
   if (teacher_.corrections() != corrections_before) record_correction();
   simulation_.set_joystick(axis, guidance.press);
   simulation_.step();
   record();
   if (observer_ != nullptr) observer_->on_step(simulation_);
   if (trace_ != nullptr) {
-    trace_->write(simulation_.pose(), {rounds_, guidance.desired_heading_rad, axis}, simulation_.command(),
+    trace_->write(simulation_.pose(), {rounds_, right_heading_rad, axis}, simulation_.command(),
                   simulation_.controller().navigator().state());
   }
 }

@@ -53,8 +53,9 @@ class HeadingTeacher {
  public:
   explicit HeadingTeacher(const HeadingTeacherParameters& parameters = {});
 
-  /// The joystick turn axis for this step: 0 when not correcting.
-  float turn_axis(float heading_rad, float desired_rad, double time_s);
+  /// The joystick turn axis for this step: 0 when not correcting. With `may_start` false no correction starts, but
+  /// one under way goes on until the robot is aligned with `desired_rad`.
+  float turn_axis(float heading_rad, float desired_rad, double time_s, bool may_start = true);
 
   std::uint32_t corrections() const { return corrections_; }
   bool correcting() const { return correcting_; }

@@ -50,9 +50,17 @@ Guidance PickAndPlaceTask::update(const Pose2D& pose, double time_s, ObjectSize 
   if (!leg_started_) start_leg(pose);
   const Place& place = target();
   guidance.desired_heading_rad = detour_.heading_rad(pose, route_.desired_heading_rad(pose), place.name);
+  if (parameters_.accept_heading_to_goal) {
+    const float to_goal_rad = std::atan2(place.centre.y_m - pose.y_m, place.centre.x_m - pose.x_m);
+    guidance.goal_heading_rad = detour_.heading_rad(pose, wrap_to_two_pi(to_goal_rad), place.name);
+  }
   if (std::hypot(place.centre.x_m - pose.x_m, place.centre.y_m - pose.y_m) > parameters_.arrival_distance_m) {
     arrived_ = false;
     return guidance;
+  }
+  if (parameters_.content_at_block) {
+    guidance.may_correct = false;
+    guidance.goal_heading_rad.reset();
   }
   if (!arrived_) {
     arrived_ = true;

@@ -31,17 +31,26 @@ struct PickAndPlaceParameters {
   /// of the approach, where the robot slows down, and turned it away before it had arrived: a correction at the
   /// block, round after round. At 0.8 m the robot has arrived before the next leg's place cell takes over.
   /// Pick-and-place, corrections in rounds 31-40 summed over seeds 1-10, 11-20, 21-30, 31-40: 37, 59, 47, 42
-  /// against 79, 57, 59, 77 with 0.6 m (docs/sil.md).
+  /// against 79, 57, 59, 77 with 0.6 m (docs/experiment-log.md).
   float arrival_distance_m = 0.80F;
   /// Stay this long at a block before the gripper button is pressed, counted from the arrival even while the
   /// teacher is still steering: the handling then ends that correction where the robot's heading is, and a couple
   /// recruited in it keeps that heading. A teacher who waited for the correction to end measured worse
-  /// (docs/sil.md, tenth round).
+  /// (docs/experiment-log.md, tenth round).
   float dwell_s = 1.0F;
   /// After a press, the teacher lets the gripper finish before asking for the next leg, as a teacher watching
   /// the jaws would: they travel 0.07 m at 0.1 m/s, and the controller's gripper state settles 0.2 s after. A
   /// teacher who wanted the turn at once would correct every robot at every block for not knowing yet what it holds.
   float handling_s = 1.0F;
+  /// The teacher is also content with a robot heading straight for the leg's goal (Guidance::goal_heading_rad),
+  /// not only with one following the route: the route keeps the way out apart from the way back, but a robot
+  /// heading for the right block is not going the wrong way.
+  bool accept_heading_to_goal = true;
+  /// Once the robot has arrived at a block the teacher starts no correction until the button is pressed: the robot
+  /// is at the place, and the press comes with the dwell. A correction under way when it arrives goes on until the
+  /// robot faces the block, so the couple it recruits keeps a heading that leads there, not one cut off mid-turn.
+  /// A robot that drives out of the arrival distance has left, and is steered back.
+  bool content_at_block = true;
   RouteFollowerParameters route;
   BlockDetourParameters detour;
 };

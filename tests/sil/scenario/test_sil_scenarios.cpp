@@ -2,10 +2,12 @@
 // firmware's own vision and model, the simulated teacher.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <memory>
 #include <string>
 
 #include "sim/runner/inhibition_model.hpp"
+#include "sim/runner/probes.hpp"
 #include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"
 #include "sim/world/world_file.hpp"
@@ -75,10 +77,10 @@ TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and co
   CHECK(run->simulation().controller().navigator().network().place_cells.size() > 0);
 }
 
-// The issue's test, on the default seed: taught (two clean rounds per object size) within 40 rounds, then ten
-// rounds reproduced without a correction. Not every seed does it: 106 of seeds 1-180 do (docs/experiment-log.md); seed 1 is
-// taught in 8 rounds.
-TEST_CASE("pick-and-place is learned, then 10 consecutive rounds are reproduced with zero corrections") {
+// On the default seed: taught (two clean rounds per object size) within 40 rounds, then twenty rounds reproduced
+// without a correction, the standard of docs/results.md. Not every seed does it (the results page says how many);
+// seed 1 is taught in 8 rounds (measured 2026-12-20).
+TEST_CASE("pick-and-place is learned, then 20 consecutive rounds are reproduced with zero corrections") {
   auto run = scenario(ScenarioKind::pick_and_place, 1);
   std::vector<RoundReport> teaching;
   while (teaching.size() < 40 && !teaching_complete(teaching, 2)) {
@@ -89,13 +91,46 @@ TEST_CASE("pick-and-place is learned, then 10 consecutive rounds are reproduced 
   CHECK(teaching.front().corrections > 3);  // there was something to learn
   run->start_reproduction();
   std::uint32_t reproduction_corrections = 0;
-  for (int round = 0; round < 10; ++round) {
+  std::uint32_t collisions = 0;
+  for (int round = 0; round < 20; ++round) {
     const RoundReport report = run->run_round();
     CHECK(report.completed);
     reproduction_corrections += report.corrections;
+    collisions += report.collisions;
   }
   CAPTURE(teaching.size());
   CHECK(reproduction_corrections == 0);
+  CHECK(collisions == 0);
+
+  // The basins of what was learned (Fig. 7), on a 3 x 3 grid: each start's first block is where its trajectory
+  // ends, within reach of it, and the coverage counts the starts whose first block is the gripper state's target.
+  BasinParameters grid;
+  grid.columns = 3;
+  grid.rows = 3;
+  SimulationParameters simulation;
+  simulation.devices.seed = 1;
+  const WorldDescription world = fig4_world();
+  const BasinMaps basins =
+      trace_attraction_basins(world, simulation, run->simulation().controller().navigator().network(), grid);
+  std::size_t reached = 0;
+  for (std::size_t state = 0; state < basins.size(); ++state) {
+    CHECK(basins[state].target_block == grid.target_blocks[state]);
+    CHECK(basins[state].trajectories.size() >= 6);  // 9 starts, less those too close to a block
+    for (const BasinTrajectory& trajectory : basins[state].trajectories) {
+      CHECK(trajectory.reached_target == (trajectory.first_block == basins[state].target_block));
+      reached += trajectory.reached_target ? 1U : 0U;
+      if (trajectory.first_block.empty()) continue;
+      const Block& block = *world.block(trajectory.first_block);
+      const FloorPoint& end = trajectory.points.back();
+      CHECK(std::hypot(end.x_m - block.x_m, end.y_m - block.y_m) < grid.reach_m);
+    }
+  }
+  const BasinCoverage overall = basin_coverage(basins);
+  CAPTURE(overall.reached, overall.starts);
+  CHECK(overall.reached == reached);
+  REQUIRE(overall.share.has_value());
+  CHECK(*overall.share == Approx(static_cast<double>(reached) / static_cast<double>(overall.starts)));
+  CHECK(reached > 0);
 }
 
 // The paper's own model (Eq. 9 alone, the specific contexts) on the same task: not learned to that standard, but
@@ -120,9 +155,8 @@ TEST_CASE("with the paper's inhibition alone, pick-and-place is learned through 
 }
 
 // The varied teacher (each correction's threshold drawn in 0.4-0.9 rad and reaction time in 0.5-2 s, the hand
-// trembling; docs/experiment-log.md) on the default seed. Measured 2026-12-20 with --max-rounds 40: 9 of seeds 1-10 are taught
-// within 40 rounds (6-19), seed 1 in 10; seed 7 is not, its robot stopped facing P with the heading 0.53 rad off,
-// under the drawn threshold, and no one corrects it.
+// trembling) on the default seed, taught in 11 rounds (measured 2026-12-20); docs/results.md has the share of sixty
+// seeds it teaches.
 TEST_CASE("pick-and-place is taught by the varied teacher within 40 rounds") {
   SimulationParameters simulation;
   simulation.devices.seed = 1;
@@ -137,5 +171,5 @@ TEST_CASE("pick-and-place is taught by the varied teacher within 40 rounds") {
   }
   CAPTURE(teaching.size());
   REQUIRE(teaching_complete(teaching, 2));
-  CHECK(teaching.front().corrections > 3);  // there was something to learn
+  CHECK(total(teaching, &RoundReport::corrections) > 5);  // there was something to learn
 }

@@ -193,3 +193,57 @@ TEST_CASE("the teacher leads the robot around a block in the way, but not around
   // Beyond the look-ahead (1.2 m plus its radius), it is not in the way yet.
   CHECK_THAT(detour.heading_rad({-0.5F, 0.0F, 0.0F}, 0.0F, "P"), WithinAbs(0.0, 1e-6));
 }
+
+TEST_CASE("pick-and-place: a robot heading straight for the leg's goal is heading right, off the route or not") {
+  WorldDescription world = pick_and_place_world();
+  world.routes = {{"P", "A", {{1.3F, 4.2F}}}};
+  PickAndPlaceTask task(world, {});
+  const Pose2D at_p{3.0F, 4.5F, 0.0F};
+  task.update(at_p, 0.0, ObjectSize::small);
+  task.update(at_p, 1.1, ObjectSize::small);  // picked: to A, by its via point
+  const Pose2D off_route{2.5F, 3.5F, 0.0F};
+  const Guidance guidance = task.update(off_route, 3.0, ObjectSize::small);
+  REQUIRE(guidance.goal_heading_rad.has_value());
+  const float to_a_rad = wrap_to_two_pi(std::atan2(2.5F - 3.5F, 1.0F - 2.5F));
+  CHECK_THAT(*guidance.goal_heading_rad, WithinAbs(to_a_rad, 1e-5));
+  CHECK(std::fabs(wrap_to_pi(guidance.desired_heading_rad - to_a_rad)) > 0.3F);  // the route says otherwise
+  // The teacher steers toward whichever right heading is nearer the robot's.
+  CHECK(nearest_right_heading_rad(to_a_rad + 0.1F, guidance) == *guidance.goal_heading_rad);
+  CHECK(nearest_right_heading_rad(guidance.desired_heading_rad - 0.1F, guidance) == guidance.desired_heading_rad);
+
+  PickAndPlaceParameters route_only;
+  route_only.accept_heading_to_goal = false;
+  PickAndPlaceTask strict(world, route_only);
+  CHECK_FALSE(strict.update(at_p, 0.0, ObjectSize::small).goal_heading_rad.has_value());
+  Guidance route_guidance;
+  route_guidance.desired_heading_rad = 1.0F;
+  CHECK(nearest_right_heading_rad(3.0F, route_guidance) == 1.0F);
+}
+
+TEST_CASE("pick-and-place: from the arrival at a block to the press, the teacher starts no correction") {
+  PickAndPlaceTask task(pick_and_place_world(), {});
+  CHECK(task.update({3.0F, 3.0F, 0.0F}, 0.0, ObjectSize::small).may_correct);  // on the way
+  const Guidance arrived = task.update({3.0F, 4.5F, 0.0F}, 5.0, ObjectSize::small);
+  CHECK_FALSE(arrived.may_correct);
+  CHECK_FALSE(arrived.goal_heading_rad.has_value());
+  CHECK_THAT(arrived.desired_heading_rad, WithinAbs(kPi / 2.0F, 1e-5));  // a correction under way ends facing P
+
+  PickAndPlaceParameters fussy;
+  fussy.content_at_block = false;
+  PickAndPlaceTask strict(pick_and_place_world(), fussy);
+  CHECK(strict.update({3.0F, 4.5F, 0.0F}, 5.0, ObjectSize::small).may_correct);
+}
+
+TEST_CASE("a teacher told not to start a correction starts none, but finishes the one under way") {
+  HeadingTeacherParameters parameters;  // 0.6 rad for 1 s, release within 0.08 rad
+  HeadingTeacher held_back(parameters);
+  for (int step = 0; step <= 40; ++step) CHECK(held_back.turn_axis(0.0F, 1.5F, 0.05 * step, false) == 0.0F);
+  CHECK(held_back.corrections() == 0);
+
+  HeadingTeacher teacher(parameters);
+  teacher.turn_axis(0.0F, 1.5F, 0.0);
+  CHECK(teacher.turn_axis(0.0F, 1.5F, 1.05) == parameters.deflection);  // a correction starts
+  CHECK(teacher.turn_axis(0.5F, 1.5F, 1.10, false) == parameters.deflection);  // and goes on, held back or not
+  CHECK(teacher.turn_axis(1.45F, 1.5F, 1.20, false) == 0.0F);  // until aligned
+  CHECK(teacher.corrections() == 1);
+}
