@@ -46,7 +46,8 @@ bool free_spot(const WorldDescription& world, float x_m, float y_m, float wall_c
 /// Follows which block a basin trajectory arrives at first (BasinTrajectory::first_block).
 class FirstArrival {
  public:
-  FirstArrival(const WorldDescription& world, float reach_m, const FloorPoint& start) : world_(world), reach_m_(reach_m) {
+  FirstArrival(const WorldDescription& world, float reach_m, const FloorPoint& start)
+      : world_(world), reach_m_(reach_m) {
     for (const Block& block : world.blocks) left_.push_back(!within_reach(block, start));
   }
 
@@ -124,19 +125,21 @@ BasinMaps trace_attraction_basins(const WorldDescription& world, const Simulatio
         FirstArrival arrival(world, parameters.reach_m, {x_m, y_m});
         double next_sample_s = 0.0;
         bool first = true;
-        while (probe->time_s() < parameters.duration_s) {
+        while (probe->time_s() < parameters.duration_s && arrival.first_block().empty()) {
           probe->set_joystick(0.0F, first ? kGrip[state] : GripperAction::hold_current);
           first = false;
           probe->step();
           const FloorPoint at{probe->pose().x_m, probe->pose().y_m};
           arrival.observe(at);
-          if (probe->time_s() >= next_sample_s) {
+          // The arrival is drawn too, so the trajectory ends at the block it reached.
+          if (probe->time_s() >= next_sample_s || !arrival.first_block().empty()) {
             next_sample_s += parameters.sample_period_s;
             trajectory.points.push_back(at);
           }
         }
         trajectory.first_block = arrival.first_block();
-        trajectory.reached_target = !maps[state].target_block.empty() && trajectory.first_block == maps[state].target_block;
+        const std::string& target = maps[state].target_block;
+        trajectory.reached_target = !target.empty() && trajectory.first_block == target;
         maps[state].trajectories.push_back(std::move(trajectory));
       }
     }

@@ -20,7 +20,8 @@ struct BasinParameters {
   int rows = 4;
   float margin_m = 0.7F;      ///< grid inset from the walls
   float block_clearance_m = 0.45F;  ///< starts closer than this to a block's centre are skipped
-  double duration_s = 60.0;   ///< how long each trajectory runs
+  /// How long each trajectory runs at most: it ends at the first block it arrives at, the only one that counts.
+  double duration_s = 60.0;
   double sample_period_s = 0.5;
   /// A block is reached when the robot's centre comes this close to the block's centre. The robot stops in front
   /// of a block at about 0.47 m (pick_and_place_task.hpp), so 0.6 m is "arrived at it", not "passed near it".
