@@ -44,7 +44,7 @@ target_link_libraries(leash_sim_render PUBLIC leash_sim_physics leash_sim_world 
 
 # The lockstep runner: physics, devices and the controller stepped in turn, and the SIL scenarios on it.
 add_library(leash_sim_runner STATIC
-  runner/sim_robot.cpp runner/simulation.cpp runner/sil_scenario.cpp runner/step_trace.cpp)
+  runner/sim_robot.cpp runner/simulation.cpp runner/sil_scenario.cpp runner/step_trace.cpp runner/excursion.cpp)
 target_include_directories(leash_sim_runner PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_sim_runner PUBLIC leash_sim_render leash_sim_devices leash_sim_teacher PRIVATE leash_warnings)
 

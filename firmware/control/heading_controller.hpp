@@ -11,7 +11,7 @@
 namespace leash {
 
 struct HeadingControlParameters {
-  float turn_gain_radps = 1.5F;       ///< omega = gain * sin(theta_d - theta_cur) (DESIGN.md)
+  float turn_gain_radps = 1.5F;       ///< omega = gain * sin(theta_d - theta_cur) (docs/design.md)
   /// Clip on |omega|. A wrong couple that wins for a moment turns the robot at most this fast, so a short one
   /// leaves it within the teacher's tolerance, and a turn between couples is a smooth arc. Pick-and-place,
   /// corrections in rounds 31-40 over seeds 1-10, 11-20, 21-30, 31-40: 25, 26, 25, 48 against 37, 59, 47, 42 with

@@ -1,5 +1,5 @@
 #pragma once
-// Pan sweep scheduling: the camera visits K pan angles to build one panorama (DESIGN.md: K shots covering
+// Pan sweep scheduling: the camera visits K pan angles to build one panorama (docs/design.md: K shots covering
 // 360 degrees about once a second).
 //
 // The shots are aimed at fixed compass azimuths, not at fixed angles on the body: each pass is aligned with the

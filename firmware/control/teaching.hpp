@@ -1,5 +1,5 @@
 #pragma once
-// The teacher's side of the leash: the joystick is primary (DESIGN.md, teacher). While its turn axis is
+// The teacher's side of the leash: the joystick is primary (docs/design.md, teacher). While its turn axis is
 // deflected past a dead zone the robot is in an interaction phase (NI = 0) and the axis sets the turn rate.
 // Gripper buttons command the gripper; the gripper's measured width gives the three GS neurons.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The "where" of a landmark: its azimuth coded on a ring of neurons (DESIGN.md: 72 azimuth neurons, 5 degrees
+// The "where" of a landmark: its azimuth coded on a ring of neurons (docs/design.md: 72 azimuth neurons, 5 degrees
 // each). A stored azimuth responds to a current one through a Gaussian of their distance on the ring, which is
 // what makes place fields smooth rather than all-or-nothing.
 

@@ -7,7 +7,7 @@
 //   V^PC = H0(V - PC^I_{i_M})
 //
 // The paper says V "increases" with each new correction in a context without giving the rate; eps_V makes it a
-// parameter (DESIGN.md). Each correction phase in a context moves V toward the winner's activity at that moment;
+// parameter (docs/design.md). Each correction phase in a context moves V toward the winner's activity at that moment;
 // when inhibiting wrong couples leaves a winner weaker than V, refining conditions has failed and a new couple is
 // recruited, which resets V for that context.
 

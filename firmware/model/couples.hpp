@@ -5,7 +5,7 @@
 // desired orientation theta_d.
 //
 // A couple recruited during a teacher's interaction does not know its orientation yet: it follows the robot's
-// heading until the interaction phase ends, and keeps the heading the robot holds then (DESIGN.md, teacher).
+// heading until the interaction phase ends, and keeps the heading the robot holds then (docs/design.md, teacher).
 //
 // Each couple also remembers its home context: the context active when it was recruited (none for a couple
 // recruited with no context active). Couples that share a place cell (a copy and its source) tie exactly in PC^I;

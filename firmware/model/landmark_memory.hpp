@@ -1,5 +1,5 @@
 #pragma once
-// Landmark prototypes: the "what" of a place (DESIGN.md, place cells; the paper's refs [9], [10]).
+// Landmark prototypes: the "what" of a place (docs/design.md, place cells; the paper's refs [9], [10]).
 // A prototype is a local view learned one-shot: when no stored prototype matches a view above the recruitment
 // vigilance, the view itself becomes a new prototype. Recognition is soft: every prototype whose similarity
 // passes a floor responds in proportion to how far above the floor it is, so near-identical views of one

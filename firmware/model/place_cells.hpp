@@ -1,6 +1,6 @@
 #pragma once
 // Place cells: the merge of "what" (landmark prototypes) and "where" (azimuths) of one panorama
-// (DESIGN.md, place cells; the paper's Sec. I and refs [9], [10]).
+// (docs/design.md, place cells; the paper's Sec. I and refs [9], [10]).
 //
 // A place cell stores the (prototype, azimuth neuron) pairs of the panorama it was recruited on. Its raw
 // activity PC^R on a new panorama is the mean, over its stored pairs, of the best product
@@ -21,7 +21,7 @@
 namespace leash {
 
 struct PlaceCellParameters {
-  /// Width of the azimuth tuning on the 72-neuron ring (DESIGN.md: ~1.5 neurons = 7.5 degrees).
+  /// Width of the azimuth tuning on the 72-neuron ring (docs/design.md: ~1.5 neurons = 7.5 degrees).
   float azimuth_sigma_neurons = 1.5F;
   /// A panorama with fewer landmarks than this cannot define a place.
   std::size_t min_landmarks_per_place = 3;

@@ -1,5 +1,5 @@
 #pragma once
-// The "what" of a landmark (DESIGN.md, Place cells): a 16 x 16 log-polar patch of gray levels around a salient
+// The "what" of a landmark (docs/design.md, Place cells): a 16 x 16 log-polar patch of gray levels around a salient
 // point, normalised so that recognition depends on the pattern, not on the lighting.
 
 #include <array>

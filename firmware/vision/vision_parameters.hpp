@@ -1,6 +1,6 @@
 #pragma once
 // Every tunable of the vision module, with its unit and default, in one place. The defaults follow the published
-// place-cell setups (DESIGN.md, Place cells): DoG on the gradient image, log-polar 16 x 16 between 5 and 21 px.
+// place-cell setups (docs/design.md, Place cells): DoG on the gradient image, log-polar 16 x 16 between 5 and 21 px.
 
 #include <cstddef>
 

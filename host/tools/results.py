@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Runs the learning measurements and writes the results page (docs/results.md) from what the runs wrote.
 
-    host/tools/results.py [--jobs 2] [--suites default,worlds,circuit,varied] [--seeds 60] [--first-seed 1]
-                          [--worlds 20] [--first-world 1] [--seeds-per-world 5] [--out out/results]
-                          [--page docs/results.md] [--readme README.md]
+    host/tools/results.py [--jobs 2] [--suites default,worlds,circuit,varied,excursions] [--seeds 60]
+                          [--first-seed 1] [--worlds 20] [--first-world 1] [--seeds-per-world 5]
+                          [--excursions 10] [--out out/results] [--page docs/results.md] [--readme README.md]
 
 The suites (each run: taught for at most --max-rounds rounds, then --reproduce rounds reproduced):
 
@@ -11,8 +11,10 @@ The suites (each run: taught for at most --max-rounds rounds, then --reproduce r
 - worlds:  pick-and-place in --worlds generated worlds (leash_world_gen, world seeds from --first-world), each with
            --seeds-per-world seeds, with the basins;
 - circuit: the circuit in the default world, --seeds seeds;
-- varied:  pick-and-place in the default world with the varied teacher (--teacher varied), --seeds seeds, with the
-           basins.
+- varied:  pick-and-place in the default world with the varied teacher (--teacher varied), --seeds seeds;
+- excursions: pick-and-place in the default world, the teaching followed by --excursions excursions per gripper
+           state (the teacher sets the robot down away from the routes and leads it to the block) and the task
+           again until clean, --seeds seeds, with the basins.
 
 A run is learned when leash_sil says so (exit status 0: taught, then every reproduction round without a
 correction). The page holds the targets and, per suite, the numbers they are judged on; its header says the
@@ -31,6 +33,7 @@ import shlex
 import statistics
 import subprocess
 import sys
+import textwrap
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -42,6 +45,8 @@ DEFAULT_WORLD = Path("sim/worlds/fig4.yaml")
 GRIPPER_STATES = ("open", "small", "big")
 README_BEGIN = "<!-- results:begin -->"
 README_END = "<!-- results:end -->"
+SUITES = ("default", "worlds", "circuit", "varied", "excursions")
+PAGE_WIDTH = 116  # the docs' prose width
 
 
 @dataclass(frozen=True)
@@ -90,14 +95,19 @@ def plan(arguments: argparse.Namespace, worlds: list[Path]) -> list[Suite]:
                          [Run("default", "pick-and-place", DEFAULT_WORLD, seed, out / "default", common + ("--basins",))
                           for seed in seeds]),
         "worlds": Suite("worlds", "Pick-and-place, generated worlds", "pick-and-place",
-                        [Run("worlds", "pick-and-place", world, seed, out / "worlds" / world.stem, common + ("--basins",))
+                        [Run("worlds", "pick-and-place", world, seed, out / "worlds" / world.stem,
+                             common + ("--basins",))
                          for world in worlds
                          for seed in range(arguments.first_seed, arguments.first_seed + arguments.seeds_per_world)]),
         "circuit": Suite("circuit", "Circuit, default world", "circuit",
                          [Run("circuit", "circuit", DEFAULT_WORLD, seed, out / "circuit", common) for seed in seeds]),
         "varied": Suite("varied", "Pick-and-place, default world, varied teacher", "pick-and-place",
                         [Run("varied", "pick-and-place", DEFAULT_WORLD, seed, out / "varied",
-                             common + ("--basins", "--teacher", "varied")) for seed in seeds]),
+                             common + ("--teacher", "varied")) for seed in seeds]),
+        "excursions": Suite("excursions", f"Pick-and-place, default world, {arguments.excursions} excursions per "
+                            "gripper state", "pick-and-place",
+                            [Run("excursions", "pick-and-place", DEFAULT_WORLD, seed, out / "excursions",
+                                 common + ("--basins", "--excursions", str(arguments.excursions))) for seed in seeds]),
     }
     return [suites[name] for name in arguments.suites]
 
@@ -149,6 +159,7 @@ class Summary:
     place_cells: tuple[float, float]
     contexts: tuple[float, float]
     runs_without_contexts: int
+    excursion_corrections: tuple[float, float] | None   # per run, when the suite has excursions
     contexts_changing_winner: tuple[float, float]
     real_time_factor: float
 
@@ -187,6 +198,8 @@ def summarise(suite: Suite) -> Summary:
         place_cells=median_worst([r["place_cells"] for r in results]),
         contexts=median_worst([r["contexts"] for r in results]),
         runs_without_contexts=sum(r["contexts"] == 0 for r in results),
+        excursion_corrections=median_worst([r["excursions"]["corrections"] for r in results
+                                            if r.get("excursions", {}).get("count", 0) > 0]),
         contexts_changing_winner=median_worst([r["contexts_changing_winner"] for r in results]),
         real_time_factor=statistics.median(r["real_time_factor"] for r in results),
     )
@@ -210,7 +223,9 @@ def mark(ok: bool) -> str:
 
 
 def per_100(summary: Summary) -> float:
-    return 100.0 * summary.reproduction_corrections / summary.reproduction_rounds if summary.reproduction_rounds else 0.0
+    if summary.reproduction_rounds == 0:
+        return 0.0
+    return 100.0 * summary.reproduction_corrections / summary.reproduction_rounds
 
 
 def target_rows(summary: Summary, scenario: str) -> list[tuple[str, str, str]]:
@@ -242,7 +257,8 @@ def target_rows(summary: Summary, scenario: str) -> list[tuple[str, str, str]]:
                          mark(starts > 0 and reached >= 0.8 * starts)))
     collisions = summary.collisions_teaching + summary.collisions_reproduction
     rows.append(("collisions with walls or blocks = 0",
-                 f"{collisions} ({summary.collisions_teaching} teaching, {summary.collisions_reproduction} reproducing)",
+                 f"{collisions} ({summary.collisions_teaching} teaching, "
+                 f"{summary.collisions_reproduction} reproducing)",
                  mark(collisions == 0)))
     return rows
 
@@ -265,7 +281,8 @@ def suite_section(suite: Suite, summary: Summary) -> list[str]:
     runs = suite.runs
     worlds = sorted({run.world.stem for run in runs})
     seeds = sorted({run.seed for run in runs})
-    where = str(DEFAULT_WORLD) if worlds == [DEFAULT_WORLD.stem] else f"{len(worlds)} generated worlds ({worlds[0]} .. {worlds[-1]})"
+    where = (str(DEFAULT_WORLD) if worlds == [DEFAULT_WORLD.stem]
+             else f"{len(worlds)} generated worlds ({worlds[0]} .. {worlds[-1]})")
     lines = [f"## {suite.title}", "",
              f"{len(runs)} runs: {where}, seeds {seeds[0]}-{seeds[-1]}, options `{' '.join(runs[0].options)}`.", "",
              "| target | measured | |", "|---|---|---|"]
@@ -274,6 +291,9 @@ def suite_section(suite: Suite, summary: Summary) -> list[str]:
               f"| place cells | {pair(summary.place_cells)} |",
               f"| contexts | {pair(summary.contexts)} ({summary.runs_without_contexts} runs recruit none) |",
               f"| contexts that change the winner in reproduction | {pair(summary.contexts_changing_winner)} |"]
+    if summary.excursion_corrections is not None:
+        lines.append(f"| corrections on the excursions of a run (the teaching rounds count those after them too) | "
+                     f"{pair(summary.excursion_corrections)} |")
     if suite.scenario == "circuit":
         lines.append(f"| teaching rounds | {pair(summary.teaching_rounds)} |")
         lines.append(f"| correction-free after | {pair(summary.free_after['none'])} "
@@ -311,24 +331,27 @@ def commit_line() -> str:
 
 def write_page(path: Path, suites: list[Suite], summaries: list[Summary], command: str, started: str,
                machine: str, minutes: float) -> None:
-    lines = ["# Results", "",
-             "What the robot learns, measured by the runs themselves. This page is written by `host/tools/results.py`",
-             "and by nothing else: do not edit it by hand, run the command again. How the runs work: "
-             "[sil.md](sil.md); the model: [model.md](model.md); what was tried before: "
-             "[experiment-log.md](experiment-log.md).", "",
+    intro = ("What the robot learns, measured by the runs themselves. This page is written by "
+             "`host/tools/results.py` and by nothing else: do not edit it by hand, run the command again. How the runs "
+             "work: [sil.md](sil.md); the model: [model.md](model.md); what was tried before: "
+             "[experiment-log.md](experiment-log.md).")
+    definitions = ("A run is learned when it is taught (two rounds in a row without a correction for each object "
+                   "size, within the rounds allowed) and then reproduces every reproduction round without a "
+                   "correction. Correction-free after: for each object, the count of its rounds up to its last "
+                   "corrected one (the paper: about 15 small and 11 big, one run). Basins (the paper's Fig. 7): after "
+                   "teaching, the robot starts with no teacher from a 4 x 4 grid, once per gripper state; a start "
+                   "reaches the right block when the first block it arrives at (within 0.6 m) is the one the task "
+                   "wants with that gripper state (P open, A small, B big). Collisions: the times the robot's body "
+                   "met a wall or a block.")
+    lines = ["# Results", "", textwrap.fill(intro, PAGE_WIDTH), "",
              f"- command: `{command}`",
              f"- date: {started} (UTC), {minutes:.0f} min",
              f"- commit: {commit_line()}",
              f"- machine: {machine}", "",
-             "A run is learned when it is taught (two rounds in a row without a correction for each object size, "
-             "within the rounds allowed) and then reproduces every reproduction round without a correction. "
-             "Correction-free after: for each object, the count of its rounds up to its last corrected one (the "
-             "paper: about 15 small and 11 big, one run). Basins (the paper's Fig. 7): after teaching, the robot starts "
-             "with no teacher from a 4 x 4 grid, once per gripper state; a start reaches the right block when the "
-             "first block it arrives at (within 0.6 m) is the one the task wants with that gripper state (P open, A "
-             "small, B big). Collisions: the times the robot's body met a wall or a block.", "",
+             textwrap.fill(definitions, PAGE_WIDTH), "",
              "## Summary", ""]
-    lines += [f"- {one_line(suite, summary)}" for suite, summary in zip(suites, summaries)]
+    lines += [textwrap.fill(f"- {one_line(suite, summary)}", PAGE_WIDTH, subsequent_indent="  ")
+              for suite, summary in zip(suites, summaries)]
     lines.append("")
     for suite, summary in zip(suites, summaries):
         lines += suite_section(suite, summary)
@@ -343,7 +366,8 @@ def update_readme(path: Path, suites: list[Suite], summaries: list[Summary], pag
     if begin < 0 or end < begin:
         sys.exit(f"results: {path} has no {README_BEGIN} ... {README_END} block to rewrite")
     block = [README_BEGIN, f"Measured by `host/tools/results.py` ([{page.name}]({page.as_posix()})):", ""]
-    block += [f"- {one_line(suite, summary)}" for suite, summary in zip(suites, summaries)]
+    block += [textwrap.fill(f"- {one_line(suite, summary)}", PAGE_WIDTH, subsequent_indent="  ")
+              for suite, summary in zip(suites, summaries)]
     path.write_text(text[:begin] + "\n".join(block) + "\n" + text[end:], encoding="utf-8")
 
 
@@ -352,13 +376,13 @@ def update_readme(path: Path, suites: list[Suite], summaries: list[Summary], pag
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--suites", default="default,worlds,circuit,varied",
-                        help="comma-separated, of default, worlds, circuit, varied")
+    parser.add_argument("--suites", default=",".join(SUITES), help="comma-separated, of " + ", ".join(SUITES))
     parser.add_argument("--seeds", type=int, default=60, help="seeds of the default-world suites")
     parser.add_argument("--first-seed", type=int, default=1)
     parser.add_argument("--worlds", type=int, default=20, help="generated worlds")
     parser.add_argument("--first-world", type=int, default=1, help="the first generated world's seed")
     parser.add_argument("--seeds-per-world", type=int, default=5)
+    parser.add_argument("--excursions", type=int, default=10, help="per gripper state, in the excursions suite")
     parser.add_argument("--max-rounds", type=int, default=40)
     parser.add_argument("--reproduce", type=int, default=20)
     parser.add_argument("--jobs", type=int, default=2, help="runs at the same time")
@@ -369,7 +393,7 @@ def main() -> int:
     parser.add_argument("--readme", type=Path, default=None, help="rewrite this README's results block")
     arguments = parser.parse_args()
     arguments.suites = [name.strip() for name in arguments.suites.split(",") if name.strip()]
-    unknown = sorted(set(arguments.suites) - {"default", "worlds", "circuit", "varied"})
+    unknown = sorted(set(arguments.suites) - set(SUITES))
     if unknown or not arguments.suites:
         print(f"results: unknown suite {', '.join(unknown) or '(none given)'}", file=sys.stderr)
         return 2

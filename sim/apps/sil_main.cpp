@@ -8,6 +8,8 @@
 // --inhibition paper|gripper|width-specific picks the inhibition model (sim/runner/inhibition_model.hpp).
 // --teacher scripted|varied: the scripted teacher (0.6 rad, 1 s), or one drawing each correction's threshold and
 // reaction time from a human's ranges, its hand trembling a little, from the run's seed (docs/sil.md).
+// --excursions N: once taught, N excursions per gripper state (sim/runner/excursion.hpp), then the task is taught
+// again until clean.
 // --telemetry publishes every control step and the learning events over DDS (--domain-id, --dds-config;
 // docs/telemetry.md); faster than real time it waits for the publisher rather than drop a sample, and
 // --wait-for-subscribers S lets a recorder started beside it join before the first step.
@@ -47,7 +49,8 @@ struct Options {
   std::string out = "out/sil";
   int max_rounds = 80;
   int clean_rounds = 2;
-  int reproduce = 10;
+  int reproduce = 20;
+  int excursions = 0;
   bool realtime = false;
   bool basins = false;
   bool place_field = false;
@@ -62,6 +65,14 @@ void print_round(const char* phase, const RoundReport& round) {
               "sim time %8.1f s\n",
               phase, round.round, round.object.c_str(), round.corrections, round.collisions,
               round.completed ? "" : "TIMEOUT", round.place_cells, round.contexts, round.sim_time_s);
+  std::fflush(stdout);
+}
+
+void print_excursion(const ExcursionReport& excursion) {
+  constexpr std::array<const char*, 3> kStates{"open", "small", "big"};
+  std::printf("excursion    from (%.2f, %.2f)  gripper %-5s  corrections %3u  %-9s  sim time %6.1f s\n",
+              excursion.start.x_m, excursion.start.y_m, kStates[static_cast<std::size_t>(excursion.gripper)],
+              excursion.corrections, excursion.arrived ? "" : "TIMEOUT", excursion.sim_time_s);
   std::fflush(stdout);
 }
 
@@ -118,6 +129,11 @@ int main(int argc, char** argv) {
   app.add_option("--clean-rounds", options.clean_rounds, "rounds without correction, per object size, that end the teaching")
       ->check(CLI::PositiveNumber);
   app.add_option("--reproduce", options.reproduce, "rounds to reproduce after teaching")->check(CLI::NonNegativeNumber);
+  app.add_option("--excursions", options.excursions,
+                 "after the teaching, this many excursions per gripper state: the teacher sets the robot down away "
+                 "from the routes and leads it to that state's block (sim/runner/excursion.hpp); then the task is "
+                 "taught again until clean")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--realtime", options.realtime, "run at real time instead of as fast as possible");
   app.add_flag("--basins", options.basins, "trace the attraction basins (Fig. 7) after teaching");
   app.add_flag("--place-field", options.place_field, "measure one place cell's field after teaching");
@@ -149,6 +165,7 @@ int main(int argc, char** argv) {
   SilScenarioParameters parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
+  parameters.excursions.per_gripper_state = options.excursions;
   std::unique_ptr<SilScenario> scenario;
   try {
     scenario = std::make_unique<SilScenario>(world.world(), simulation, parameters);
@@ -202,13 +219,25 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(scenario->simulation().time_s()));
   };
 
-  while (static_cast<int>(summary.learning.size()) < options.max_rounds &&
-         !teaching_complete(summary.learning, options.clean_rounds)) {
-    summary.learning.push_back(scenario->run_round());
-    print_round("teaching", summary.learning.back());
-    pace();
+  // Teaching rounds until the ones since `first` end the teaching, or the round limit.
+  auto teach = [&](std::size_t first) {
+    auto since_first = [&] { return std::vector<RoundReport>(summary.learning.begin() + static_cast<long>(first),
+                                                             summary.learning.end()); };
+    while (static_cast<int>(summary.learning.size()) < options.max_rounds &&
+           !teaching_complete(since_first(), options.clean_rounds)) {
+      summary.learning.push_back(scenario->run_round());
+      print_round("teaching", summary.learning.back());
+      pace();
+    }
+    return teaching_complete(since_first(), options.clean_rounds);
+  };
+  summary.taught = teach(0);
+  if (summary.taught && options.excursions > 0) {
+    // From elsewhere (excursion.hpp), then the task again until it is clean once more.
+    summary.excursions = scenario->run_excursions();
+    for (const ExcursionReport& excursion : summary.excursions) print_excursion(excursion);
+    summary.taught = teach(summary.learning.size());
   }
-  summary.taught = teaching_complete(summary.learning, options.clean_rounds);
   scenario->start_reproduction();
   for (int round = 0; round < options.reproduce; ++round) {
     summary.reproduction.push_back(scenario->run_round());

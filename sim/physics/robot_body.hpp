@@ -1,7 +1,7 @@
 #pragma once
-// The robot in Bullet: a velocity-driven cylinder (DESIGN.md allows it in place of hinge-motor wheels). Each physics
-// step the wheel motors' actual speeds set the body's velocity along its heading; the contact solver then keeps the
-// body out of walls and blocks. Wheels are not simulated as bodies, so a blocked robot's encoders keep turning, as
+// The robot in Bullet: a velocity-driven cylinder in place of hinge-motor wheels (docs/design.md). Each physics step
+// the wheel motors' actual speeds set the body's velocity along its heading; the contact solver then keeps the body
+// out of walls and blocks. Wheels are not simulated as bodies, so a blocked robot's encoders keep turning, as
 // real wheels slip against a wall. Ground truth (pose()) is for the simulator and the teacher, never the controller.
 
 #include <btBulletDynamicsCommon.h>

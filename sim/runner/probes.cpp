@@ -9,38 +9,14 @@ namespace leash::sim {
 
 namespace {
 
-/// A simulation at `start` driven by `learned`, with nothing of the run that taught it but the network.
-std::unique_ptr<Simulation> probe_simulation(const WorldDescription& world, const SimulationParameters& simulation,
-                                             const Network<DefaultCapacity>& learned, const Pose2D& start) {
-  WorldDescription moved = world;
-  moved.start = {start.x_m, start.y_m, start.heading_rad};
-  auto probe = std::make_unique<Simulation>(moved, simulation);
-  auto& navigator = probe->mutable_controller().mutable_navigator();
-  navigator.mutable_network() = learned;
-  navigator.reset_short_term();
-  return probe;
-}
-
 /// The recognition by `cell` of the last panorama of a robot standing still at `pose` for `settle_s`: what the place
 /// cell answers to one view there, not PC^R integrated over the sweeps (navigator.hpp).
 float standing_activity(const WorldDescription& world, const SimulationParameters& simulation,
                         const Network<DefaultCapacity>& learned, int cell, const Pose2D& pose, double settle_s) {
-  auto probe = probe_simulation(world, simulation, learned, pose);
+  auto probe = simulation_at(world, simulation, learned, pose);
   probe->hold_wheels(true);
   while (probe->time_s() < settle_s) probe->step();
   return probe->controller().navigator().recognition()[static_cast<std::size_t>(cell)];
-}
-
-/// Room for the robot's body at (x, y): inside the walls and clear of every block.
-bool free_spot(const WorldDescription& world, float x_m, float y_m, float wall_clearance_m, float block_clearance_m) {
-  if (x_m < wall_clearance_m || y_m < wall_clearance_m || x_m > world.room_width_m - wall_clearance_m ||
-      y_m > world.room_depth_m - wall_clearance_m) {
-    return false;
-  }
-  for (const Block& block : world.blocks) {
-    if (std::hypot(block.x_m - x_m, block.y_m - y_m) < block_clearance_m) return false;
-  }
-  return true;
 }
 
 /// Follows which block a basin trajectory arrives at first (BasinTrajectory::first_block).
@@ -116,11 +92,11 @@ BasinMaps trace_attraction_basins(const WorldDescription& world, const Simulatio
         const float fy = parameters.rows > 1 ? static_cast<float>(row) / static_cast<float>(parameters.rows - 1) : 0.5F;
         const float x_m = parameters.margin_m + fx * (world.room_width_m - 2.0F * parameters.margin_m);
         const float y_m = parameters.margin_m + fy * (world.room_depth_m - 2.0F * parameters.margin_m);
-        if (!free_spot(world, x_m, y_m, parameters.margin_m * 0.5F, parameters.block_clearance_m)) continue;
+        if (!world.free_spot(x_m, y_m, parameters.margin_m * 0.5F, parameters.block_clearance_m)) continue;
         // Facing the room's centre, so every start sees the same kind of view.
         const float heading_rad =
             wrap_to_two_pi(std::atan2(world.room_depth_m / 2.0F - y_m, world.room_width_m / 2.0F - x_m));
-        auto probe = probe_simulation(world, simulation, learned, {x_m, y_m, heading_rad});
+        auto probe = simulation_at(world, simulation, learned, {x_m, y_m, heading_rad});
         BasinTrajectory trajectory;
         FirstArrival arrival(world, parameters.reach_m, {x_m, y_m});
         double next_sample_s = 0.0;
@@ -161,7 +137,7 @@ PlaceField measure_place_field(const WorldDescription& world, const SimulationPa
       const float bearing_rad = kTwoPi * static_cast<float>(direction) / static_cast<float>(directions);
       const float x_m = spot.x_m + distance_m * std::cos(bearing_rad);
       const float y_m = spot.y_m + distance_m * std::sin(bearing_rad);
-      if (!free_spot(world, x_m, y_m, robot_clearance_m, 0.35F)) continue;
+      if (!world.free_spot(x_m, y_m, robot_clearance_m, 0.35F)) continue;
       sum += standing_activity(world, simulation, learned, cell, {x_m, y_m, spot.heading_rad}, parameters.settle_s);
       ++samples;
     }

@@ -73,6 +73,16 @@ nlohmann::json basins_json(const BasinMaps& basins) {
   return maps;
 }
 
+nlohmann::json excursions_json(const std::vector<ExcursionReport>& excursions) {
+  std::uint32_t corrections = 0;
+  std::size_t arrived = 0;
+  for (const ExcursionReport& excursion : excursions) {
+    corrections += excursion.corrections;
+    arrived += excursion.arrived ? 1U : 0U;
+  }
+  return {{"count", excursions.size()}, {"arrived", arrived}, {"corrections", corrections}};
+}
+
 }  // namespace
 
 std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundReport::*count) {
@@ -142,6 +152,7 @@ nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenari
             {"corrections", total(summary.reproduction, &RoundReport::corrections)},
             {"collisions", total(summary.reproduction, &RoundReport::collisions)}}},
           {"teaching_collisions", total(summary.learning, &RoundReport::collisions)},
+          {"excursions", excursions_json(summary.excursions)},
           {"basin_coverage", basins != nullptr ? basin_coverage_json(*basins) : nlohmann::json()},
           {"place_cells", network.place_cells.size()},
           {"contexts", network.contexts.size()},

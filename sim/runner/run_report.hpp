@@ -22,6 +22,7 @@ struct RunSummary {
   std::string teacher = "scripted";  ///< "scripted" or "varied" (HeadingTeacherParameters::variability set)
   std::vector<RoundReport> learning;
   bool taught = false;  ///< the teaching ended by teaching_complete(), not by the round limit
+  std::vector<ExcursionReport> excursions;  ///< after the first teaching, if any (excursion.hpp)
   std::vector<RoundReport> reproduction;
   double wall_time_s = 0.0;
 };

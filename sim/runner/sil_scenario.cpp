@@ -1,6 +1,8 @@
 #include "sim/runner/sil_scenario.hpp"
 
+#include <array>
 #include <bit>
+#include <memory>
 #include <stdexcept>
 
 namespace leash::sim {
@@ -84,6 +86,36 @@ void SilScenario::record() {
       static_cast<std::size_t>(active) < contexts_.size()) {
     ++contexts_[static_cast<std::size_t>(active)].changed_winner_steps;
   }
+}
+
+std::vector<ExcursionReport> SilScenario::run_excursions() {
+  const ExcursionParameters& excursions = parameters_.excursions;
+  constexpr std::array<GripperWidthClass, 3> kStates{GripperWidthClass::open, GripperWidthClass::small_object,
+                                                     GripperWidthClass::big_object};
+  const std::uint64_t seed = simulation_.parameters().devices.seed;
+  const std::vector<Pose2D> starts = excursion_starts(simulation_.world(), excursions, seed,
+                                                      excursions.per_gripper_state * static_cast<int>(kStates.size()));
+  auto& navigator = simulation_.mutable_controller().mutable_navigator();
+  std::vector<ExcursionReport> reports;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    HeadingTeacherParameters teacher = parameters_.teacher;
+    // A varied teacher draws each excursion's corrections afresh.
+    if (teacher.variability) teacher.variability->seed ^= (k + 1) * 0x9E3779B97F4A7C15ULL;
+    // On the heap: a network is megabytes.
+    auto network = std::make_unique<Network<DefaultCapacity>>(navigator.network());
+    reports.push_back(run_excursion(simulation_.world(), simulation_.parameters(), teacher, excursions, *network,
+                                    starts[k], kStates[k % kStates.size()]));
+    navigator.mutable_network() = *network;
+    navigator.reset_short_term();
+    for (const ExcursionRecruitment& recruitment : reports.back().recruitments) {
+      if (recruitment.context) {
+        contexts_.push_back({{recruitment.pose.x_m, recruitment.pose.y_m}, recruitment.raw_winner, 0});
+      } else {
+        place_cells_.push_back({recruitment.pose});
+      }
+    }
+  }
+  return reports;
 }
 
 RoundReport SilScenario::run_round() {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/geometry/floor_point.hpp"
+#include "sim/runner/excursion.hpp"
 #include "sim/runner/simulation.hpp"
 #include "sim/runner/step_observer.hpp"
 #include "sim/runner/step_trace.hpp"
@@ -27,6 +28,8 @@ struct SilScenarioParameters {
   /// The circuit: a counter-clockwise loop of 1.2 m around the room's centre, clear of the Fig. 4 blocks.
   CircuitTaskParameters circuit{3.0F, 3.0F, 1.2F};
   PickAndPlaceParameters pick_and_place;
+  /// Teaching from starts away from the routes (excursion.hpp); none by default.
+  ExcursionParameters excursions;
   double max_round_time_s = 300.0;       ///< a round not done by then is reported as not completed
   double trajectory_sample_period_s = 0.25;
 };
@@ -70,6 +73,9 @@ class SilScenario {
 
   /// Runs one round (for pick-and-place the first call also drives the approach to P).
   RoundReport run_round();
+  /// The excursions of the parameters, open, small and big in turn, from starts drawn from the run's seed; what they
+  /// teach joins the robot's network (as a loaded memory: its short-term state starts afresh) and the records.
+  std::vector<ExcursionReport> run_excursions();
   /// From now on, the trajectory goes to the reproduction record and winner changes are counted.
   void start_reproduction() { reproducing_ = true; }
   /// From now on, every control step is written to `trace` (nullptr: stop tracing). The trace must outlive its use.

@@ -21,4 +21,15 @@ void Simulation::step() {
   for (int tick = 0; tick < parameters_.physics_ticks_per_control; ++tick) robot_.tick(tick_s);
 }
 
+std::unique_ptr<Simulation> simulation_at(const WorldDescription& world, const SimulationParameters& parameters,
+                                          const Network<DefaultCapacity>& network, const Pose2D& start) {
+  WorldDescription moved = world;
+  moved.start = {start.x_m, start.y_m, start.heading_rad};
+  auto simulation = std::make_unique<Simulation>(moved, parameters);
+  auto& navigator = simulation->mutable_controller().mutable_navigator();
+  navigator.mutable_network() = network;
+  navigator.reset_short_term();
+  return simulation;
+}
+
 }  // namespace leash::sim

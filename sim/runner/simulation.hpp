@@ -61,4 +61,9 @@ class Simulation {
   bool hold_wheels_ = false;
 };
 
+/// A simulation of `world` with the robot at `start` and `network` loaded, the short-term state fresh: what the
+/// measurements on a taught network (probes.hpp) and the teaching excursions (excursion.hpp) start from.
+std::unique_ptr<Simulation> simulation_at(const WorldDescription& world, const SimulationParameters& parameters,
+                                          const Network<DefaultCapacity>& network, const Pose2D& start);
+
 }  // namespace leash::sim

@@ -4,6 +4,7 @@
 // build on it. Frame: x east, y north, z up, metres; angles counter-clockwise from +x, which is also the simulated
 // compass's reference: a heading of 0 faces +x.
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -86,6 +87,19 @@ struct WorldDescription {
       if (candidate.name == name) return &candidate;
     }
     return nullptr;
+  }
+
+  /// Room for the robot at (x, y): at least `wall_clearance_m` inside the walls and `block_clearance_m` from
+  /// every block's centre.
+  bool free_spot(float x_m, float y_m, float wall_clearance_m, float block_clearance_m) const {
+    if (x_m < wall_clearance_m || y_m < wall_clearance_m || x_m > room_width_m - wall_clearance_m ||
+        y_m > room_depth_m - wall_clearance_m) {
+      return false;
+    }
+    for (const Block& candidate : blocks) {
+      if (std::hypot(candidate.x_m - x_m, candidate.y_m - y_m) < block_clearance_m) return false;
+    }
+    return true;
   }
 
   /// The route from block `from` to block `to`, or nullptr.

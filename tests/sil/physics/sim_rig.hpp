@@ -14,7 +14,7 @@
 
 namespace leash::sim::test {
 
-inline constexpr float kPhysicsStep_s = 0.005F;  ///< 200 Hz, DESIGN.md's suggested physics rate
+inline constexpr float kPhysicsStep_s = 0.005F;  ///< 200 Hz, docs/design.md's suggested physics rate
 
 struct SimRig {
   explicit SimRig(const WorldDescription& world, std::uint64_t seed = 1, const SimCompassParameters& compass_parameters = {})

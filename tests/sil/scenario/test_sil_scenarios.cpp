@@ -173,3 +173,51 @@ TEST_CASE("pick-and-place is taught by the varied teacher within 40 rounds") {
   REQUIRE(teaching_complete(teaching, 2));
   CHECK(total(teaching, &RoundReport::corrections) > 5);  // there was something to learn
 }
+
+TEST_CASE("excursion starts are drawn over the free floor, the same for the same seed") {
+  const WorldDescription world = fig4_world();
+  const ExcursionParameters parameters;
+  const std::vector<Pose2D> starts = excursion_starts(world, parameters, 5, 30);
+  REQUIRE(starts.size() == 30);
+  for (const Pose2D& start : starts) {
+    CHECK(world.free_spot(start.x_m, start.y_m, parameters.wall_clearance_m, parameters.block_clearance_m));
+    CHECK(start.heading_rad >= 0.0F);
+    CHECK(start.heading_rad < 6.2832F);
+  }
+  const std::vector<Pose2D> again = excursion_starts(world, parameters, 5, 30);
+  const std::vector<Pose2D> other = excursion_starts(world, parameters, 6, 30);
+  CHECK(again.front().x_m == starts.front().x_m);
+  CHECK(again.back().heading_rad == starts.back().heading_rad);
+  CHECK(other.front().x_m != starts.front().x_m);
+  // A room whose floor is all within reach of a block gives no start, and does not hang.
+  WorldDescription crowded = world;
+  crowded.room_width_m = 1.5F;
+  crowded.room_depth_m = 1.5F;
+  crowded.blocks = {{"P", {}, 0.75F, 0.75F}};
+  CHECK(excursion_starts(crowded, parameters, 5, 3).empty());
+}
+
+TEST_CASE("excursions teach from elsewhere: each gripper state in turn, led to its block, the records in step") {
+  SimulationParameters simulation;
+  simulation.devices.seed = 1;
+  SilScenarioParameters parameters;
+  parameters.excursions.per_gripper_state = 2;
+  SilScenario excursions(fig4_world(), simulation, parameters);
+  std::vector<RoundReport> teaching;
+  while (teaching.size() < 40 && !teaching_complete(teaching, 2)) teaching.push_back(excursions.run_round());
+  REQUIRE(teaching_complete(teaching, 2));
+  const std::size_t cells_before = excursions.simulation().controller().navigator().network().place_cells.size();
+  const std::vector<ExcursionReport> reports = excursions.run_excursions();
+  REQUIRE(reports.size() == 6);
+  std::size_t arrived = 0;
+  for (std::size_t k = 0; k < reports.size(); ++k) {
+    CHECK(static_cast<std::size_t>(reports[k].gripper) == k % 3);
+    arrived += reports[k].arrived ? 1U : 0U;
+  }
+  CAPTURE(arrived);
+  CHECK(arrived >= 5);
+  const auto& network = excursions.simulation().controller().navigator().network();
+  CHECK(network.place_cells.size() >= cells_before);
+  CHECK(excursions.place_cells().size() == network.place_cells.size());
+  CHECK(excursions.contexts().size() == network.contexts.size());
+}

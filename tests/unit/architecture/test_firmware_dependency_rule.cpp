@@ -1,5 +1,5 @@
 // The firmware depends on Eigen and a short list of freestanding-friendly standard headers, nothing else: no
-// OpenCV, Bullet, DDS, POSIX, threads, clocks or I/O (DESIGN.md, layout and dependency rules). A whitelist rather
+// OpenCV, Bullet, DDS, POSIX, threads, clocks or I/O (docs/design.md, layout and dependency rules). A whitelist rather
 // than a blacklist, so a new kind of dependency fails here until someone decides it belongs.
 #include <catch2/catch.hpp>
 

@@ -17,7 +17,8 @@ set(can_crosscheck_environment
 add_test(NAME test_can_dbc_crosscheck
   COMMAND ${LEASH_CAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_can_dbc_crosscheck.py -v)
 set_tests_properties(test_can_dbc_crosscheck PROPERTIES LABELS unit ENVIRONMENT "${can_crosscheck_environment}")
-# ODrive's own DBC sits in ../shared beside the repository, when it is there; without it the test is skipped (77).
+# ODrive's own DBC sits at ../shared/reference/odrive-cansimple.dbc beside the repository, when it is there;
+# without it the test is skipped (77).
 set(LEASH_ODRIVE_REFERENCE_DBC "${LEASH_SOURCE_ROOT}/../shared/reference/odrive-cansimple.dbc"
   CACHE FILEPATH "ODrive's odrive-cansimple.dbc, for the optional reference cross-check")
 add_test(NAME test_can_odrive_reference

@@ -81,7 +81,7 @@ class OdriveReferenceCrossCheck(unittest.TestCase):
 
 if __name__ == "__main__":
     if not os.path.isfile(REFERENCE):
-        print(f"SKIP: ODrive's DBC is not at {REFERENCE} (no ../shared beside the repository); "
+        print(f"SKIP: ODrive's DBC is not at {REFERENCE} (it is not beside the repository); "
               "the repository's own cross-check (test_can_dbc_crosscheck) does not need it")
         sys.exit(77)
     unittest.main()

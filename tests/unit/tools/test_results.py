@@ -13,8 +13,9 @@ TOOL = Path(os.environ.get("LEASH_RESULTS", Path(__file__).resolve().parents[3] 
 # Seed n: learned (exit 0, no reproduction correction) for even n, else n corrections in its 20 reproduction
 # rounds; taught in 6 + n rounds, but seed 3 is not taught within its 40; correction-free after n small rounds and
 # n + 1 big ones, except seed 1 whose last big round was corrected; with --basins, 12 of 15 open starts reach P,
-# 15 - n small ones reach A and all 15 big ones B; one collision in seed 2's teaching. The varied teacher's runs
-# (--teacher varied) are all learned. Each call appends its arguments to calls.txt.
+# 15 - n small ones reach A and all 15 big ones B; one collision in seed 2's teaching; with --excursions N, 3 N
+# excursions with 2 n corrections among them. The varied teacher's runs (--teacher varied) are all learned. Each
+# call appends its arguments to calls.txt.
 FAKE_LEASH_SIL = textwrap.dedent("""\
     #!/usr/bin/env python3
     import json, sys
@@ -40,6 +41,9 @@ FAKE_LEASH_SIL = textwrap.dedent("""\
             return {"reached": reached, "starts": 15, "share": reached / 15, "target_block": target}
         result["basin_coverage"] = {"open": counts(12, "P"), "small": counts(15 - seed, "A"), "big": counts(15, "B"),
                                     "overall": {"reached": 42 - seed, "starts": 45, "share": (42 - seed) / 45}}
+    if "--excursions" in argv:
+        count = 3 * int(value("--excursions"))
+        result["excursions"] = {"count": count, "arrived": count, "corrections": 2 * seed}
     (out / "result.json").write_text(json.dumps(result))
     sys.exit(0 if learned else 1)
 """)
@@ -96,14 +100,16 @@ class ResultsTest(unittest.TestCase):
         self.assertNotIn("old numbers", readme)
         self.assertIn("- Pick-and-place, default world: 2 of 4 runs learned (50 %), 5.0 corrections per 100 "
                       "reproduction rounds, teaching median 9 rounds (worst 40), basin starts reaching the right "
-                      "block 88 %.", readme)
+                      "block 88 %.", " ".join(readme.split()))
 
     def test_every_suite_runs_with_its_own_options(self):
-        completed = self.run_tool("--seeds", "2", "--worlds", "3", "--first-world", "7", "--seeds-per-world", "2")
+        completed = self.run_tool("--seeds", "2", "--worlds", "3", "--first-world", "7", "--seeds-per-world", "2",
+                                  "--excursions", "4")
         self.assertEqual(completed.returncode, 0, completed.stderr)
         calls = (self.folder / "calls.txt").read_text().splitlines()
-        # 2 default + 3 worlds x 2 + 2 circuit + 2 varied.
-        self.assertEqual(len(calls), 12)
+        # 2 default + 3 worlds x 2 + 2 circuit + 2 varied + 2 excursions.
+        self.assertEqual(len(calls), 14)
+        self.assertEqual(sum("--excursions 4" in call for call in calls), 2)
         self.assertEqual(sum("--teacher varied" in call for call in calls), 2)
         self.assertEqual(sum("--scenario circuit" in call for call in calls), 2)
         self.assertEqual(sum("world-9.yaml" in call for call in calls), 2)
@@ -112,6 +118,9 @@ class ResultsTest(unittest.TestCase):
         page = self.page.read_text()
         self.assertIn("6 runs: 3 generated worlds (world-7 .. world-9), seeds 1-2", page)
         self.assertIn("## Pick-and-place, default world, varied teacher", page)
+        self.assertIn("## Pick-and-place, default world, 4 excursions per gripper state", page)
+        self.assertIn("| corrections on the excursions of a run (the teaching rounds count those after them too) | "
+                      "3 / 4 |", page)
         self.assertIn("| runs taught and then reproduced with zero corrections >= 95 % | 2 of 2 (100 %) | met |", page)
 
     def test_bad_arguments_are_refused_before_any_run(self):
