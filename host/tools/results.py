@@ -279,7 +279,7 @@ def one_line(suite: Suite, summary: Summary) -> str:
 
 def suite_section(suite: Suite, summary: Summary) -> list[str]:
     runs = suite.runs
-    worlds = sorted({run.world.stem for run in runs})
+    worlds = sorted({run.world.stem for run in runs}, key=lambda stem: (len(stem), stem))
     seeds = sorted({run.seed for run in runs})
     where = (str(DEFAULT_WORLD) if worlds == [DEFAULT_WORLD.stem]
              else f"{len(worlds)} generated worlds ({worlds[0]} .. {worlds[-1]})")
@@ -330,7 +330,7 @@ def commit_line() -> str:
 
 
 def write_page(path: Path, suites: list[Suite], summaries: list[Summary], command: str, started: str,
-               machine: str, minutes: float) -> None:
+               machine: str, commit: str, minutes: float) -> None:
     intro = ("What the robot learns, measured by the runs themselves. This page is written by "
              "`host/tools/results.py` and by nothing else: do not edit it by hand, run the command again. How the runs "
              "work: [sil.md](sil.md); the model: [model.md](model.md); what was tried before: "
@@ -343,14 +343,14 @@ def write_page(path: Path, suites: list[Suite], summaries: list[Summary], comman
                    "reaches the right block when the first block it arrives at (within 0.6 m) is the one the task "
                    "wants with that gripper state (P open, A small, B big). Collisions: the times the robot's body "
                    "met a wall or a block.")
-    lines = ["# Results", "", textwrap.fill(intro, PAGE_WIDTH), "",
+    lines = ["# Results", "", textwrap.fill(intro, PAGE_WIDTH, break_on_hyphens=False), "",
              f"- command: `{command}`",
              f"- date: {started} (UTC), {minutes:.0f} min",
-             f"- commit: {commit_line()}",
+             f"- commit: {commit} (when the runs started)",
              f"- machine: {machine}", "",
-             textwrap.fill(definitions, PAGE_WIDTH), "",
+             textwrap.fill(definitions, PAGE_WIDTH, break_on_hyphens=False), "",
              "## Summary", ""]
-    lines += [textwrap.fill(f"- {one_line(suite, summary)}", PAGE_WIDTH, subsequent_indent="  ")
+    lines += [textwrap.fill(f"- {one_line(suite, summary)}", PAGE_WIDTH, subsequent_indent="  ", break_on_hyphens=False)
               for suite, summary in zip(suites, summaries)]
     lines.append("")
     for suite, summary in zip(suites, summaries):
@@ -366,7 +366,7 @@ def update_readme(path: Path, suites: list[Suite], summaries: list[Summary], pag
     if begin < 0 or end < begin:
         sys.exit(f"results: {path} has no {README_BEGIN} ... {README_END} block to rewrite")
     block = [README_BEGIN, f"Measured by `host/tools/results.py` ([{page.name}]({page.as_posix()})):", ""]
-    block += [textwrap.fill(f"- {one_line(suite, summary)}", PAGE_WIDTH, subsequent_indent="  ")
+    block += [textwrap.fill(f"- {one_line(suite, summary)}", PAGE_WIDTH, subsequent_indent="  ", break_on_hyphens=False)
               for suite, summary in zip(suites, summaries)]
     path.write_text(text[:begin] + "\n".join(block) + "\n" + text[end:], encoding="utf-8")
 
@@ -409,6 +409,7 @@ def main() -> int:
 
     started = datetime.datetime.now(datetime.timezone.utc)
     machine = machine_line(arguments.jobs)
+    commit = commit_line()
     worlds = (generate_worlds(arguments.leash_world_gen, arguments.first_world, arguments.worlds,
                               arguments.out / "world-files") if "worlds" in arguments.suites else [])
     suites = plan(arguments, worlds)
@@ -416,7 +417,8 @@ def main() -> int:
     summaries = [summarise(suite) for suite in suites]
     minutes = (datetime.datetime.now(datetime.timezone.utc) - started).total_seconds() / 60.0
     command = " ".join(["host/tools/results.py", *map(shlex.quote, sys.argv[1:])])
-    write_page(arguments.page, suites, summaries, command, started.strftime("%Y-%m-%d %H:%M"), machine, minutes)
+    write_page(arguments.page, suites, summaries, command, started.strftime("%Y-%m-%d %H:%M"), machine, commit,
+               minutes)
     if arguments.readme is not None:
         update_readme(arguments.readme, suites, summaries, arguments.page)
     for suite, summary in zip(suites, summaries):

@@ -17,7 +17,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -69,20 +68,19 @@ void print_round(const char* phase, const RoundReport& round) {
 }
 
 void print_excursion(const ExcursionReport& excursion) {
-  constexpr std::array<const char*, 3> kStates{"open", "small", "big"};
   std::printf("excursion    from (%.2f, %.2f)  gripper %-5s  corrections %3u  %-9s  sim time %6.1f s\n",
-              excursion.start.x_m, excursion.start.y_m, kStates[static_cast<std::size_t>(excursion.gripper)],
+              excursion.start.x_m, excursion.start.y_m, to_string(excursion.gripper),
               excursion.corrections, excursion.arrived ? "" : "TIMEOUT", excursion.sim_time_s);
   std::fflush(stdout);
 }
 
 /// Per gripper state, how many of the grid's starts first reached the block the task wants there.
 void print_basin_coverage(const BasinMaps& basins) {
-  constexpr std::array<const char*, 3> kStates{"open", "small", "big"};
   for (std::size_t state = 0; state < basins.size(); ++state) {
     if (basins[state].target_block.empty()) continue;
     const BasinCoverage coverage = basin_coverage(basins[state]);
-    std::printf("basin %-5s -> %s: %zu of %zu starts\n", kStates[state], basins[state].target_block.c_str(),
+    std::printf("basin %-5s -> %s: %zu of %zu starts\n", to_string(static_cast<leash::GripperWidthClass>(state)),
+                basins[state].target_block.c_str(),
                 coverage.reached, coverage.starts);
   }
   if (const BasinCoverage overall = basin_coverage(basins); overall.share) {
@@ -107,11 +105,7 @@ int open_space_cell(const SilScenario& scenario) {
   return best;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Options options;
-  CLI::App app{"leash software-in-the-loop: teach a scenario on the Bullet virtual platform"};
+void add_options(CLI::App& app, Options& options) {
   app.add_option("--scenario", options.scenario, "circuit or pick-and-place")
       ->check(CLI::IsMember({"circuit", "pick-and-place"}));
   app.add_option("--world", options.world, "world file (YAML, docs/world-format.md)");
@@ -145,70 +139,83 @@ int main(int argc, char** argv) {
   app.add_option("--wait-for-subscribers", options.wait_for_subscribers_s,
                  "with --telemetry: wait up to S seconds for a subscriber on every topic before the run starts")
       ->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+}
 
+/// Everything a run keeps open while it runs.
+struct Experiment {
+  WorldDescription world;
+  SimulationParameters simulation;
+  SilScenarioParameters parameters;
+  std::unique_ptr<SilScenario> scenario;
+  std::ofstream trace_file;
+  std::unique_ptr<StepTrace> trace;
+  std::unique_ptr<SilTelemetry> telemetry;
+};
+
+/// The world, the output folder, the scenario, its trace and its telemetry; false, with a line on stderr, when one
+/// of them cannot be had.
+bool set_up(const Options& options, Experiment& experiment) {
   const WorldLoad world = load_world_file(options.world);
   if (!world.ok()) {
     std::fprintf(stderr, "leash_sil: %s\n", world.describe().c_str());
-    return 2;
+    return false;
   }
+  experiment.world = world.world();
   std::error_code error;
   std::filesystem::create_directories(options.out, error);
   if (error) {
     std::fprintf(stderr, "leash_sil: cannot create %s: %s\n", options.out.c_str(), error.message().c_str());
-    return 2;
+    return false;
   }
 
-  SimulationParameters simulation;
-  simulation.devices.seed = options.seed;
-  simulation.controller.navigator.network.inhibition = *inhibition_model(options.inhibition);
-  SilScenarioParameters parameters;
+  experiment.simulation.devices.seed = options.seed;
+  experiment.simulation.controller.navigator.network.inhibition = *inhibition_model(options.inhibition);
+  SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
   parameters.excursions.per_gripper_state = options.excursions;
-  std::unique_ptr<SilScenario> scenario;
   try {
-    scenario = std::make_unique<SilScenario>(world.world(), simulation, parameters);
+    experiment.scenario = std::make_unique<SilScenario>(experiment.world, experiment.simulation, parameters);
   } catch (const std::exception& failure) {
     std::fprintf(stderr, "leash_sil: %s\n", failure.what());
-    return 2;
+    return false;
   }
 
-  std::ofstream trace_file;
-  std::unique_ptr<StepTrace> trace;
   if (!options.trace.empty()) {
-    trace_file.open(options.trace);
-    if (!trace_file) {
+    experiment.trace_file.open(options.trace);
+    if (!experiment.trace_file) {
       std::fprintf(stderr, "leash_sil: cannot open %s for writing\n", options.trace.c_str());
-      return 2;
+      return false;
     }
-    trace = std::make_unique<StepTrace>(trace_file);
-    scenario->set_trace(trace.get());
+    experiment.trace = std::make_unique<StepTrace>(experiment.trace_file);
+    experiment.scenario->set_trace(experiment.trace.get());
   }
 
-  std::unique_ptr<SilTelemetry> telemetry;
   if (options.telemetry) {
     try {
       SilTelemetryParameters telemetry_parameters;
       telemetry_parameters.publisher.participant = options.dds;
       telemetry_parameters.lossless = !options.realtime;
       telemetry_parameters.wait_for_subscribers_s = options.wait_for_subscribers_s;
-      telemetry = std::make_unique<SilTelemetry>(telemetry_parameters);
-      if (options.wait_for_subscribers_s > 0.0 && !telemetry->subscribers_found()) {
+      experiment.telemetry = std::make_unique<SilTelemetry>(telemetry_parameters);
+      if (options.wait_for_subscribers_s > 0.0 && !experiment.telemetry->subscribers_found()) {
         std::fprintf(stderr, "leash_sil: telemetry: no subscriber on every topic within %.1f s; running anyway\n",
                      options.wait_for_subscribers_s);
       }
     } catch (const std::exception& failure) {
       std::fprintf(stderr, "leash_sil: telemetry: %s\n", failure.what());
-      return 2;
+      return false;
     }
-    scenario->set_step_observer(telemetry.get());
+    experiment.scenario->set_step_observer(experiment.telemetry.get());
   }
+  return true;
+}
 
-  std::printf("leash_sil: %s in %s, seed %llu, inhibition %s\n", options.scenario.c_str(), options.world.c_str(),
-              static_cast<unsigned long long>(options.seed), options.inhibition.c_str());
+/// Teaching until it ends (and, with excursions, again after them), then the reproduction rounds.
+RunSummary teach_and_reproduce(const Options& options, Experiment& experiment) {
+  SilScenario& scenario = *experiment.scenario;
   RunSummary summary;
-  summary.kind = parameters.kind;
+  summary.kind = experiment.parameters.kind;
   summary.seed = options.seed;
   summary.world_file = options.world;
   summary.inhibition = options.inhibition;
@@ -216,7 +223,7 @@ int main(int argc, char** argv) {
   const auto wall_start = std::chrono::steady_clock::now();
   auto pace = [&] {
     if (!options.realtime) return;
-    std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(scenario->simulation().time_s()));
+    std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(scenario.simulation().time_s()));
   };
 
   // Teaching rounds until the ones since `first` end the teaching, or the round limit.
@@ -225,7 +232,7 @@ int main(int argc, char** argv) {
                                                              summary.learning.end()); };
     while (static_cast<int>(summary.learning.size()) < options.max_rounds &&
            !teaching_complete(since_first(), options.clean_rounds)) {
-      summary.learning.push_back(scenario->run_round());
+      summary.learning.push_back(scenario.run_round());
       print_round("teaching", summary.learning.back());
       pace();
     }
@@ -234,60 +241,75 @@ int main(int argc, char** argv) {
   summary.taught = teach(0);
   if (summary.taught && options.excursions > 0) {
     // From elsewhere (excursion.hpp), then the task again until it is clean once more.
-    summary.excursions = scenario->run_excursions();
+    summary.excursions = scenario.run_excursions();
     for (const ExcursionReport& excursion : summary.excursions) print_excursion(excursion);
     summary.taught = teach(summary.learning.size());
   }
-  scenario->start_reproduction();
+  scenario.start_reproduction();
   for (int round = 0; round < options.reproduce; ++round) {
-    summary.reproduction.push_back(scenario->run_round());
+    summary.reproduction.push_back(scenario.run_round());
     print_round("reproducing", summary.reproduction.back());
     pace();
   }
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  if (telemetry) {
-    scenario->set_step_observer(nullptr);
-    const leash::telemetry::PublisherStats sent = telemetry->publisher().stats();
+  if (experiment.telemetry) {
+    scenario.set_step_observer(nullptr);
+    const leash::telemetry::PublisherStats sent = experiment.telemetry->publisher().stats();
     std::printf("telemetry: %llu samples and %llu events queued, %llu and %llu dropped (queue full)\n",
                 static_cast<unsigned long long>(sent.streams_queued), static_cast<unsigned long long>(sent.events_queued),
                 static_cast<unsigned long long>(sent.streams_dropped), static_cast<unsigned long long>(sent.events_dropped));
   }
+  return summary;
+}
 
-  const auto& learned_network = scenario->simulation().controller().navigator().network();
+/// The measurements on the taught network that the options ask for.
+struct Probes {
   std::unique_ptr<BasinMaps> basins;
+  std::unique_ptr<PlaceField> field;
+};
+
+Probes measure(const Options& options, const Experiment& experiment) {
+  const SilScenario& scenario = *experiment.scenario;
+  const auto& learned_network = scenario.simulation().controller().navigator().network();
+  Probes probes;
   if (options.basins) {
     std::printf("tracing attraction basins...\n");
     BasinParameters basin_parameters;
-    if (parameters.kind == ScenarioKind::circuit) {
+    if (experiment.parameters.kind == ScenarioKind::circuit) {
       basin_parameters.target_blocks = {};
     } else {
-      const PickAndPlaceParameters& task = parameters.pick_and_place;
+      const PickAndPlaceParameters& task = experiment.parameters.pick_and_place;
       basin_parameters.target_blocks = {task.pick_block, task.small_drop_block, task.big_drop_block};
     }
-    basins = std::make_unique<BasinMaps>(
-        trace_attraction_basins(world.world(), simulation, learned_network, basin_parameters));
-    print_basin_coverage(*basins);
+    probes.basins = std::make_unique<BasinMaps>(
+        trace_attraction_basins(experiment.world, experiment.simulation, learned_network, basin_parameters));
+    print_basin_coverage(*probes.basins);
   }
-  std::unique_ptr<PlaceField> field;
   if (options.place_field) {
-    const int cell = open_space_cell(*scenario);
+    const int cell = open_space_cell(scenario);
     if (cell != leash::kNone) {
       std::printf("measuring the place field of cell %d...\n", cell);
-      field = std::make_unique<PlaceField>(measure_place_field(world.world(), simulation, learned_network, cell,
-                                                               scenario->place_cells()[static_cast<std::size_t>(cell)].recruited_at));
-      std::printf("place field of cell %d: half-maximum radius %.2f m\n", cell, field->half_max_radius_m);
-      for (std::size_t k = 0; k < field->distance_m.size(); ++k) {
-        std::printf("  %.2f m  %.3f\n", field->distance_m[k], field->activity[k]);
+      const Pose2D& spot = scenario.place_cells()[static_cast<std::size_t>(cell)].recruited_at;
+      probes.field = std::make_unique<PlaceField>(
+          measure_place_field(experiment.world, experiment.simulation, learned_network, cell, spot));
+      std::printf("place field of cell %d: half-maximum radius %.2f m\n", cell, probes.field->half_max_radius_m);
+      for (std::size_t k = 0; k < probes.field->distance_m.size(); ++k) {
+        std::printf("  %.2f m  %.3f\n", probes.field->distance_m[k], probes.field->activity[k]);
       }
     }
   }
+  return probes;
+}
 
-  const nlohmann::json result = result_json(summary, *scenario, basins.get());
+/// Writes result.json and run-data.json and says whether the task was learned; the exit status.
+int report(const Options& options, const Experiment& experiment, const RunSummary& summary, const Probes& probes) {
+  const SilScenario& scenario = *experiment.scenario;
+  const nlohmann::json result = result_json(summary, scenario, probes.basins.get());
   std::string failure;
   const std::string result_path = options.out + "/result.json";
   const std::string data_path = options.out + "/run-data.json";
   if (!write_json(result_path, result, failure) ||
-      !write_json(data_path, run_data_json(*scenario, summary, basins.get(), field.get()), failure)) {
+      !write_json(data_path, run_data_json(scenario, summary, probes.basins.get(), probes.field.get()), failure)) {
     std::fprintf(stderr, "leash_sil: %s\n", failure.c_str());
     return 2;
   }
@@ -305,4 +327,21 @@ int main(int argc, char** argv) {
               result["real_time_factor"].get<double>());
   std::printf("wrote %s and %s\n", result_path.c_str(), data_path.c_str());
   return learned_task ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{"leash software-in-the-loop: teach a scenario on the Bullet virtual platform"};
+  add_options(app, options);
+  CLI11_PARSE(app, argc, argv);
+  Experiment experiment;
+  if (!set_up(options, experiment)) return 2;
+  std::printf("leash_sil: %s in %s, seed %llu, inhibition %s, teacher %s\n", options.scenario.c_str(),
+              options.world.c_str(), static_cast<unsigned long long>(options.seed), options.inhibition.c_str(),
+              options.teacher.c_str());
+  const RunSummary summary = teach_and_reproduce(options, experiment);
+  const Probes probes = measure(options, experiment);
+  return report(options, experiment, summary, probes);
 }

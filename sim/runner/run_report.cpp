@@ -36,8 +36,6 @@ nlohmann::json points_json(const std::vector<FloorPoint>& points) {
   return array;
 }
 
-constexpr std::array<const char*, 3> kGripperStateNames{"open", "small", "big"};
-
 nlohmann::json share_json(const BasinCoverage& coverage) {
   return coverage.share ? nlohmann::json(*coverage.share) : nlohmann::json();
 }
@@ -50,8 +48,9 @@ nlohmann::json coverage_json(const BasinCoverage& coverage) {
 nlohmann::json basin_coverage_json(const BasinMaps& basins) {
   nlohmann::json coverage = nlohmann::json::object();
   for (std::size_t state = 0; state < basins.size(); ++state) {
-    coverage[kGripperStateNames[state]] = coverage_json(basin_coverage(basins[state]));
-    coverage[kGripperStateNames[state]]["target_block"] = basins[state].target_block;
+    const char* name = to_string(static_cast<GripperWidthClass>(state));
+    coverage[name] = coverage_json(basin_coverage(basins[state]));
+    coverage[name]["target_block"] = basins[state].target_block;
   }
   coverage["overall"] = coverage_json(basin_coverage(basins));
   return coverage;
@@ -66,9 +65,10 @@ nlohmann::json basins_json(const BasinMaps& basins) {
                               {"first_block", trajectory.first_block},
                               {"reached_target", trajectory.reached_target}});
     }
-    maps[kGripperStateNames[state]] = {{"target_block", basins[state].target_block},
-                                       {"coverage", share_json(basin_coverage(basins[state]))},
-                                       {"trajectories", trajectories}};
+    maps[to_string(static_cast<GripperWidthClass>(state))] = {
+        {"target_block", basins[state].target_block},
+        {"coverage", share_json(basin_coverage(basins[state]))},
+        {"trajectories", trajectories}};
   }
   return maps;
 }
@@ -84,6 +84,15 @@ nlohmann::json excursions_json(const std::vector<ExcursionReport>& excursions) {
 }
 
 }  // namespace
+
+const char* to_string(GripperWidthClass gripper) {
+  switch (gripper) {
+    case GripperWidthClass::open: return "open";
+    case GripperWidthClass::small_object: return "small";
+    case GripperWidthClass::big_object: return "big";
+  }
+  return "unknown";
+}
 
 std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundReport::*count) {
   std::uint32_t sum = 0;

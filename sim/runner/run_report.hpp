@@ -35,6 +35,9 @@ bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds)
 /// round still needed a correction, or when there is no round of that kind.
 std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds, const std::string& object);
 
+/// "open", "small" or "big": a gripper state as result.json, run-data.json and the terminal name it.
+const char* to_string(GripperWidthClass gripper);
+
 /// Sums one count of the rounds (e.g. &RoundReport::corrections).
 std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundReport::*count);
 
