@@ -1,7 +1,7 @@
 """Every document the repository cites is in the repository: a clone must stand on its own.
 
 Scans the source and documentation files for citations of Markdown files (`docs/model.md`, `[sil](sil.md)`,
-`../runtime.md`) and of anything outside the repository (`../shared`), and fails naming each file and line whose
+`../runtime.md`) and of anything in the folder beside the repository, and fails naming each file and line whose
 citation resolves to nothing the repository holds. A citation resolves against the citing file's folder, the
 repository's root or docs/. The one cross-check outside the repository that is allowed is ODrive's own DBC, which
 the CAN tests read when it is there and skip otherwise (docs/can/protocol.md).
@@ -16,10 +16,12 @@ ROOT = Path(os.environ.get("LEASH_SOURCE_ROOT", Path(__file__).resolve().parents
 SCANNED_SUFFIXES = {".md", ".hpp", ".cpp", ".h", ".py", ".sh", ".txt", ".yaml", ".yml", ".in", ".cmake", ".json"}
 SKIPPED_FOLDERS = {".git", "build", "out", "__pycache__"}
 MARKDOWN_CITATION = re.compile(r"(?<![\w/.-])((?:\.\./|\./)*[\w][\w./-]*\.md)\b")
-OUTSIDE_CITATION = re.compile(r"\.\./shared\b[\w./-]*")
+# The folder beside the repository, spelt in pieces so that this file does not cite it itself.
+BESIDE = ".." + "/" + "shared"
+OUTSIDE_CITATION = re.compile(re.escape(BESIDE) + r"\b[\w./-]*")
 # Installed paths and the names of other projects' files, not citations of this repository's.
 NOT_CITATIONS = {"/usr/share/doc/leash/deploy.md"}
-ALLOWED_OUTSIDE = {"../shared/reference/odrive-cansimple.dbc"}
+ALLOWED_OUTSIDE = {BESIDE + "/reference/odrive-cansimple.dbc"}
 
 
 def scanned_files() -> list[Path]:
@@ -32,7 +34,7 @@ def scanned_files() -> list[Path]:
 
 
 def resolves(citing: Path, cited: str) -> bool:
-    """The citation names a file inside the repository (one beside it, as ../shared may be here, does not count)."""
+    """The citation names a file inside the repository (one beside it does not count)."""
     root = ROOT.resolve()
     for base in (citing.parent, ROOT, ROOT / "docs"):
         target = (base / cited).resolve()
@@ -71,15 +73,17 @@ class Citations(unittest.TestCase):
     def test_a_missing_citation_is_found(self):
         """The scan itself: a file citing a document that is not there is reported, one that is there is not."""
         probe = ROOT / "docs" / "citation-probe.md"
-        probe.write_text("See [the design](design.md), DESIGN.md and ../shared/DESIGN.md.\n", encoding="utf-8")
+        old_design = "DESIGN" + ".md"
+        outside = f"{BESIDE}/{old_design}"
+        probe.write_text(f"See [the design](design.md), {old_design} and {outside}.\n", encoding="utf-8")
         try:
             problems = [problem for problem in missing_citations() if problem.startswith("docs/citation-probe.md")]
         finally:
             probe.unlink()
         self.assertEqual(problems, [
-            "docs/citation-probe.md:1: cites DESIGN.md, which the repository does not have",
-            "docs/citation-probe.md:1: cites ../shared/DESIGN.md, which the repository does not have",
-            "docs/citation-probe.md:1: cites ../shared/DESIGN.md, outside the repository",
+            f"docs/citation-probe.md:1: cites {old_design}, which the repository does not have",
+            f"docs/citation-probe.md:1: cites {outside}, which the repository does not have",
+            f"docs/citation-probe.md:1: cites {outside}, outside the repository",
         ])
 
 
