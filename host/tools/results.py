@@ -26,7 +26,6 @@ library: it runs anywhere python3 does.
 
 import argparse
 import datetime
-import json
 import os
 import platform
 import shlex

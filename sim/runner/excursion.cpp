@@ -1,8 +1,10 @@
 #include "sim/runner/excursion.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "firmware/common/angles.hpp"
+#include "sim/teacher/block_detour.hpp"
 #include "sim/world/splitmix64.hpp"
 
 namespace leash::sim {
@@ -12,6 +14,15 @@ namespace {
 // XORed into the run's seed: the excursions' own stream of starts, apart from the devices' and the teacher's.
 constexpr std::uint64_t kStartStream = 0xE5C0A51A7A575EEDULL;
 constexpr int kStartDrawsPerStart = 1000;  ///< a room with no free floor gives fewer starts, not a hang
+
+const std::string& target_block(const PickAndPlaceParameters& task, GripperWidthClass gripper) {
+  switch (gripper) {
+    case GripperWidthClass::open: return task.pick_block;
+    case GripperWidthClass::small_object: return task.small_drop_block;
+    case GripperWidthClass::big_object: return task.big_drop_block;
+  }
+  return task.pick_block;
+}
 
 GripperAction button_for(GripperWidthClass gripper) {
   switch (gripper) {
@@ -40,19 +51,19 @@ std::vector<Pose2D> excursion_starts(const WorldDescription& world, const Excurs
 }
 
 ExcursionReport run_excursion(const WorldDescription& world, const SimulationParameters& simulation,
-                              const HeadingTeacherParameters& teacher_parameters,
+                              const HeadingTeacherParameters& teacher_parameters, const PickAndPlaceParameters& task,
                               const ExcursionParameters& parameters, Network<DefaultCapacity>& network,
                               const Pose2D& start, GripperWidthClass gripper) {
   ExcursionReport report;
   report.start = start;
   report.gripper = gripper;
-  const std::string& target_name = parameters.target_blocks[static_cast<std::size_t>(gripper)];
+  const std::string& target_name = target_block(task, gripper);
   const Block* target = world.block(target_name);
   if (target == nullptr) return report;
 
   auto excursion = simulation_at(world, simulation, network, start);
   HeadingTeacher teacher(teacher_parameters);
-  const BlockDetour detour(world.blocks, parameters.detour);
+  const BlockDetour detour(world.blocks, task.detour);
   excursion->set_joystick(0.0F, button_for(gripper));
   excursion->hold_wheels(true);
   while (excursion->time_s() < parameters.settle_s) {
@@ -62,7 +73,7 @@ ExcursionReport run_excursion(const WorldDescription& world, const SimulationPar
   excursion->hold_wheels(false);
   while (excursion->time_s() < parameters.max_time_s) {
     const Pose2D pose = excursion->pose();
-    if (std::hypot(target->x_m - pose.x_m, target->y_m - pose.y_m) < parameters.arrival_distance_m) {
+    if (std::hypot(target->x_m - pose.x_m, target->y_m - pose.y_m) < task.arrival_distance_m) {
       report.arrived = true;
       break;
     }

@@ -8,15 +8,13 @@
 // An excursion runs in a simulation of its own (the teacher carries the robot there), started from the learned
 // network, which it returns with what it learned.
 
-#include <array>
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include "sim/geometry/floor_point.hpp"
 #include "sim/runner/simulation.hpp"
-#include "sim/teacher/block_detour.hpp"
 #include "sim/teacher/heading_teacher.hpp"
+#include "sim/teacher/pick_and_place_task.hpp"
 
 namespace leash::sim {
 
@@ -27,15 +25,10 @@ struct ExcursionParameters {
   float wall_clearance_m = 0.7F;
   /// ...and this far from every block's centre: away from the blocks, so the robot has a way to go.
   float block_clearance_m = 1.2F;
-  /// The target is reached this close to its centre (the task's arrival distance, pick_and_place_task.hpp).
-  float arrival_distance_m = 0.8F;
   /// The wheels are held this long at the start, while the gripper takes its width (0.7 s travel, 0.2 s to settle)
   /// and the pan sweep takes a first panorama, as a teacher lets go of the robot once it is ready.
   double settle_s = 1.5;
   double max_time_s = 90.0;  ///< an excursion not arrived by then ends unarrived
-  /// The block each gripper state should lead to (open, small, big): the task's P, A and B.
-  std::array<std::string, 3> target_blocks{"P", "A", "B"};
-  BlockDetourParameters detour;
 };
 
 /// A recruitment during an excursion, where it happened: the records of SilScenario take them in order.
@@ -58,10 +51,12 @@ struct ExcursionReport {
 std::vector<Pose2D> excursion_starts(const WorldDescription& world, const ExcursionParameters& parameters,
                                      std::uint64_t seed, int count);
 
-/// One excursion: the robot at `start` holding what `gripper` says, `network` loaded; the teacher leads it to
-/// the gripper state's target block. `network` is updated with what the excursion taught.
+/// One excursion: the robot at `start` holding what `gripper` says, `network` loaded; the teacher leads it to the
+/// block `task` wants for that gripper state (P open, A small, B big), around the others as in the task, until it is
+/// within the task's arrival distance. `network` is updated with what the excursion taught.
 ExcursionReport run_excursion(const WorldDescription& world, const SimulationParameters& simulation,
-                              const HeadingTeacherParameters& teacher, const ExcursionParameters& parameters,
-                              Network<DefaultCapacity>& network, const Pose2D& start, GripperWidthClass gripper);
+                              const HeadingTeacherParameters& teacher, const PickAndPlaceParameters& task,
+                              const ExcursionParameters& parameters, Network<DefaultCapacity>& network,
+                              const Pose2D& start, GripperWidthClass gripper);
 
 }  // namespace leash::sim

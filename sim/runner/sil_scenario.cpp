@@ -103,8 +103,8 @@ std::vector<ExcursionReport> SilScenario::run_excursions() {
     if (teacher.variability) teacher.variability->seed ^= (k + 1) * 0x9E3779B97F4A7C15ULL;
     // On the heap: a network is megabytes.
     auto network = std::make_unique<Network<DefaultCapacity>>(navigator.network());
-    reports.push_back(run_excursion(simulation_.world(), simulation_.parameters(), teacher, excursions, *network,
-                                    starts[k], kStates[k % kStates.size()]));
+    reports.push_back(run_excursion(simulation_.world(), simulation_.parameters(), teacher, parameters_.pick_and_place,
+                                    excursions, *network, starts[k], kStates[k % kStates.size()]));
     navigator.mutable_network() = *network;
     navigator.reset_short_term();
     for (const ExcursionRecruitment& recruitment : reports.back().recruitments) {
