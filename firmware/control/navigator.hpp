@@ -52,6 +52,27 @@ struct NavigatorParameters {
   float panorama_weight = 0.5F;
   /// US: an echo closer than this is a frontal obstacle.
   float obstacle_range_m = 0.5F;
+
+  // Where the navigator departs from the paper's Sec. II, each on by default; off restores the paper's text
+  // (docs/model.md; the whole set is firmware/control/model_description.hpp).
+
+  /// During an interaction, a couple is recruited when no place cell reaches place_recruitment_floor. Off: only
+  /// V^PC recruits, and the very first couple when no place cell answers at all.
+  bool floor_recruitment = true;
+  /// A couple recruited on a known place (raw winner above the floor) is a copy of the raw winner's place cell.
+  /// Off: "a new place-cell/orientation couple", a place cell learned on the current panorama.
+  bool copy_known_places = true;
+  /// During an interaction, a known place none of whose couples can win asks for a new couple. Off: V^PC alone.
+  bool exhausted_place_recruitment = true;
+  /// Couples tied in PC^I go to the one recruited in the active context. Off: i_M = argmax, the lowest index.
+  bool home_context_ties = true;
+  /// Eq. 10's V^PC term resets the vigilance of the active context at every recruitment. Off: only when V^PC
+  /// asked for the couple.
+  bool vigilance_reset_on_every_recruitment = true;
+  /// V^PC recruits only while the teacher interacts, since the new couple takes the orientation the teacher
+  /// leaves the robot in. Off: V^PC recruits whenever it fires; outside an interaction the couple keeps the
+  /// heading the robot has then.
+  bool recruit_only_during_interaction = true;
 };
 
 struct NavigatorInput {
@@ -120,8 +141,9 @@ class Navigator {
     }
     update_raw_winner();
 
+    const int tie_context = parameters_.home_context_ties ? state_.evaluation.context.active : kNone;
     state_.competition = network_.couples.compete(raw_, network_.inhibition.inhibition(), network_.place_cells.size(),
-                                                  state_.evaluation.context.active, biased_);
+                                                  tie_context, biased_);
 
     EvaluationInput input;
     input.dt_s = dt_s;
@@ -137,7 +159,7 @@ class Navigator {
     state_.evaluation = evaluation_.step(network_, input);
     count(state_.evaluation);
 
-    if (teacher.interaction && recruitment_wanted()) recruit_couple(heading_rad);
+    if (recruitment_wanted(teacher.interaction)) recruit_couple(heading_rad, teacher.interaction);
     network_.couples.follow_heading(heading_rad, interaction_ended);
     const int active = state_.evaluation.context.active;
     state_.inhibited_in_active =
@@ -211,17 +233,22 @@ class Navigator {
     return winner == kNone || raw_[static_cast<std::size_t>(winner)] < state_.raw_winner_activity;
   }
 
-  bool recruitment_wanted() const {
-    return state_.evaluation.recruit_couple || !place_known() || place_exhausted();
+  /// The triggers of a recruitment (docs/model.md, recruitment): V^PC, and during an interaction an unknown place
+  /// or an exhausted one.
+  bool recruitment_wanted(bool interaction) const {
+    if (state_.evaluation.recruit_couple && (interaction || !parameters_.recruit_only_during_interaction)) return true;
+    if (!interaction) return false;
+    const bool unknown_place = parameters_.floor_recruitment ? !place_known() : state_.raw_winner == kNone;
+    return unknown_place || (parameters_.exhausted_place_recruitment && place_exhausted());
   }
 
-  void recruit_couple(float heading_rad) {
+  void recruit_couple(float heading_rad, bool interaction) {
     if (!has_panorama_) {
       ++state_.counters.no_panorama;
       return;
     }
     int index = kNone;
-    const bool on_known_place = place_known();
+    const bool on_known_place = parameters_.copy_known_places && place_known();
     const auto source = static_cast<std::size_t>(state_.raw_winner);
     const PlaceRecruitment recruitment = on_known_place
                                              ? network_.place_cells.recruit_copy(source, index)
@@ -236,14 +263,20 @@ class Navigator {
     }
     const auto cell = static_cast<std::size_t>(index);
     const int context = state_.evaluation.context.active;
-    network_.couples.add_pending(cell, heading_rad, context);
+    network_.couples.add(cell, heading_rad, context, interaction);
     network_.inhibition.recruited(cell, state_.gripper);
     // A copy takes its source's PC^R, history included; a new place cell starts from its recognition now.
     recognition_[cell] = on_known_place ? recognition_[source]
                                         : network_.place_cells.activity_of(cell, panorama_, network_.landmarks);
     raw_[cell] = on_known_place ? raw_[source] : recognition_[cell];
     update_raw_winner();
-    if (context != kNone) network_.vigilance.reset_context(static_cast<std::size_t>(context));
+    if (context != kNone) {
+      // The V^PC terms of Eq. 9 and Eq. 10, for the context the couple was recruited in.
+      const auto j = static_cast<std::size_t>(context);
+      const bool asked_by_vigilance = state_.evaluation.recruit_couple;
+      if (asked_by_vigilance || parameters_.vigilance_reset_on_every_recruitment) network_.vigilance.reset_context(j);
+      if (asked_by_vigilance) network_.inhibition.recruited_in_context(j);
+    }
     state_.recruited_place_cell = index;
     ++state_.counters.place_cells;
   }

@@ -24,6 +24,10 @@ namespace leash {
 struct ActionEvaluationParameters {
   WrongActionParameters wrong_action;
   WrongActionMemoryParameters memory;
+  /// C^C compares the context recognised before any recruitment with the previous active context, so recruiting
+  /// a context is not a change of context. Off, as written: C^C = 1 whenever the index in C^a changes, a new
+  /// context included, which empties M^W at the step its wrong couples caused the recruitment.
+  bool context_change_ignores_recruitment = true;
 };
 
 struct EvaluationInput {
@@ -72,7 +76,9 @@ class ActionEvaluation {
     typename ContextLayer<Capacity>::Input x;
     ContextLayer<Capacity>::encode(input.raw_winner, input.obstacle_ahead, input.gripper, x);
     result.context = network.contexts.update(x, result.any_wrong);
-    result.context_changed = result.context.recognised != previous_active_context_;
+    const int compared = parameters_.context_change_ignores_recruitment ? result.context.recognised
+                                                                        : result.context.active;
+    result.context_changed = compared != previous_active_context_;
     previous_active_context_ = result.context.active;
 
     memory = memory_.update_memory(result.context_changed, input.dt_s, memory);

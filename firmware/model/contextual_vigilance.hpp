@@ -6,10 +6,10 @@
 //   Delta w^V_j = eps_V NC (PC^I_{i_M} - V) C^a_j - V^PC V C^a_j
 //   V^PC = H0(V - PC^I_{i_M})
 //
-// The paper says V "increases" with each new correction in a context without giving the rate; eps_V makes it a
-// parameter (docs/design.md). Each correction phase in a context moves V toward the winner's activity at that moment;
-// when inhibiting wrong couples leaves a winner weaker than V, refining conditions has failed and a new couple is
-// recruited, which resets V for that context.
+// Eq. 10 as written moves V all the way to PC^I_{i_M} at each new correction in a context (eps_V = 1); eps_V makes
+// the step a parameter (docs/model.md). Each correction phase in a context moves V toward the winner's activity at
+// that moment; when inhibiting wrong couples leaves a winner weaker than V, refining conditions has failed and a
+// new couple is recruited, which resets V for that context.
 
 #include <array>
 #include <cstddef>
@@ -20,9 +20,9 @@
 namespace leash {
 
 struct ContextualVigilanceParameters {
-  /// eps_V: the fraction of the gap to PC^I_{i_M} that V closes at each new correction in a context.
-  /// 1 would recruit a new couple on the first failed inhibition (and fills the place-cell memory: measured in
-  /// docs/model.md); 0.7 taught the scripted two-direction circuit fastest over six seeds.
+  /// eps_V: the fraction of the gap to PC^I_{i_M} that V closes at each new correction in a context (the
+  /// paper's Eq. 10: 1). 1 recruits a new couple on the first failed inhibition and fills the place-cell memory;
+  /// 0.7 taught the scripted two-direction circuit fastest over six seeds (docs/model.md).
   float rate = 0.7F;
 };
 

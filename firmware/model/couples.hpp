@@ -42,11 +42,12 @@ class Couples {
   /// The context active when the couple was recruited, or kNone.
   int home_context(std::size_t cell) const { return home_context_[cell]; }
 
-  /// A newly recruited cell, whose orientation is learned when the current interaction ends; `home_context` is
-  /// the context active now (kNone: none).
-  void add_pending(std::size_t cell, float heading_rad, int home_context) {
+  /// A newly recruited cell with the heading `heading_rad`; `home_context` is the context active now (kNone:
+  /// none). A couple recruited during an interaction is `pending`: it learns its orientation when the interaction
+  /// ends (follow_heading).
+  void add(std::size_t cell, float heading_rad, int home_context, bool pending) {
     orientation_rad_[cell] = heading_rad;
-    pending_[cell] = true;
+    pending_[cell] = pending;
     home_context_[cell] = home_context;
   }
   /// While the teacher interacts, pending couples follow the heading; when the phase ends they keep it.

@@ -6,15 +6,17 @@
 //   Delta w^I_ij = W_i (C^a_j I_i - w^I_ij) - (NC + V^PC) C^a_j w^I_ij
 //   Delta w^G_ig = W_i GS_g (1 - w^G_ig)
 //
-// The V^PC term is not applied: a couple recruited in a context wins there by its home context (couples.hpp), and
-// the inhibitions it would erase let that context's old wrong couples back (docs/model.md, recruitment).
-// Two readings where the equation is terse, both argued in docs/model.md:
+// The V^PC term is not applied by default: a couple recruited in a context wins there by its home context
+// (couples.hpp), and the inhibitions it would erase let that context's old wrong couples back (docs/model.md,
+// recruitment). Two readings where the equation is terse, both argued in docs/model.md:
 //  - The reset term is applied first: "when a new correction starts (NC = 1), the previously stored inhibitions
 //    are reset", then the wrong couples of this phase are associated with the active context. Summing both terms
 //    in one step would instead flip a stored 1 back to 0 for a couple that is wrong again.
 //  - The Hebbian term is gated by the active context (C^a_j W_i (I_i - w^I_ij)). Read literally, W_i (-w^I_ij) for
 //    every inactive context j would erase the inhibition of couple i everywhere else each time it is wrong here,
 //    and a couple that is wrong in two situations (two gripper states, say) could never be inhibited in both.
+// Each of the three is a switch of InhibitionParameters, so the equation as written can be run (the paper's model,
+// firmware/control/model_description.hpp).
 //
 // The gripper contexts (w^G) are the paper's other way to build categories, from its introduction: "start from a
 // general category (i.e. taking only a few modalities into account)". There is one per gripper width, active
@@ -47,6 +49,16 @@ struct InhibitionParameters {
   /// contexts of the other widths inhibit it from its recruitment on (recruited(), below). Off: a new couple is
   /// free at every width until it is detected wrong there.
   bool width_specific_couples = true;
+  /// Eq. 9's Hebbian term only for the active context: C^a_j W_i (I_i - w^I_ij). Off, as written:
+  /// W_i (C^a_j I_i - w^I_ij), which for every inactive context j drives w^I_ij to 0 while couple i is wrong.
+  bool learning_gated_by_context = true;
+  /// The NC reset is applied before the phase's wrong couples are associated. Off, as written: both terms of
+  /// Eq. 9 from the same w^I, so a couple wrong again at the start of a phase drops to 0 for that step.
+  bool reset_before_learning = true;
+  /// Eq. 9's V^PC term: a couple recruited in a context resets that context's inhibitions ("the context/action
+  /// association in the inhibition layer I is also reset for this context"). Off (ours): the new couple wins
+  /// there by its home context and the old wrong couples stay inhibited.
+  bool reset_on_recruitment = false;
 };
 
 template <class Capacity>
@@ -66,17 +78,32 @@ class InhibitionLayer {
     if (parameters_.gripper_contexts) {
       for (std::size_t i = 0; i < kPlaceCells; ++i) gripper_weight(i, g) += wrong[i] * (1.0F - gripper_weight(i, g));
     }
-    if (active_context == kNone) {
-      for (std::size_t i = 0; i < kPlaceCells; ++i) inhibition_[i] = clamp_unit(wrong[i] + gripper_weight(i, g));
+    const bool has_active = active_context != kNone;
+    const auto j = has_active ? static_cast<std::size_t>(active_context) : 0U;
+    for (std::size_t i = 0; i < kPlaceCells; ++i) {
+      inhibition_[i] = clamp_unit(wrong[i] + (has_active ? weight(i, j) : 0.0F) + gripper_weight(i, g));
+    }
+    if (!parameters_.learning_gated_by_context) forget_wrong_elsewhere(wrong, active_context);
+    if (!has_active) return inhibition_;
+    if (!parameters_.reset_before_learning) {
+      // Both terms from w^I(t - dt): Delta w_ij = W_i (I_i - w_ij) - NC w_ij.
+      const float reset = new_correction ? 1.0F : 0.0F;
+      for (std::size_t i = 0; i < kPlaceCells; ++i) {
+        weight(i, j) += wrong[i] * (inhibition_[i] - weight(i, j)) - reset * weight(i, j);
+      }
       return inhibition_;
     }
-    const auto j = static_cast<std::size_t>(active_context);
-    if (new_correction) forget(j);
-    for (std::size_t i = 0; i < kPlaceCells; ++i) {
-      inhibition_[i] = clamp_unit(wrong[i] + weight(i, j) + gripper_weight(i, g));
-      weight(i, j) += wrong[i] * (inhibition_[i] - weight(i, j));
+    if (new_correction) {
+      forget(j);
+      for (std::size_t i = 0; i < kPlaceCells; ++i) inhibition_[i] = clamp_unit(wrong[i] + gripper_weight(i, g));
     }
+    for (std::size_t i = 0; i < kPlaceCells; ++i) weight(i, j) += wrong[i] * (inhibition_[i] - weight(i, j));
     return inhibition_;
+  }
+
+  /// A couple was recruited while context j was active: Eq. 9's V^PC term, when reset_on_recruitment.
+  void recruited_in_context(std::size_t j) {
+    if (parameters_.reset_on_recruitment) forget(j);
   }
 
   /// w^I_ij, stored context-major: C^a is one-hot, so a step reads one contiguous row.
@@ -121,9 +148,19 @@ class InhibitionLayer {
   }
 
  private:
-  /// The NC term: context j unlearns its inhibitions.
+  /// The NC (and V^PC) term: context j unlearns its inhibitions.
   void forget(std::size_t j) {
     for (std::size_t i = 0; i < kPlaceCells; ++i) weight(i, j) = 0.0F;
+  }
+
+  /// Eq. 9's Hebbian term as written, for every context but the active one: Delta w_ij = -W_i w_ij.
+  void forget_wrong_elsewhere(const Layer& wrong, int active_context) {
+    for (std::size_t i = 0; i < kPlaceCells; ++i) {
+      if (wrong[i] <= 0.0F) continue;
+      for (std::size_t j = 0; j < kContexts; ++j) {
+        if (static_cast<int>(j) != active_context) weight(i, j) -= wrong[i] * weight(i, j);
+      }
+    }
   }
 
   InhibitionParameters parameters_;

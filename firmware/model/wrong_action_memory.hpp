@@ -21,6 +21,9 @@ struct WrongActionMemoryParameters {
   /// The memory of a wrong couple decays from 1 to 0 over this time once the interaction ends:
   /// gamma = dt / forget_time (Eq. 8). The paper: "reset within a few seconds".
   float forget_time_s = 3.0F;
+  /// Eq. 8's whole sum is kept in [0, 1]: a memory activity below zero means nothing and would delay the next
+  /// phase. Off, as written: [x]+ bounds only M^W(t - dt) - gamma, so M^W ranges over [-1, 2].
+  bool clamp_sum = true;
 };
 
 struct WrongActionMemoryUpdate {
@@ -49,15 +52,16 @@ class WrongActionMemory {
     return result;
   }
 
-  /// Eq. 8: M^W(t) = [M^W(t - dt) - gamma]+ + W - 2 C^C, clamped into [0, 1] (a memory activity cannot be
-  /// negative), and NC. Call after the active context is known.
+  /// Eq. 8: M^W(t) = [M^W(t - dt) - gamma]+ + W - 2 C^C, clamped into [0, 1] with clamp_sum, and NC. Call after
+  /// the active context is known.
   WrongActionMemoryUpdate update_memory(bool context_changed, float dt_s, WrongActionMemoryUpdate result) {
     const float gamma = parameters_.forget_time_s > 0.0F ? dt_s / parameters_.forget_time_s : 1.0F;
     const float reset = context_changed ? 2.0F : 0.0F;
     const bool was_active = memory_active_;
     memory_active_ = false;
     for (std::size_t i = 0; i < kCapacity; ++i) {
-      memory_[i] = clamp_unit(clamp_unit(memory_[i] - gamma) + wrong_[i] - reset);
+      const float sum = clamp_unit(memory_[i] - gamma) + wrong_[i] - reset;
+      memory_[i] = parameters_.clamp_sum ? clamp_unit(sum) : sum;
       if (memory_[i] > 0.0F) memory_active_ = true;
     }
     result.new_correction = !was_active && memory_active_;

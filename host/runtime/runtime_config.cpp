@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "firmware/control/model_description.hpp"
 #include "host/config/yaml_fields.hpp"
 #include "host/memory_file/read_file.hpp"
 
@@ -179,7 +180,7 @@ void read_control(const Field& field, ControlConfig& out) {
 void read_controller(const Field& field, ControllerParameters& out) {
   const Mapping controller(field, {"cruise_speed_mps", "turn_gain_radps", "max_turn_rate_radps", "slow_down_range_m",
                                    "stop_range_m", "obstacle_range_m", "place_recruitment_floor", "panorama_weight",
-                                   "gripper_contexts", "width_specific_couples", "joystick_dead_zone",
+                                   "model", "joystick_dead_zone",
                                    "joystick_turn_rate_radps",
                                    "wheel_radius_m", "track_width_m", "max_wheel_speed_radps"});
   HeadingControlParameters& heading = out.navigator.heading;
@@ -195,13 +196,18 @@ void read_controller(const Field& field, ControllerParameters& out) {
   optional_within(controller, "obstacle_range_m", 0.0F, 5.0F, out.navigator.obstacle_range_m);
   optional_within(controller, "place_recruitment_floor", 0.0F, 1.0F, out.navigator.place_recruitment_floor);
   optional_within(controller, "panorama_weight", 0.05F, 1.0F, out.navigator.panorama_weight);
-  optional_bool(controller, "gripper_contexts", out.navigator.network.inhibition.gripper_contexts);
-  optional_bool(controller, "width_specific_couples", out.navigator.network.inhibition.width_specific_couples);
   optional_within(controller, "joystick_dead_zone", 0.0F, 0.9F, out.teaching.dead_zone);
   optional_within(controller, "joystick_turn_rate_radps", 0.0F, 10.0F, out.teaching.max_turn_rate_radps);
   optional_within(controller, "wheel_radius_m", 0.005F, 0.5F, out.drive.wheel_radius_m);
   optional_within(controller, "track_width_m", 0.05F, 2.0F, out.drive.track_width_m);
   optional_within(controller, "max_wheel_speed_radps", 0.1F, 200.0F, out.drive.max_wheel_speed_radps);
+  // Last, so a switch turned off sets the paper's value over the key above that holds ours.
+  if (const auto model = controller.optional("model")) {
+    std::string error;
+    const std::optional<ModelDescription> description = parse_model_description(config::read_text(*model), error);
+    if (!description) reject(*model, error);
+    apply_model_description(*description, out);
+  }
 }
 
 void read_memory(const Field& field, MemoryConfig& out) {

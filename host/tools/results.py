@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Runs the learning measurements and writes the results page (docs/results.md) from what the runs wrote.
 
-    host/tools/results.py [--jobs 2] [--suites default,worlds,circuit,varied,excursions] [--seeds 60]
-                          [--first-seed 1] [--worlds 20] [--first-world 1] [--seeds-per-world 5]
-                          [--excursions 10] [--out out/results] [--page docs/results.md] [--readme README.md]
+    host/tools/results.py [--jobs 2] [--suites default,worlds,circuit,varied,excursions,paper,switches]
+                          [--seeds 60] [--first-seed 1] [--worlds 20] [--first-world 1] [--seeds-per-world 5]
+                          [--excursions 10] [--switch-seeds 10] [--out out/results] [--page docs/results.md]
+                          [--readme README.md]
 
 The suites (each run: taught for at most --max-rounds rounds, then --reproduce rounds reproduced):
 
@@ -14,7 +15,11 @@ The suites (each run: taught for at most --max-rounds rounds, then --reproduce r
 - varied:  pick-and-place in the default world with the varied teacher (--teacher varied), --seeds seeds;
 - excursions: pick-and-place in the default world, the teaching followed by --excursions excursions per gripper
            state (the teacher sets the robot down away from the routes and leads it to the block) and the task
-           again until clean, --seeds seeds, with the basins.
+           again until clean, --seeds seeds, with the basins;
+- paper:   pick-and-place in the default world with the paper's model as Sec. II writes it (--model paper), --seeds
+           seeds;
+- switches: the paper's model with one switch of ours turned on (--model paper+SWITCH), for each switch leash_sil
+           lists, --switch-seeds seeds each: which of our departures recovers the most.
 
 A run is learned when leash_sil says so (exit status 0: taught, then every reproduction round without a
 correction). The page holds the targets and, per suite, the numbers they are judged on; its header says the
@@ -44,7 +49,7 @@ DEFAULT_WORLD = Path("sim/worlds/fig4.yaml")
 GRIPPER_STATES = ("open", "small", "big")
 README_BEGIN = "<!-- results:begin -->"
 README_END = "<!-- results:end -->"
-SUITES = ("default", "worlds", "circuit", "varied", "excursions")
+SUITES = ("default", "worlds", "circuit", "varied", "excursions", "paper", "switches")
 PAGE_WIDTH = 116  # the docs' prose width
 
 
@@ -65,6 +70,7 @@ class Suite:
     scenario: str
     runs: list[Run] = field(default_factory=list)
     results: list[dict] = field(default_factory=list)
+    switch: str | None = None  # the switch of ours a "switches" suite turns on in the paper's model
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -85,9 +91,18 @@ def generate_worlds(world_gen: Path, first: int, count: int, folder: Path) -> li
     return worlds
 
 
-def plan(arguments: argparse.Namespace, worlds: list[Path]) -> list[Suite]:
+def model_switches(leash_sil: Path) -> list[str]:
+    """The names of the model's switches, as leash_sil lists them (one "name: what the paper has" per line)."""
+    completed = subprocess.run([str(leash_sil), "--model-switches"], capture_output=True, text=True, check=False)
+    if completed.returncode != 0:
+        sys.exit(f"results: {leash_sil} --model-switches failed: {completed.stderr.strip()}")
+    return [line.split(":", 1)[0].strip() for line in completed.stdout.splitlines() if line.strip()]
+
+
+def plan(arguments: argparse.Namespace, worlds: list[Path], switches: list[str]) -> list[Suite]:
     common = ("--max-rounds", str(arguments.max_rounds), "--reproduce", str(arguments.reproduce))
     seeds = range(arguments.first_seed, arguments.first_seed + arguments.seeds)
+    switch_seeds = range(arguments.first_seed, arguments.first_seed + arguments.switch_seeds)
     out = arguments.out
     suites = {
         "default": Suite("default", "Pick-and-place, default world", "pick-and-place",
@@ -107,8 +122,22 @@ def plan(arguments: argparse.Namespace, worlds: list[Path]) -> list[Suite]:
                             "gripper state", "pick-and-place",
                             [Run("excursions", "pick-and-place", DEFAULT_WORLD, seed, out / "excursions",
                                  common + ("--basins", "--excursions", str(arguments.excursions))) for seed in seeds]),
+        "paper": Suite("paper", "Pick-and-place, default world, the paper's model", "pick-and-place",
+                       [Run("paper", "pick-and-place", DEFAULT_WORLD, seed, out / "paper", common + ("--model", "paper"))
+                        for seed in seeds]),
     }
-    return [suites[name] for name in arguments.suites]
+    planned = []
+    for name in arguments.suites:
+        if name != "switches":
+            planned.append(suites[name])
+            continue
+        for switch in switches:
+            model = f"paper+{switch}"
+            planned.append(Suite(f"switch {switch}", model, "pick-and-place",
+                                 [Run(f"switch {switch}", "pick-and-place", DEFAULT_WORLD, seed,
+                                      out / "switches" / switch, common + ("--model", model))
+                                  for seed in switch_seeds], switch=switch))
+    return planned
 
 
 def run_all(leash_sil: Path, suites: list[Suite], jobs: int) -> None:
@@ -160,7 +189,25 @@ class Summary:
     runs_without_contexts: int
     excursion_corrections: tuple[float, float] | None   # per run, when the suite has excursions
     contexts_changing_winner: tuple[float, float]
+    winner_changing: tuple[int, int, int]      # contexts changing the winner: all, obstacle ahead, near a wall
+    correction_starts: tuple[int, int, int] | None   # corrections: all, no context active, no couple winning
     real_time_factor: float
+
+
+NEAR_WALL_M = 0.5  # a context recruited this close to a wall is the paper's "wall context" kind
+
+
+def winner_changing(results: list[dict]) -> tuple[int, int, int]:
+    contexts = [c for r in results for c in r.get("winner_changing_contexts", [])]
+    return (len(contexts), sum(c["obstacle_ahead"] for c in contexts),
+            sum(c["wall_distance_m"] < NEAR_WALL_M for c in contexts))
+
+
+def correction_starts(results: list[dict]) -> tuple[int, int, int] | None:
+    starts = [r["correction_starts"] for r in results if "correction_starts" in r]
+    if not starts:
+        return None
+    return (sum(s["total"] for s in starts), sum(s["no_context"] for s in starts), sum(s["no_winner"] for s in starts))
 
 
 def summarise(suite: Suite) -> Summary:
@@ -200,6 +247,8 @@ def summarise(suite: Suite) -> Summary:
         excursion_corrections=median_worst([r["excursions"]["corrections"] for r in results
                                             if r.get("excursions", {}).get("count", 0) > 0]),
         contexts_changing_winner=median_worst([r["contexts_changing_winner"] for r in results]),
+        winner_changing=winner_changing(results),
+        correction_starts=correction_starts(results),
         real_time_factor=statistics.median(r["real_time_factor"] for r in results),
     )
 
@@ -290,6 +339,14 @@ def suite_section(suite: Suite, summary: Summary) -> list[str]:
               f"| place cells | {pair(summary.place_cells)} |",
               f"| contexts | {pair(summary.contexts)} ({summary.runs_without_contexts} runs recruit none) |",
               f"| contexts that change the winner in reproduction | {pair(summary.contexts_changing_winner)} |"]
+    changing, obstacle, near_wall = summary.winner_changing
+    if changing:
+        lines.append(f"| those contexts, over all runs: with the obstacle neuron on / recruited within {NEAR_WALL_M:g} m "
+                     f"of a wall | {obstacle} / {near_wall} of {changing} |")
+    if summary.correction_starts is not None:
+        total, no_context, no_winner = summary.correction_starts
+        lines.append(f"| corrections over all rounds that began with no context active / with no couple winning | "
+                     f"{no_context} / {no_winner} of {total} |")
     if summary.excursion_corrections is not None:
         lines.append(f"| corrections on the excursions of a run (the teaching rounds count those after them too) | "
                      f"{pair(summary.excursion_corrections)} |")
@@ -302,6 +359,60 @@ def suite_section(suite: Suite, summary: Summary) -> list[str]:
                      + ", ".join(str(summary.runs_basins_at_least_80[s]) for s in GRIPPER_STATES)
                      + f" of {summary.runs_with_basins} |")
     lines.append(f"| real-time factor (median, with --jobs runs sharing the CPU) | {summary.real_time_factor:.0f}x |")
+    if suite.scenario == "circuit":
+        lines += ["", textwrap.fill(circuit_against_paper(summary), PAGE_WIDTH, break_on_hyphens=False)]
+    return lines + [""]
+
+
+def circuit_against_paper(summary: Summary) -> str:
+    """The paper's account of its first experiment (Fig. 5) beside what these runs did."""
+    changing, obstacle, near_wall = summary.winner_changing
+    return (f"The paper's circuit (its Fig. 5): once learned, the contexts \"do not influence the behavior anymore\" "
+            f"except one, \"the situation where the robot detects a wall nearby\". Here, over {summary.runs} runs, "
+            f"{changing} contexts changed the winning couple in reproduction (per run: median "
+            f"{summary.contexts_changing_winner[0]:g}, worst {summary.contexts_changing_winner[1]:g}); "
+            f"{obstacle} of them encode an obstacle ahead and {near_wall} were recruited within {NEAR_WALL_M:g} m of "
+            f"a wall.")
+
+
+def subset(suite: Suite, seeds: set[int]) -> Suite:
+    """The suite's runs on `seeds` only, for a comparison on the same seeds."""
+    pairs = [(run, result) for run, result in zip(suite.runs, suite.results) if run.seed in seeds]
+    return Suite(suite.name, suite.title, suite.scenario, [run for run, _ in pairs], [result for _, result in pairs])
+
+
+def switches_section(suites: list[Suite], summaries: list[Summary]) -> list[str]:
+    """One row per model: the paper's with each switch of ours in turn, beside the paper's and ours on the same
+    seeds; sorted by runs learned, then by reproduction corrections."""
+    switch_suites = [suite for suite in suites if suite.switch is not None]
+    if not switch_suites:
+        return []
+    seeds = {run.seed for run in switch_suites[0].runs}
+    rows = [(suite.title, summary) for suite, summary in zip(suites, summaries) if suite.switch is not None]
+    rows.sort(key=lambda row: (-row[1].learned, per_100(row[1])))
+    references = [(model, summarise(subset(suite, seeds)))
+                  for name, model in (("paper", "paper"), ("default", "leash"))
+                  for suite in suites if suite.name == name]
+    first = switch_suites[0].runs
+    lines = ["## The paper's model, one switch of ours at a time", "",
+             textwrap.fill(f"Each row: the paper's model (`--model paper`) with one of our departures turned back on "
+                           f"(docs/model.md), pick-and-place in {DEFAULT_WORLD}, seeds {min(seeds)}-{max(seeds)}, "
+                           f"options `{' '.join(first[0].options[:-2])}`. Sorted by runs learned, then by "
+                           f"reproduction corrections; the first row is the switch that recovers the most.",
+                           PAGE_WIDTH, break_on_hyphens=False), "",
+             "| model | learned | reproduction corrections per 100 rounds | teaching rounds median | "
+             "corrections with no context active | contexts median | place cells median |",
+             "|---|---|---|---|---|---|---|"]
+
+    def row(model: str, summary: Summary) -> str:
+        starts = summary.correction_starts
+        no_context = "n/a" if starts is None else f"{starts[1]} of {starts[0]}"
+        teaching = "n/a" if summary.teaching_rounds is None else f"{summary.teaching_rounds[0]:g}"
+        return (f"| {model} | {summary.learned} of {summary.runs} | {per_100(summary):.1f} | {teaching} | "
+                f"{no_context} | {summary.contexts[0]:g} | {summary.place_cells[0]:g} |")
+
+    lines += [row(f"`{model}`", summary) for model, summary in rows]
+    lines += [row(f"**`{model}`** (same seeds)", summary) for model, summary in references]
     return lines + [""]
 
 
@@ -350,10 +461,12 @@ def write_page(path: Path, suites: list[Suite], summaries: list[Summary], comman
              textwrap.fill(definitions, PAGE_WIDTH, break_on_hyphens=False), "",
              "## Summary", ""]
     lines += [textwrap.fill(f"- {one_line(suite, summary)}", PAGE_WIDTH, subsequent_indent="  ", break_on_hyphens=False)
-              for suite, summary in zip(suites, summaries)]
+              for suite, summary in zip(suites, summaries) if suite.switch is None]
     lines.append("")
     for suite, summary in zip(suites, summaries):
-        lines += suite_section(suite, summary)
+        if suite.switch is None:
+            lines += suite_section(suite, summary)
+    lines += switches_section(suites, summaries)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(lines), encoding="utf-8")
 
@@ -366,7 +479,7 @@ def update_readme(path: Path, suites: list[Suite], summaries: list[Summary], pag
         sys.exit(f"results: {path} has no {README_BEGIN} ... {README_END} block to rewrite")
     block = [README_BEGIN, f"Measured by `host/tools/results.py` ([{page.name}]({page.as_posix()})):", ""]
     block += [textwrap.fill(f"- {one_line(suite, summary)}", PAGE_WIDTH, subsequent_indent="  ", break_on_hyphens=False)
-              for suite, summary in zip(suites, summaries)]
+              for suite, summary in zip(suites, summaries) if suite.switch is None]
     path.write_text(text[:begin] + "\n".join(block) + "\n" + text[end:], encoding="utf-8")
 
 
@@ -382,6 +495,7 @@ def main() -> int:
     parser.add_argument("--first-world", type=int, default=1, help="the first generated world's seed")
     parser.add_argument("--seeds-per-world", type=int, default=5)
     parser.add_argument("--excursions", type=int, default=10, help="per gripper state, in the excursions suite")
+    parser.add_argument("--switch-seeds", type=int, default=10, help="seeds per model of the switches suite")
     parser.add_argument("--max-rounds", type=int, default=40)
     parser.add_argument("--reproduce", type=int, default=20)
     parser.add_argument("--jobs", type=int, default=2, help="runs at the same time")
@@ -396,7 +510,7 @@ def main() -> int:
     if unknown or not arguments.suites:
         print(f"results: unknown suite {', '.join(unknown) or '(none given)'}", file=sys.stderr)
         return 2
-    for name in ("seeds", "worlds", "seeds_per_world", "max_rounds", "jobs"):
+    for name in ("seeds", "worlds", "seeds_per_world", "switch_seeds", "max_rounds", "jobs"):
         if getattr(arguments, name) < 1:
             print(f"results: --{name.replace('_', '-')} must be at least 1", file=sys.stderr)
             return 2
@@ -411,7 +525,8 @@ def main() -> int:
     commit = commit_line()
     worlds = (generate_worlds(arguments.leash_world_gen, arguments.first_world, arguments.worlds,
                               arguments.out / "world-files") if "worlds" in arguments.suites else [])
-    suites = plan(arguments, worlds)
+    switches = model_switches(arguments.leash_sil) if "switches" in arguments.suites else []
+    suites = plan(arguments, worlds, switches)
     run_all(arguments.leash_sil, suites, arguments.jobs)
     summaries = [summarise(suite) for suite in suites]
     minutes = (datetime.datetime.now(datetime.timezone.utc) - started).total_seconds() / 60.0
@@ -421,7 +536,8 @@ def main() -> int:
     if arguments.readme is not None:
         update_readme(arguments.readme, suites, summaries, arguments.page)
     for suite, summary in zip(suites, summaries):
-        print(one_line(suite, summary))
+        if suite.switch is None:
+            print(one_line(suite, summary))
     print(f"results: wrote {arguments.page}")
     return 0
 

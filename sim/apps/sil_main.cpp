@@ -5,7 +5,8 @@
 // Teaches the scenario until every object size has gone two rounds without a correction (or --max-rounds),
 // reproduces it for --reproduce rounds, then writes out/result.json and out/run-data.json (plot it with
 // host/plots/leash_plot.py), with the attraction basins (--basins) and a place-field measurement (--place-field).
-// --inhibition paper|gripper|width-specific picks the inhibition model (sim/runner/inhibition_model.hpp).
+// --model leash|paper[+switch|-switch...] picks the model: ours, the paper's Sec. II as written, or a mix by named
+// switches (firmware/control/model_description.hpp, docs/model.md); --model-switches lists them.
 // --teacher scripted|varied: the scripted teacher (0.6 rad, 1 s), or one drawing each correction's threshold and
 // reaction time from a human's ranges, its hand trembling a little, from the run's seed (docs/sil.md).
 // --excursions N: once taught, N excursions per gripper state (sim/runner/excursion.hpp), then the task is taught
@@ -28,8 +29,8 @@
 #include <thread>
 #include <vector>
 
+#include "firmware/control/model_description.hpp"
 #include "sim/apps/sil_telemetry.hpp"
-#include "sim/runner/inhibition_model.hpp"
 #include "sim/runner/probes.hpp"
 #include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"
@@ -42,7 +43,8 @@ using namespace leash::sim;
 struct Options {
   std::string scenario = "pick-and-place";
   std::string world = "sim/worlds/fig4.yaml";
-  std::string inhibition = "width-specific";
+  std::string model = "leash";
+  bool list_model_switches = false;
   std::string teacher = "scripted";
   std::uint64_t seed = 1;
   std::string out = "out/sil";
@@ -110,10 +112,15 @@ void add_options(CLI::App& app, Options& options) {
       ->check(CLI::IsMember({"circuit", "pick-and-place"}));
   app.add_option("--world", options.world, "world file (YAML, docs/world-format.md)");
   app.add_option("--seed", options.seed, "seed of every random stream");
-  app.add_option("--inhibition", options.inhibition,
-                 "paper (Eq. 9 alone), gripper (and the gripper contexts) or width-specific (and each new couple "
-                 "inhibited at the gripper widths it was not taught at); docs/model.md")
-      ->check(CLI::IsMember(std::vector<std::string>(kInhibitionModels.begin(), kInhibitionModels.end())));
+  app.add_option("--model", options.model,
+                 "leash (ours) or paper (Sec. II as written), then +switch / -switch to turn one of ours on or off "
+                 "(firmware/control/model_description.hpp, docs/model.md)")
+      ->check([](const std::string& text) {
+        std::string error;
+        return leash::parse_model_description(text, error) ? std::string() : error;
+      });
+  app.add_flag("--model-switches", options.list_model_switches,
+               "print each switch of --model, with what the paper has instead, and exit");
   app.add_option("--teacher", options.teacher,
                  "scripted (the same threshold and reaction time every correction) or varied (drawn per correction, "
                  "as a human's; docs/sil.md)")
@@ -144,6 +151,7 @@ void add_options(CLI::App& app, Options& options) {
 /// Everything a run keeps open while it runs.
 struct Experiment {
   WorldDescription world;
+  leash::ModelDescription model;
   SimulationParameters simulation;
   SilScenarioParameters parameters;
   std::unique_ptr<SilScenario> scenario;
@@ -169,7 +177,9 @@ bool set_up(const Options& options, Experiment& experiment) {
   }
 
   experiment.simulation.devices.seed = options.seed;
-  experiment.simulation.controller.navigator.network.inhibition = *inhibition_model(options.inhibition);
+  std::string model_error;
+  experiment.model = *leash::parse_model_description(options.model, model_error);
+  leash::apply_model_description(experiment.model, experiment.simulation.controller);
   SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
@@ -218,7 +228,7 @@ RunSummary teach_and_reproduce(const Options& options, Experiment& experiment) {
   summary.kind = experiment.parameters.kind;
   summary.seed = options.seed;
   summary.world_file = options.world;
-  summary.inhibition = options.inhibition;
+  summary.model = leash::to_string(experiment.model);
   summary.teacher = options.teacher;
   const auto wall_start = std::chrono::steady_clock::now();
   auto pace = [&] {
@@ -335,12 +345,23 @@ int main(int argc, char** argv) {
   Options options;
   CLI::App app{"leash software-in-the-loop: teach a scenario on the Bullet virtual platform"};
   add_options(app, options);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : 2;  // --help is 0; every refused argument is 2, as the header says
+  }
+  if (options.list_model_switches) {
+    for (const leash::ModelSwitch& model_switch : leash::kModelSwitches) {
+      std::printf("%.*s: %.*s\n", static_cast<int>(model_switch.name.size()), model_switch.name.data(),
+                  static_cast<int>(model_switch.paper.size()), model_switch.paper.data());
+    }
+    return 0;
+  }
   Experiment experiment;
   if (!set_up(options, experiment)) return 2;
-  std::printf("leash_sil: %s in %s, seed %llu, inhibition %s, teacher %s\n", options.scenario.c_str(),
-              options.world.c_str(), static_cast<unsigned long long>(options.seed), options.inhibition.c_str(),
-              options.teacher.c_str());
+  std::printf("leash_sil: %s in %s, seed %llu, model %s, teacher %s\n", options.scenario.c_str(),
+              options.world.c_str(), static_cast<unsigned long long>(options.seed),
+              leash::to_string(experiment.model).c_str(), options.teacher.c_str());
   const RunSummary summary = teach_and_reproduce(options, experiment);
   const Probes probes = measure(options, experiment);
   return report(options, experiment, summary, probes);

@@ -1,9 +1,11 @@
 #include "sim/runner/run_report.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <type_traits>
 
 namespace leash::sim {
 
@@ -28,6 +30,45 @@ std::size_t contexts_changing_winner(const SilScenario& scenario) {
   std::size_t count = 0;
   for (const ContextRecord& context : scenario.contexts()) count += context.changed_winner_steps > 0 ? 1U : 0U;
   return count;
+}
+
+/// How the teacher's corrections started, over the whole run: with which situation the model met them.
+nlohmann::json correction_starts_json(const SilScenario& scenario) {
+  std::size_t no_context = 0;
+  std::size_t no_winner = 0;
+  for (const CorrectionRecord& correction : scenario.corrections()) {
+    no_context += correction.active_context == kNone ? 1U : 0U;
+    no_winner += correction.winner == kNone ? 1U : 0U;
+  }
+  return {{"total", scenario.corrections().size()}, {"no_context", no_context}, {"no_winner", no_winner}};
+}
+
+/// The contexts whose inhibition changed the winner in reproduction, with what they encode and where they were
+/// recruited: the paper's Fig. 5 asks which contexts still influence the behaviour once the task is learned.
+nlohmann::json winner_changing_contexts_json(const SilScenario& scenario) {
+  const auto& layer = scenario.simulation().controller().navigator().network().contexts;
+  using Layer = std::decay_t<decltype(layer)>;
+  const WorldDescription& world = scenario.simulation().world();
+  nlohmann::json contexts = nlohmann::json::array();
+  for (std::size_t j = 0; j < scenario.contexts().size() && j < layer.size(); ++j) {
+    const ContextRecord& context = scenario.contexts()[j];
+    if (context.changed_winner_steps == 0) continue;
+    std::size_t gripper = 0;
+    for (std::size_t g = 0; g < leash::kGripperNeurons; ++g) {
+      if (layer.weight(Layer::kGripperOffset + g, j) > 0.0F) gripper = g;
+    }
+    const FloorPoint& at = context.recruited_at;
+    const float wall_distance_m =
+        std::min({at.x_m, world.room_width_m - at.x_m, at.y_m, world.room_depth_m - at.y_m});
+    contexts.push_back({{"index", j},
+                        {"x_m", at.x_m},
+                        {"y_m", at.y_m},
+                        {"wall_distance_m", wall_distance_m},
+                        {"obstacle_ahead", layer.weight(Layer::kObstacleOffset, j) > 0.0F},
+                        {"gripper", to_string(static_cast<leash::GripperWidthClass>(gripper))},
+                        {"changed_winner_steps", context.changed_winner_steps}});
+  }
+  return contexts;
 }
 
 nlohmann::json points_json(const std::vector<FloorPoint>& points) {
@@ -150,7 +191,7 @@ nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenari
   return {{"scenario", to_string(summary.kind)},
           {"seed", summary.seed},
           {"world", summary.world_file},
-          {"inhibition", summary.inhibition},
+          {"model", summary.model},
           {"teacher", summary.teacher},
           {"learning_rounds", summary.learning.size()},
           {"taught", summary.taught},
@@ -167,6 +208,8 @@ nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenari
           {"contexts", network.contexts.size()},
           {"landmark_prototypes", network.landmarks.size()},
           {"contexts_changing_winner", contexts_changing_winner(scenario)},
+          {"winner_changing_contexts", winner_changing_contexts_json(scenario)},
+          {"correction_starts", correction_starts_json(scenario)},
           {"corrections_total", scenario.teacher().corrections()},
           {"sim_time_s", sim_time_s},
           {"wall_time_s", summary.wall_time_s},

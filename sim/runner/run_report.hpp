@@ -18,7 +18,7 @@ struct RunSummary {
   ScenarioKind kind = ScenarioKind::pick_and_place;
   std::uint64_t seed = 1;
   std::string world_file;
-  std::string inhibition;  ///< the inhibition model's name (inhibition_model.hpp)
+  std::string model;  ///< the model description (firmware/control/model_description.hpp)
   std::string teacher = "scripted";  ///< "scripted" or "varied" (HeadingTeacherParameters::variability set)
   std::vector<RoundReport> learning;
   bool taught = false;  ///< the teaching ended by teaching_complete(), not by the round limit

@@ -78,7 +78,7 @@ bool learn_synthetic(Network<Capacity>& network, const NetworkRecipe& recipe) {
   for (std::size_t c = 0; c < recipe.place_cells; ++c) {
     const float heading_rad = wrap_to_two_pi(0.7F * static_cast<float>(c) + 0.1F * static_cast<float>(recipe.seed));
     const std::size_t home = c % (recipe.contexts + 1);
-    network.couples.add_pending(c, heading_rad, home == recipe.contexts ? kNone : static_cast<int>(home));
+    network.couples.add(c, heading_rad, home == recipe.contexts ? kNone : static_cast<int>(home), true);
     network.couples.follow_heading(heading_rad, true);
   }
   return true;

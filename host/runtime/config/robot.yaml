@@ -47,8 +47,7 @@ controller:
   obstacle_range_m: 0.5
   place_recruitment_floor: 0.4
   panorama_weight: 0.5    # PC^R <- w * the new panorama's recognition + (1 - w) * PC^R
-  gripper_contexts: true  # a couple wrong with an object is not followed with that object anywhere (docs/model.md)
-  width_specific_couples: true  # a new couple is followed only at the gripper width it was taught at
+  model: leash  # ours; paper: Sec. II as written; +switch / -switch to change one (docs/model.md)
   joystick_dead_zone: 0.15
   joystick_turn_rate_radps: 1.0
   wheel_radius_m: 0.035

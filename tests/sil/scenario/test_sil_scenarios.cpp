@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "sim/runner/inhibition_model.hpp"
+#include "firmware/control/model_description.hpp"
 #include "sim/runner/probes.hpp"
 #include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"
@@ -22,11 +22,14 @@ WorldDescription fig4_world() {
   return world.world();
 }
 
-std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed,
-                                      const leash::InhibitionParameters& inhibition = {}) {
+/// A scenario running the model `model` (firmware/control/model_description.hpp).
+std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed, const std::string& model = "leash") {
   SimulationParameters simulation;
   simulation.devices.seed = seed;
-  simulation.controller.navigator.network.inhibition = inhibition;
+  std::string error;
+  const std::optional<leash::ModelDescription> description = leash::parse_model_description(model, error);
+  REQUIRE(description.has_value());
+  leash::apply_model_description(*description, simulation.controller);
   SilScenarioParameters parameters;
   parameters.kind = kind;
   return std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
@@ -133,13 +136,13 @@ TEST_CASE("pick-and-place is learned, then 20 consecutive rounds are reproduced 
   CHECK(reached > 0);
 }
 
-// The paper's own model (Eq. 9 alone, the specific contexts) on the same task: not learned to that standard, but
-// learning, through contexts. Over 40 rounds, seeds 1-40 needed 0-24 % (median 4 %) as many corrections in rounds
+// Our model with the paper's inhibition (Eq. 9 alone, the specific contexts) on the same task: not learned to that
+// standard, but learning, through contexts. Over 40 rounds, seeds 1-40 needed 0-24 % (median 4 %) as many corrections in rounds
 // 31-40 as in rounds 1-10, 39 of them at most a fifth (seed 1: 3 against 34).
 // (No colon in the name: Catch2 2.13 indents a wrapped name at its colon, and loops forever on a long enough tail.)
 TEST_CASE("with the paper's inhibition alone, pick-and-place is learned through contexts, rounds 31-40 needing at "
           "most a fifth of the corrections of rounds 1-10") {
-  auto run = scenario(ScenarioKind::pick_and_place, 1, inhibition_model("paper").value());
+  auto run = scenario(ScenarioKind::pick_and_place, 1, "leash-gripper_contexts-width_specific_couples");
   std::uint32_t first_ten = 0;
   std::uint32_t fourth_ten = 0;
   for (int round = 1; round <= 40; ++round) {
@@ -152,6 +155,19 @@ TEST_CASE("with the paper's inhibition alone, pick-and-place is learned through 
   CHECK(first_ten > 20);  // there was something to learn
   CHECK(fourth_ten * 5 <= first_ten);
   CHECK(run->simulation().controller().navigator().network().contexts.size() > 3);
+}
+
+// The paper's model as Sec. II writes it (every switch of firmware/control/model_description.hpp off): its
+// corrections recruit contexts, and its couples come from V^PC.
+TEST_CASE("the paper's model as written runs pick-and-place and recruits contexts and couples") {
+  auto run = scenario(ScenarioKind::pick_and_place, 1, "paper");
+  std::uint32_t corrections = 0;
+  for (int round = 1; round <= 4; ++round) corrections += run->run_round().corrections;
+  const auto& state = run->simulation().controller().navigator().state();
+  CAPTURE(corrections, state.counters.contexts, state.counters.place_cells);
+  CHECK(corrections > 0);
+  CHECK(state.counters.contexts > 0);
+  CHECK(state.counters.place_cells > 1);  // more than the first couple: V^PC recruited
 }
 
 // The varied teacher (each correction's threshold drawn in 0.4-0.9 rad and reaction time in 0.5-2 s, the hand

@@ -1,5 +1,5 @@
 leash_add_test(test_control LABEL unit
-  SOURCES test_controller.cpp
+  SOURCES test_controller.cpp test_model_switches.cpp
   LIBRARIES leash_firmware)
 
 # Its own binary: it interposes the allocator, and compiles Eigen with run-time malloc checks armed

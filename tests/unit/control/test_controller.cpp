@@ -272,3 +272,20 @@ TEST_CASE("images become a panorama, and a couple recruited while teaching keeps
   command = controller->step(rig.respond(command, 0, 0.0F));
   CHECK(controller->navigator().state().competition.winner != kNone);
 }
+
+TEST_CASE("GS read as the jaws move (settle 0 s, the paper's GS): closing on a small object reads big on the way") {
+  GripperParameters parameters;
+  parameters.settle_s = 0.0F;
+  GripperClass gripper;
+  double time_s = 0.0;
+  float width_m = parameters.open_width_m;
+  CHECK(gripper.update(time_s, width_m, parameters) == GripperWidthClass::open);
+  bool read_big = false;
+  for (; width_m > parameters.small_object_width_m; time_s += 0.05) {
+    width_m = std::max(parameters.small_object_width_m, width_m - 0.005F);
+    const GripperWidthClass read = gripper.update(time_s, width_m, parameters);
+    read_big = read_big || read == GripperWidthClass::big_object;
+  }
+  CHECK(read_big);
+  CHECK(gripper.value() == GripperWidthClass::small_object);  // at once, no settling
+}

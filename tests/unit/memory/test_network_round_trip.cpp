@@ -76,7 +76,7 @@ TEST_CASE("A learned network survives the round trip exactly") {
 TEST_CASE("A pending couple is saved with its current orientation and loaded settled") {
   Small original;
   learn(original, kRecipeA);
-  original.couples.add_pending(5, 1.25F, 1);
+  original.couples.add(5, 1.25F, 1, true);
   Small loaded;
   REQUIRE(decode(std::span<const std::uint8_t>(encode_to_bytes(original)), loaded) == DecodeStatus::ok);
   CHECK(loaded.couples.orientation_rad(5) == 1.25F);

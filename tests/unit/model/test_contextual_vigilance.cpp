@@ -31,3 +31,10 @@ TEST_CASE("Eq. 10: V^PC = H0(V - PC^I_{i_M}), and recruitment resets V for the c
   vigilance.reset_context(0);
   CHECK(vigilance.vigilance(0) == 0.0F);
 }
+
+TEST_CASE("Eq. 10 as written (eps_V = 1): one new correction takes V to PC^I_{i_M}, and the next failure recruits") {
+  Vigilance vigilance(ContextualVigilanceParameters{1.0F});
+  vigilance.learn(1, true, 0.7F);
+  CHECK(vigilance.vigilance(1) == 0.7F);
+  CHECK(Vigilance::recruitment_needed(vigilance.vigilance(1), 0.69F));
+}

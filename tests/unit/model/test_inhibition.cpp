@@ -135,3 +135,45 @@ TEST_CASE("a new couple starts free at the gripper width it is taught at, inhibi
     CHECK(paper.update(wrong_layer({}), kNone, false, kOpen)[4] == 0.0F);
   }
 }
+
+TEST_CASE("Eq. 9 as written (learning not gated by context): a couple wrong here loses its inhibition everywhere") {
+  InhibitionParameters parameters{.gripper_contexts = false, .width_specific_couples = false};
+  parameters.learning_gated_by_context = false;
+  Inhibition literal(parameters);
+  literal.update(wrong_layer({2}), 0, true, kOpen);
+  CHECK(literal.weight(2, 0) == 1.0F);
+  // W_i (C^a_j I_i - w_ij) with C^a_0 = 0: context 0's stored 1 is erased while couple 2 is wrong in context 3...
+  literal.update(wrong_layer({2}), 3, true, kOpen);
+  CHECK(literal.weight(2, 0) == 0.0F);
+  CHECK(literal.weight(2, 3) == 1.0F);
+  // ...and with no context active, in every context.
+  literal.update(wrong_layer({2}), kNone, false, kOpen);
+  CHECK(literal.weight(2, 3) == 0.0F);
+}
+
+TEST_CASE("Eq. 9 as written (both terms in one step): a couple wrong again at NC drops to 0, then comes back") {
+  InhibitionParameters parameters{.gripper_contexts = false, .width_specific_couples = false};
+  parameters.reset_before_learning = false;
+  Inhibition literal(parameters);
+  literal.update(wrong_layer({5}), 1, true, kOpen);  // from 0: W (I - 0) - 0 = 1
+  CHECK(literal.weight(5, 1) == 1.0F);
+  CHECK(literal.update(wrong_layer({5}), 1, true, kOpen)[5] == 1.0F);  // I from the stored 1, with W
+  CHECK(literal.weight(5, 1) == 0.0F);                                 // 1 + (1 - 1) - 1
+  literal.update(wrong_layer({5}), 1, false, kOpen);
+  CHECK(literal.weight(5, 1) == 1.0F);
+}
+
+TEST_CASE("Eq. 9's V^PC term: a recruitment in a context resets its inhibitions only when reset_on_recruitment") {
+  InhibitionParameters parameters{.gripper_contexts = false, .width_specific_couples = false};
+  Inhibition ours(parameters);
+  ours.update(wrong_layer({2}), 1, true, kOpen);
+  ours.recruited_in_context(1);
+  CHECK(ours.weight(2, 1) == 1.0F);
+  parameters.reset_on_recruitment = true;
+  Inhibition paper(parameters);
+  paper.update(wrong_layer({2}), 1, true, kOpen);
+  paper.update(wrong_layer({3}), 0, true, kOpen);
+  paper.recruited_in_context(1);
+  CHECK(paper.weight(2, 1) == 0.0F);
+  CHECK(paper.weight(3, 0) == 1.0F);
+}

@@ -69,3 +69,22 @@ TEST_CASE("Eq. 8: a change of context (C^C = 1) empties the memory") {
   // The next detection starts a new phase.
   CHECK(step(memory, 4, false, false, 0.05F).new_correction);
 }
+
+TEST_CASE("Eq. 8 as written (clamp_sum off): [x]+ bounds only the decayed memory, so M^W ranges over [-2, 2]") {
+  Memory literal(WrongActionMemoryParameters{.forget_time_s = 3.0F, .clamp_sum = false});
+  step(literal, 3, false, false, 0.05F);
+  step(literal, kNone, false, false, 0.05F);  // M = [1 - gamma]+ + W = 2 - gamma
+  CHECK(literal.memory()[3] == Approx(2.0F - 0.05F / 3.0F));
+  step(literal, kNone, false, true, 0.05F);  // C^C: [M - gamma]+ + W - 2 = 1 + 1 - 2
+  CHECK(literal.memory()[3] == 0.0F);
+  CHECK(literal.memory()[5] == -2.0F);  // [0 - gamma]+ + 0 - 2
+  // Held at -2, a couple detected wrong the next step does not enter W: H0(-2 + 1) = 0.
+  CHECK_FALSE(literal.compute_wrong(5, false).any_wrong);
+
+  Memory ours;
+  step(ours, 3, false, false, 0.05F);
+  step(ours, kNone, false, false, 0.05F);
+  CHECK(ours.memory()[3] == 1.0F);
+  step(ours, kNone, false, true, 0.05F);
+  CHECK(ours.memory()[3] == 0.0F);
+}

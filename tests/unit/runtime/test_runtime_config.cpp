@@ -68,6 +68,7 @@ TEST_CASE("Keys left out keep their documented defaults") {
   CHECK(load.config.controller.navigator.panorama_weight == 0.5F);
   CHECK(load.config.controller.navigator.network.inhibition.gripper_contexts);
   CHECK(load.config.controller.navigator.network.inhibition.width_specific_couples);
+  CHECK(load.config.controller.navigator.copy_known_places);
   CHECK(load.config.controller.teaching.dead_zone == 0.15F);
 }
 
@@ -77,8 +78,7 @@ TEST_CASE("Tuned controller parameters reach the controller's parameter structs"
   joystick_dead_zone: 0.2
   track_width_m: 0.3
   panorama_weight: 0.7
-  gripper_contexts: false
-  width_specific_couples: false
+  model: leash-gripper_contexts-width_specific_couples
 control:
   rate_hz: 50
   teaching: true
@@ -157,6 +157,15 @@ memory:
 )") == "robot.yaml:4: can.right_axis_node: the node ids must be distinct (left 0, right 0, io 8)");
   CHECK(error_of(std::string(kMinimal) + "controller:\n  stop_range_m: 0.8\n") ==
         "robot.yaml:10: controller.stop_range_m: must not exceed slow_down_range_m (0.6)");
+}
+
+TEST_CASE("The controller's model is a model description: the paper's as written, or a bad one named") {
+  const ConfigLoad paper = parse_config(std::string(kMinimal) + "controller:\n  model: paper\n", "robot.yaml");
+  REQUIRE(paper.ok());
+  CHECK_FALSE(paper.config.controller.navigator.copy_known_places);
+  CHECK(paper.config.controller.navigator.panorama_weight == 1.0F);
+  CHECK(error_of(std::string(kMinimal) + "controller:\n  model: paper+copies\n") ==
+        "robot.yaml:10: controller.model: model 'paper+copies': no switch named 'copies'");
 }
 
 TEST_CASE("A camera key of the other source, a wrong version and bad YAML are refused") {

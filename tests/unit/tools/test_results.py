@@ -14,13 +14,20 @@ TOOL = Path(os.environ.get("LEASH_RESULTS", Path(__file__).resolve().parents[3] 
 # rounds; taught in 6 + n rounds, but seed 3 is not taught within its 40; correction-free after n small rounds and
 # n + 1 big ones, except seed 1 whose last big round was corrected; with --basins, 12 of 15 open starts reach P,
 # 15 - n small ones reach A and all 15 big ones B; one collision in seed 2's teaching; with --excursions N, 3 N
-# excursions with 2 n corrections among them. The varied teacher's runs (--teacher varied) are all learned. Each
-# call appends its arguments to calls.txt.
+# excursions with 2 n corrections among them. The varied teacher's runs (--teacher varied) are all learned. The
+# model has two switches, alpha and beta; with --model paper no run is learned, paper+beta learns every run, and
+# paper+alpha the even seeds. In the circuit, each run has one context changing the winner, with the obstacle
+# neuron on and 0.3 m from a wall for odd seeds. Every run's corrections: 10, 4 of them with no context active and
+# 1 with no couple winning. Each call appends its arguments to calls.txt.
 FAKE_LEASH_SIL = textwrap.dedent("""\
     #!/usr/bin/env python3
     import json, sys
     from pathlib import Path
     argv = sys.argv[1:]
+    if argv == ["--model-switches"]:
+        print("alpha: the paper's alpha")
+        print("beta: the paper's beta")
+        sys.exit(0)
     value = lambda name: argv[argv.index(name) + 1]
     seed = int(value("--seed"))
     out = Path(value("--out"))
@@ -28,14 +35,18 @@ FAKE_LEASH_SIL = textwrap.dedent("""\
     with open(Path(__file__).parent / "calls.txt", "a") as calls:
         calls.write(" ".join(argv) + "\\n")
     varied = "--teacher" in argv and value("--teacher") == "varied"
-    learned = seed % 2 == 0 or varied
+    model = value("--model") if "--model" in argv else "leash"
+    learned = {"paper": False, "paper+beta": True}.get(model, seed % 2 == 0 or varied)
+    circuit = value("--scenario") == "circuit"
+    changing = [{"obstacle_ahead": seed % 2 == 1, "wall_distance_m": 0.3 if seed % 2 == 1 else 1.5}] if circuit else []
     result = {
         "taught": seed != 3, "learning_rounds": 40 if seed == 3 else 6 + seed,
         "reproduction": {"rounds": 20, "corrections": 0 if learned else seed, "collisions": 0},
         "teaching_collisions": 1 if seed == 2 else 0,
         "correction_free_after_rounds": {"small": seed, "big": None if seed == 1 else seed + 1, "none": seed},
-        "place_cells": 10 + seed, "contexts": seed - 1, "contexts_changing_winner": 0, "real_time_factor": 150.0,
-        "basin_coverage": None}
+        "place_cells": 10 + seed, "contexts": seed - 1, "contexts_changing_winner": len(changing),
+        "winner_changing_contexts": changing, "correction_starts": {"total": 10, "no_context": 4, "no_winner": 1},
+        "real_time_factor": 150.0, "basin_coverage": None}
     if "--basins" in argv:
         def counts(reached, target):
             return {"reached": reached, "starts": 15, "share": reached / 15, "target_block": target}
@@ -104,11 +115,12 @@ class ResultsTest(unittest.TestCase):
 
     def test_every_suite_runs_with_its_own_options(self):
         completed = self.run_tool("--seeds", "2", "--worlds", "3", "--first-world", "7", "--seeds-per-world", "2",
-                                  "--excursions", "4")
+                                  "--excursions", "4", "--switch-seeds", "2")
         self.assertEqual(completed.returncode, 0, completed.stderr)
-        calls = (self.folder / "calls.txt").read_text().splitlines()
-        # 2 default + 3 worlds x 2 + 2 circuit + 2 varied + 2 excursions.
-        self.assertEqual(len(calls), 14)
+        calls = [call for call in (self.folder / "calls.txt").read_text().splitlines() if call != "--model-switches"]
+        # 2 default + 3 worlds x 2 + 2 circuit + 2 varied + 2 excursions + 2 paper + 2 switches x 2.
+        self.assertEqual(len(calls), 20)
+        self.assertEqual(sum("--model paper" in call for call in calls), 6)
         self.assertEqual(sum("--excursions 4" in call for call in calls), 2)
         self.assertEqual(sum("--teacher varied" in call for call in calls), 2)
         self.assertEqual(sum("--scenario circuit" in call for call in calls), 2)
@@ -122,6 +134,34 @@ class ResultsTest(unittest.TestCase):
         self.assertIn("| corrections on the excursions of a run (the teaching rounds count those after them too) | "
                       "3 / 4 |", page)
         self.assertIn("| runs taught and then reproduced with zero corrections >= 95 % | 2 of 2 (100 %) | met |", page)
+
+    def test_the_paper_and_its_switches_are_compared_on_the_same_seeds(self):
+        completed = self.run_tool("--suites", "default,paper,switches", "--seeds", "4", "--switch-seeds", "2",
+                                  "--readme", str(self.readme))
+        self.assertEqual(completed.returncode, 0, completed.stderr)
+        page = self.page.read_text()
+        self.assertIn("## Pick-and-place, default world, the paper's model", page)
+        self.assertIn("seeds 1-2, options `--max-rounds 40 --reproduce 20`", " ".join(page.split()))
+        rows = [line for line in page.splitlines() if line.startswith("| `paper+") or line.startswith("| **`")]
+        self.assertEqual(rows, [
+            "| `paper+beta` | 2 of 2 | 0.0 | 7.5 | 8 of 20 | 0.5 | 11.5 |",
+            "| `paper+alpha` | 1 of 2 | 2.5 | 7.5 | 8 of 20 | 0.5 | 11.5 |",
+            "| **`paper`** (same seeds) | 0 of 2 | 7.5 | 7.5 | 8 of 20 | 0.5 | 11.5 |",
+            "| **`leash`** (same seeds) | 1 of 2 | 2.5 | 7.5 | 8 of 20 | 0.5 | 11.5 |"])
+        self.assertIn("| corrections over all rounds that began with no context active / with no couple winning | "
+                      "16 / 4 of 40 |", page)
+        readme = self.readme.read_text()
+        self.assertIn("the paper's model: 0 of 4 runs learned", readme)
+        self.assertNotIn("paper+beta", readme)
+
+    def test_the_circuit_is_set_beside_the_papers_fig_5(self):
+        completed = self.run_tool("--suites", "circuit", "--seeds", "3")
+        self.assertEqual(completed.returncode, 0, completed.stderr)
+        page = " ".join(self.page.read_text().split())
+        self.assertIn("| those contexts, over all runs: with the obstacle neuron on / recruited within 0.5 m of a wall | "
+                      "2 / 2 of 3 |", page)
+        self.assertIn("Here, over 3 runs, 3 contexts changed the winning couple in reproduction (per run: median 1, "
+                      "worst 1); 2 of them encode an obstacle ahead and 2 were recruited within 0.5 m of a wall.", page)
 
     def test_bad_arguments_are_refused_before_any_run(self):
         for options, message in ((("--suites", "default,nope"), "unknown suite nope"),

@@ -1,0 +1,140 @@
+#pragma once
+// The model the controller runs, as one description. Each departure of leash from the paper's Sec. II
+// (docs/model.md) is a named switch: on, ours (every parameter struct's default); off, the paper's equation or
+// sentence, which the switch's unit test checks. The switches only set parameters of the modules that implement
+// them; no code is forked.
+//
+// A description is written as a base and changes: "leash" (every switch on, the default), "paper" (every switch
+// off: Sec. II as written), then "+name" turns a switch on and "-name" off, left to right. "paper+place_copies" is
+// the paper's model with our copies of known places; "leash-gripper_contexts" ours without the gripper contexts.
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "firmware/control/controller.hpp"
+
+namespace leash {
+
+struct ModelSwitch {
+  std::string_view name;
+  std::string_view paper;                   ///< what the paper has instead: what the switch restores when off
+  void (*restore_paper)(ControllerParameters&);  ///< sets the paper's value
+};
+
+inline constexpr std::array<ModelSwitch, 16> kModelSwitches{{
+    {"gripper_contexts", "Eq. 9 alone: only the specific contexts inhibit (no w^G)",
+     [](ControllerParameters& p) { p.navigator.network.inhibition.gripper_contexts = false; }},
+    {"width_specific_couples", "a new couple is free at every gripper width",
+     [](ControllerParameters& p) { p.navigator.network.inhibition.width_specific_couples = false; }},
+    {"context_gated_learning", "Eq. 9's W_i (C^a_j I_i - w^I_ij) for every context j",
+     [](ControllerParameters& p) { p.navigator.network.inhibition.learning_gated_by_context = false; }},
+    {"reset_before_learning", "Eq. 9's NC reset and Hebbian terms summed in one step",
+     [](ControllerParameters& p) { p.navigator.network.inhibition.reset_before_learning = false; }},
+    {"keep_inhibitions_on_recruitment", "Eq. 9's V^PC term: a recruitment resets the context's inhibitions",
+     [](ControllerParameters& p) { p.navigator.network.inhibition.reset_on_recruitment = true; }},
+    {"vigilance_rate", "Eq. 10: V moves all the way to PC^I_{i_M} at each new correction (eps_V = 1)",
+     [](ControllerParameters& p) { p.navigator.network.vigilance.rate = 1.0F; }},
+    {"vigilance_reset_on_every_recruitment", "Eq. 10's V^PC term: V resets only when V^PC recruits",
+     [](ControllerParameters& p) { p.navigator.vigilance_reset_on_every_recruitment = false; }},
+    {"clamped_memory", "Eq. 8's [x]+ bounds only M^W(t - dt) - gamma",
+     [](ControllerParameters& p) { p.navigator.evaluation.memory.clamp_sum = false; }},
+    {"context_change_ignores_recruitment", "C^C = 1 whenever the index in C^a changes, a new context included",
+     [](ControllerParameters& p) { p.navigator.evaluation.context_change_ignores_recruitment = false; }},
+    {"place_copies", "V^PC recruits a new place cell on the current view",
+     [](ControllerParameters& p) { p.navigator.copy_known_places = false; }},
+    {"recruitment_floor", "couples are recruited by V^PC (and the first one, where no place cell answers)",
+     [](ControllerParameters& p) { p.navigator.floor_recruitment = false; }},
+    {"exhausted_place", "a known place whose couples are all inhibited waits for V^PC",
+     [](ControllerParameters& p) { p.navigator.exhausted_place_recruitment = false; }},
+    {"home_context_ties", "i_M = argmax PC^I: a tie goes to the lowest index",
+     [](ControllerParameters& p) { p.navigator.home_context_ties = false; }},
+    {"recruit_only_during_interaction", "V^PC recruits whenever it fires, the teacher correcting or not",
+     [](ControllerParameters& p) { p.navigator.recruit_only_during_interaction = false; }},
+    {"panorama_integration", "PC^R is the recognition of the last panorama alone",
+     [](ControllerParameters& p) { p.navigator.panorama_weight = 1.0F; }},
+    {"gripper_read_at_rest", "GS is the class of the width measured now, jaws moving or not",
+     [](ControllerParameters& p) { p.gripper.settle_s = 0.0F; }},
+}};
+
+/// Which switches are on (ours).
+struct ModelDescription {
+  std::array<bool, kModelSwitches.size()> ours{};
+
+  static ModelDescription leash() {
+    ModelDescription description;
+    description.ours.fill(true);
+    return description;
+  }
+  static ModelDescription paper() { return ModelDescription{}; }
+
+  bool all_ours() const {
+    for (bool on : ours) {
+      if (!on) return false;
+    }
+    return true;
+  }
+};
+
+/// The index of the switch `name` in kModelSwitches, or nullopt.
+inline std::optional<std::size_t> model_switch_index(std::string_view name) {
+  for (std::size_t i = 0; i < kModelSwitches.size(); ++i) {
+    if (kModelSwitches[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+/// Parses "leash", "paper" and their "+name" / "-name" changes (header). On failure returns nullopt and says why
+/// in `error`.
+inline std::optional<ModelDescription> parse_model_description(std::string_view text, std::string& error) {
+  const std::size_t base_end = text.find_first_of("+-");
+  const std::string_view base = text.substr(0, base_end);
+  ModelDescription description;
+  if (base == "leash") {
+    description = ModelDescription::leash();
+  } else if (base == "paper") {
+    description = ModelDescription::paper();
+  } else {
+    error = "model '" + std::string(text) + "': the base must be 'leash' or 'paper'";
+    return std::nullopt;
+  }
+  std::size_t at = base_end;
+  while (at != std::string_view::npos) {
+    const bool on = text[at] == '+';
+    const std::size_t next = text.find_first_of("+-", at + 1);
+    const std::string_view name = text.substr(at + 1, next == std::string_view::npos ? next : next - at - 1);
+    const std::optional<std::size_t> index = model_switch_index(name);
+    if (!index) {
+      error = "model '" + std::string(text) + "': no switch named '" + std::string(name) + "'";
+      return std::nullopt;
+    }
+    description.ours[*index] = on;
+    at = next;
+  }
+  return description;
+}
+
+/// The shortest text that parses back to `description`: the base nearer to it, then the switches that differ.
+inline std::string to_string(const ModelDescription& description) {
+  std::size_t on = 0;
+  for (bool ours : description.ours) on += ours ? 1U : 0U;
+  const bool from_leash = 2 * on >= description.ours.size();
+  std::string text = from_leash ? "leash" : "paper";
+  for (std::size_t i = 0; i < kModelSwitches.size(); ++i) {
+    if (description.ours[i] == from_leash) continue;
+    text += description.ours[i] ? '+' : '-';
+    text += kModelSwitches[i].name;
+  }
+  return text;
+}
+
+/// Sets, in `parameters`, the paper's value of every switch `description` turns off; the others keep theirs.
+inline void apply_model_description(const ModelDescription& description, ControllerParameters& parameters) {
+  for (std::size_t i = 0; i < kModelSwitches.size(); ++i) {
+    if (!description.ours[i]) kModelSwitches[i].restore_paper(parameters);
+  }
+}
+
+}  // namespace leash

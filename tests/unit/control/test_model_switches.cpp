@@ -1,0 +1,276 @@
+// The model's switches (firmware/control/model_description.hpp): each one of ours against the paper's sentence or
+// equation it departs from, on a navigator driven with synthetic panoramas; and the description's own grammar.
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <string>
+
+#include "firmware/control/model_description.hpp"
+#include "firmware/control/navigator.hpp"
+#include "tests/support/small_capacity.hpp"
+#include "tests/support/synthetic_network.hpp"
+
+using namespace leash;
+using leash::test::SmallCapacity;
+using TestNavigator = Navigator<SmallCapacity>;
+
+namespace {
+
+constexpr float kHeading_rad = 1.0F;
+const test::NetworkRecipe kRecipe{.place_cells = 2, .distinct_views = 8, .contexts = 0, .seed = 3};
+
+Panorama<SmallCapacity> view_of_place(std::size_t place) {
+  return test::synthetic_panorama<SmallCapacity>(place, kRecipe);
+}
+/// Three of place 0's four landmarks: a spot near place 0, recognised above the floor but not exactly.
+Panorama<SmallCapacity> view_near_place_0() { return test::synthetic_panorama<SmallCapacity>(0, kRecipe, 3); }
+
+/// A navigator that knows place 0 (a couple heading kHeading_rad, recruited with no context) and, when `context`,
+/// a context for (place 0, no obstacle, gripper open) whose vigilance weight is `vigilance` and which inhibits
+/// place 0's couple when `inhibits`. It steps with the robot seeing `view`.
+struct Rig {
+  explicit Rig(const NavigatorParameters& parameters, bool context = true, float vigilance = 0.0F,
+               bool inhibits = true, const Panorama<SmallCapacity>& seen = view_of_place(0))
+      : navigator(std::make_unique<TestNavigator>(parameters)), view(seen) {
+    Network<SmallCapacity>& network = navigator->mutable_network();
+    int index = kNone;
+    REQUIRE(network.place_cells.recruit(view_of_place(0), network.landmarks, index) == PlaceRecruitment::recruited);
+    network.couples.add(0, kHeading_rad, kNone, false);
+    if (context) {
+      ContextLayer<SmallCapacity>::Input x;
+      ContextLayer<SmallCapacity>::encode(0, false, GripperWidthClass::open, x);
+      REQUIRE(network.contexts.update(x, true).recruited);
+      network.vigilance.weight(0) = vigilance;
+      network.inhibition.weight(0, 0) = inhibits ? 1.0F : 0.0F;
+    }
+    navigator->reset_short_term();
+  }
+
+  /// A step at place 0, heading kHeading_rad, the teacher interacting or not; a panorama on the first step.
+  const NavigatorState& step(bool interaction) {
+    NavigatorInput input;
+    input.time_s = 0.05 * steps;
+    input.heading_rad = kHeading_rad;
+    input.range_m = 5.0F;
+    input.teacher = interaction ? TeacherTurn{true, 0.0F} : TeacherTurn{};
+    navigator->step(input, steps++ == 0 ? &view : nullptr);
+    return navigator->state();
+  }
+  const Network<SmallCapacity>& network() const { return navigator->network(); }
+
+  std::unique_ptr<TestNavigator> navigator;
+  Panorama<SmallCapacity> view;
+  int steps = 0;
+};
+
+NavigatorParameters with_ours() { return NavigatorParameters{}; }
+
+}  // namespace
+
+TEST_CASE("recruitment floor: ours recruits where no place cell reaches the floor; the paper waits for V^PC") {
+  NavigatorParameters parameters = with_ours();
+  parameters.place_recruitment_floor = 1.5F;  // no recognition reaches it: every place is unknown
+  Rig ours(parameters, false);
+  ours.step(true);
+  CHECK(ours.network().place_cells.size() == 2);
+
+  parameters.floor_recruitment = false;
+  Rig paper(parameters, false);
+  for (int step = 0; step < 5; ++step) paper.step(true);
+  CHECK(paper.network().place_cells.size() == 1);
+}
+
+TEST_CASE("recruitment floor off: the first couple is still recruited where no place cell answers at all") {
+  NavigatorParameters parameters = with_ours();
+  parameters.floor_recruitment = false;
+  auto navigator = std::make_unique<TestNavigator>(parameters);
+  NavigatorInput input;
+  input.range_m = 5.0F;
+  input.teacher = TeacherTurn{true, 0.0F};
+  const Panorama<SmallCapacity> panorama = view_of_place(0);
+  navigator->step(input, &panorama);
+  CHECK(navigator->network().place_cells.size() == 1);
+}
+
+TEST_CASE("exhausted place: ours recruits where the place's only couple is inhibited; the paper waits for V^PC") {
+  // V = 0, so V^PC = H0(0 - PC^I) never fires: only the exhausted-place rule can recruit.
+  Rig ours(with_ours());
+  ours.step(true);
+  ours.step(true);
+  CHECK(ours.network().place_cells.size() == 2);
+
+  NavigatorParameters parameters = with_ours();
+  parameters.exhausted_place_recruitment = false;
+  Rig paper(parameters);
+  for (int step = 0; step < 5; ++step) paper.step(true);
+  CHECK(paper.network().place_cells.size() == 1);
+}
+
+TEST_CASE("place copies: ours puts the couple on the known place's cell; the paper learns a new place cell") {
+  Rig ours(with_ours(), true, 0.0F, true, view_near_place_0());
+  ours.step(true);
+  ours.step(true);
+  REQUIRE(ours.network().place_cells.size() == 2);
+  CHECK(ours.network().place_cells.same_place(0, 1));
+
+  NavigatorParameters parameters = with_ours();
+  parameters.copy_known_places = false;
+  Rig paper(parameters, true, 0.0F, true, view_near_place_0());
+  paper.step(true);
+  paper.step(true);
+  REQUIRE(paper.network().place_cells.size() == 2);
+  CHECK_FALSE(paper.network().place_cells.same_place(0, 1));
+}
+
+TEST_CASE("home-context ties: a copy recruited in the active context wins its tie; the paper's argmax takes cell 0") {
+  auto winner_with = [](bool home_context_ties) {
+    NavigatorParameters parameters = with_ours();
+    parameters.home_context_ties = home_context_ties;
+    Rig rig(parameters, true, 0.0F, false);
+    Network<SmallCapacity>& network = rig.navigator->mutable_network();
+    int copy = kNone;
+    REQUIRE(network.place_cells.recruit_copy(0, copy) == PlaceRecruitment::recruited);
+    network.couples.add(static_cast<std::size_t>(copy), kHeading_rad + 1.0F, 0, false);
+    rig.step(false);
+    return rig.step(false).competition.winner;
+  };
+  CHECK(winner_with(true) == 1);
+  CHECK(winner_with(false) == 0);
+}
+
+TEST_CASE("vigilance reset: ours forgets V at every recruitment; Eq. 10 only when V^PC recruits") {
+  // The floor recruits (every place unknown) while the context is active with V = 0.3, below the winner's PC^I:
+  // V^PC does not fire.
+  auto vigilance_after = [](bool reset_on_every_recruitment) {
+    NavigatorParameters parameters = with_ours();
+    parameters.place_recruitment_floor = 1.5F;
+    parameters.vigilance_reset_on_every_recruitment = reset_on_every_recruitment;
+    Rig rig(parameters, true, 0.3F, false);
+    const NavigatorState& state = rig.step(true);
+    REQUIRE_FALSE(state.evaluation.recruit_couple);
+    REQUIRE(state.recruited_place_cell != kNone);
+    return rig.network().vigilance.weight(0);
+  };
+  CHECK(vigilance_after(true) == 0.0F);
+  CHECK(vigilance_after(false) == 0.3F);
+}
+
+TEST_CASE("Eq. 9's V^PC term: the paper resets the context's inhibitions when V^PC recruits; ours keeps them") {
+  // V = 0.5 and place 0's couple inhibited in the context: no winner, PC^I = 0 < V, V^PC fires.
+  auto inhibition_after = [](bool reset_on_recruitment) {
+    NavigatorParameters parameters = with_ours();
+    parameters.exhausted_place_recruitment = false;
+    parameters.network.inhibition.reset_on_recruitment = reset_on_recruitment;
+    Rig rig(parameters, true, 0.5F, true);
+    rig.step(true);
+    const NavigatorState& state = rig.step(true);
+    REQUIRE(state.evaluation.recruit_couple);
+    REQUIRE(state.recruited_place_cell != kNone);
+    CHECK(rig.network().vigilance.weight(0) == 0.0F);  // Eq. 10's V^PC term, in both
+    return rig.network().inhibition.weight(0, 0);
+  };
+  CHECK(inhibition_after(false) == 1.0F);
+  CHECK(inhibition_after(true) == 0.0F);
+}
+
+TEST_CASE("V^PC outside an interaction: ours waits for the teacher; the paper recruits a couple on the heading") {
+  auto recruit_without_teacher = [](bool only_during_interaction) {
+    NavigatorParameters parameters = with_ours();
+    parameters.recruit_only_during_interaction = only_during_interaction;
+    Rig rig(parameters, true, 0.5F, true);
+    rig.step(false);
+    rig.step(false);
+    return rig.network().place_cells.size();
+  };
+  CHECK(recruit_without_teacher(true) == 1);
+  NavigatorParameters parameters = with_ours();
+  parameters.recruit_only_during_interaction = false;
+  Rig paper(parameters, true, 0.5F, true);
+  paper.step(false);
+  paper.step(false);
+  REQUIRE(paper.network().place_cells.size() == 2);
+  CHECK_FALSE(paper.network().couples.pending(1));
+  CHECK(paper.network().couples.orientation_rad(1) == kHeading_rad);
+}
+
+TEST_CASE("panorama integration: ours averages the panoramas into PC^R; the paper's PC^R is the last one's") {
+  auto raw_after_two_places = [](float panorama_weight) {
+    NavigatorParameters parameters = with_ours();
+    parameters.panorama_weight = panorama_weight;
+    auto navigator = std::make_unique<TestNavigator>(parameters);
+    Network<SmallCapacity>& network = navigator->mutable_network();
+    int index = kNone;
+    REQUIRE(network.place_cells.recruit(view_of_place(0), network.landmarks, index) == PlaceRecruitment::recruited);
+    network.couples.add(0, kHeading_rad, kNone, false);
+    navigator->reset_short_term();
+    NavigatorInput input;
+    input.range_m = 5.0F;
+    const Panorama<SmallCapacity> at_place = view_of_place(0);
+    const Panorama<SmallCapacity> elsewhere = view_of_place(1);
+    navigator->step(input, &at_place);
+    const float first = navigator->raw_activities()[0];
+    input.time_s = 1.0;
+    navigator->step(input, &elsewhere);
+    const float recognition = navigator->recognition()[0];
+    REQUIRE(recognition < first);
+    return std::array<float, 3>{first, recognition, navigator->raw_activities()[0]};
+  };
+  const auto ours = raw_after_two_places(0.5F);
+  CHECK(ours[2] == Approx(0.5F * ours[1] + 0.5F * ours[0]));
+  const auto paper = raw_after_two_places(1.0F);
+  CHECK(paper[2] == paper[1]);
+}
+
+TEST_CASE("a model description parses its base and changes, and prints back the same") {
+  std::string error;
+  const auto leash = parse_model_description("leash", error);
+  REQUIRE(leash.has_value());
+  CHECK(leash->all_ours());
+  CHECK(to_string(*leash) == "leash");
+
+  const auto paper = parse_model_description("paper", error);
+  REQUIRE(paper.has_value());
+  for (bool on : paper->ours) CHECK_FALSE(on);
+  CHECK(to_string(*paper) == "paper");
+
+  const auto mix = parse_model_description("paper+place_copies+home_context_ties-place_copies", error);
+  REQUIRE(mix.has_value());
+  CHECK(mix->ours[*model_switch_index("home_context_ties")]);
+  CHECK_FALSE(mix->ours[*model_switch_index("place_copies")]);
+  CHECK(to_string(*mix) == "paper+home_context_ties");
+  CHECK(to_string(*parse_model_description("leash-gripper_contexts", error)) == "leash-gripper_contexts");
+
+  CHECK_FALSE(parse_model_description("ours", error).has_value());
+  CHECK(error.find("'leash' or 'paper'") != std::string::npos);
+  CHECK_FALSE(parse_model_description("paper+place_copy", error).has_value());
+  CHECK(error.find("no switch named 'place_copy'") != std::string::npos);
+  CHECK_FALSE(parse_model_description("leash+", error).has_value());
+}
+
+TEST_CASE("the paper's model description sets every switch's paper value, and leash changes nothing") {
+  ControllerParameters defaults;
+  ControllerParameters leash_parameters;
+  apply_model_description(ModelDescription::leash(), leash_parameters);
+  CHECK(leash_parameters.navigator.panorama_weight == defaults.navigator.panorama_weight);
+  CHECK(leash_parameters.navigator.network.vigilance.rate == defaults.navigator.network.vigilance.rate);
+
+  ControllerParameters paper;
+  apply_model_description(ModelDescription::paper(), paper);
+  const NavigatorParameters& n = paper.navigator;
+  CHECK_FALSE(n.network.inhibition.gripper_contexts);
+  CHECK_FALSE(n.network.inhibition.width_specific_couples);
+  CHECK_FALSE(n.network.inhibition.learning_gated_by_context);
+  CHECK_FALSE(n.network.inhibition.reset_before_learning);
+  CHECK(n.network.inhibition.reset_on_recruitment);
+  CHECK(n.network.vigilance.rate == 1.0F);
+  CHECK_FALSE(n.vigilance_reset_on_every_recruitment);
+  CHECK_FALSE(n.evaluation.memory.clamp_sum);
+  CHECK_FALSE(n.evaluation.context_change_ignores_recruitment);
+  CHECK_FALSE(n.copy_known_places);
+  CHECK_FALSE(n.floor_recruitment);
+  CHECK_FALSE(n.exhausted_place_recruitment);
+  CHECK_FALSE(n.home_context_ties);
+  CHECK_FALSE(n.recruit_only_during_interaction);
+  CHECK(n.panorama_weight == 1.0F);
+  CHECK(paper.gripper.settle_s == 0.0F);
+}
