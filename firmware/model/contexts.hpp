@@ -99,6 +99,14 @@ class ContextLayer {
 
   std::size_t size() const { return count_; }
   bool full() const { return count_ == kCapacity; }
+  /// What context j encodes: its obstacle neuron (US: an obstacle ahead) and its gripper neuron (GS).
+  bool encodes_obstacle(std::size_t j) const { return weight(kObstacleOffset, j) > 0.0F; }
+  GripperWidthClass encoded_gripper(std::size_t j) const {
+    for (std::size_t g = 0; g < kGripperNeurons; ++g) {
+      if (weight(kGripperOffset + g, j) > 0.0F) return static_cast<GripperWidthClass>(g);
+    }
+    return GripperWidthClass::open;
+  }
   float activity(std::size_t j) const { return activity_[j]; }
   /// w^C_{jk}: weight from input k to context j.
   float weight(std::size_t k, std::size_t j) const { return weights_[k * kCapacity + j]; }

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs the learning measurements and writes the results page (docs/results.md) from what the runs wrote.
 
-    host/tools/results.py [--jobs 2] [--suites default,worlds,circuit,varied,excursions,paper,switches]
+    host/tools/results.py [--jobs 2] [--suites default,worlds,circuit,varied,excursions,detour,paper,switches]
                           [--seeds 60] [--first-seed 1] [--worlds 20] [--first-world 1] [--seeds-per-world 5]
                           [--excursions 10] [--switch-seeds 10] [--out out/results] [--page docs/results.md]
                           [--readme README.md]
@@ -16,6 +16,8 @@ The suites (each run: taught for at most --max-rounds rounds, then --reproduce r
 - excursions: pick-and-place in the default world, the teaching followed by --excursions excursions per gripper
            state (the teacher sets the robot down away from the routes and leads it to the block) and the task
            again until clean, --seeds seeds, with the basins;
+- detour:  pick-and-place in the detour world (sim/worlds/detour.yaml: an obstacle on the way from P to B in about
+           half the rounds, which only the ultrasonic sensor tells apart), --seeds seeds;
 - paper:   pick-and-place in the default world with the paper's model as Sec. II writes it (--model paper), --seeds
            seeds;
 - switches: the paper's model with one switch of ours turned on (--model paper+SWITCH), for each switch leash_sil
@@ -46,10 +48,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from sil_seeds import run_seed  # noqa: E402  (the one way a run is started and read)
 
 DEFAULT_WORLD = Path("sim/worlds/fig4.yaml")
+DETOUR_WORLD = Path("sim/worlds/detour.yaml")
 GRIPPER_STATES = ("open", "small", "big")
 README_BEGIN = "<!-- results:begin -->"
 README_END = "<!-- results:end -->"
-SUITES = ("default", "worlds", "circuit", "varied", "excursions", "paper", "switches")
+SUITES = ("default", "worlds", "circuit", "varied", "excursions", "detour", "paper", "switches")
 PAGE_WIDTH = 116  # the docs' prose width
 
 
@@ -122,6 +125,9 @@ def plan(arguments: argparse.Namespace, worlds: list[Path], switches: list[str])
                             "gripper state", "pick-and-place",
                             [Run("excursions", "pick-and-place", DEFAULT_WORLD, seed, out / "excursions",
                                  common + ("--basins", "--excursions", str(arguments.excursions))) for seed in seeds]),
+        "detour": Suite("detour", "Pick-and-place, detour world (an obstacle on the way to B in about half the "
+                        "rounds)", "pick-and-place",
+                        [Run("detour", "pick-and-place", DETOUR_WORLD, seed, out / "detour", common) for seed in seeds]),
         "paper": Suite("paper", "Pick-and-place, default world, the paper's model", "pick-and-place",
                        [Run("paper", "pick-and-place", DEFAULT_WORLD, seed, out / "paper", common + ("--model", "paper"))
                         for seed in seeds]),
@@ -327,10 +333,10 @@ def one_line(suite: Suite, summary: Summary) -> str:
 
 def suite_section(suite: Suite, summary: Summary) -> list[str]:
     runs = suite.runs
-    worlds = sorted({run.world.stem for run in runs}, key=lambda stem: (len(stem), stem))
+    worlds = sorted({run.world for run in runs}, key=lambda path: (len(path.stem), path.stem))
     seeds = sorted({run.seed for run in runs})
-    where = (str(DEFAULT_WORLD) if worlds == [DEFAULT_WORLD.stem]
-             else f"{len(worlds)} generated worlds ({worlds[0]} .. {worlds[-1]})")
+    where = (str(worlds[0]) if len(worlds) == 1
+             else f"{len(worlds)} generated worlds ({worlds[0].stem} .. {worlds[-1].stem})")
     lines = [f"## {suite.title}", "",
              f"{len(runs)} runs: {where}, seeds {seeds[0]}-{seeds[-1]}, options `{' '.join(runs[0].options)}`.", "",
              "| target | measured | |", "|---|---|---|"]

@@ -7,6 +7,8 @@ namespace leash::sim {
 namespace {
 // A surface id travels in btCollisionObject's user index: kind * kIndexRange + index.
 constexpr int kIndexRange = 1 << 16;
+// The walls are the first objects, the blocks follow in their order.
+constexpr std::size_t kWallCount = 4;
 }  // namespace
 
 BulletScene::BulletScene(const WorldDescription& world)
@@ -31,6 +33,7 @@ BulletScene::BulletScene(const WorldDescription& world)
   add_static_box({w / 2 + 2 * t, t, half_h}, at(w / 2, d + t, half_h), {SurfaceKind::wall, static_cast<int>(Wall::north)});
   add_static_box({t, d / 2 + 2 * t, half_h}, at(-t, d / 2, half_h), {SurfaceKind::wall, static_cast<int>(Wall::west)});
 
+  block_present_.assign(world.blocks.size(), true);
   for (std::size_t i = 0; i < world.blocks.size(); ++i) {
     const Block& block = world.blocks[i];
     const btTransform pose(btQuaternion(btVector3(0, 0, 1), block.yaw_rad),
@@ -41,7 +44,20 @@ BulletScene::BulletScene(const WorldDescription& world)
 }
 
 BulletScene::~BulletScene() {
-  for (auto& object : objects_) dynamics_->removeCollisionObject(object.get());
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (i < kWallCount || block_present_[i - kWallCount]) dynamics_->removeCollisionObject(objects_[i].get());
+  }
+}
+
+void BulletScene::set_block_present(std::size_t index, bool present) {
+  if (block_present_[index] == present) return;
+  btCollisionObject* object = objects_[kWallCount + index].get();
+  if (present) {
+    dynamics_->addCollisionObject(object, kSceneGroup, kRobotGroup | kSceneGroup);
+  } else {
+    dynamics_->removeCollisionObject(object);
+  }
+  block_present_[index] = present;
 }
 
 void BulletScene::add_static_box(const btVector3& half_extents_m, const btTransform& pose, SurfaceId surface) {

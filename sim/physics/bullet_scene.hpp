@@ -44,6 +44,10 @@ class BulletScene {
   void cast_all(const btVector3& from, const btVector3& to, std::vector<RayHit>& hits) const;
   /// The nearest scene surface from `from` to `to`; false when the ray hits nothing.
   bool cast_closest(const btVector3& from, const btVector3& to, RayHit& hit) const;
+  /// Takes block `index` (of WorldDescription::blocks) out of the room or puts it back: an absent block is met by
+  /// no ray and no body. Every block stands at first.
+  void set_block_present(std::size_t index, bool present);
+  bool block_present(std::size_t index) const { return block_present_[index]; }
 
   static constexpr float kWallThickness_m = 0.2F;
 
@@ -58,7 +62,8 @@ class BulletScene {
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
-  std::vector<std::unique_ptr<btCollisionObject>> objects_;
+  std::vector<std::unique_ptr<btCollisionObject>> objects_;  ///< the four walls, then the blocks in order
+  std::vector<bool> block_present_;
 };
 
 }  // namespace leash::sim

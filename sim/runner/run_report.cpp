@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <type_traits>
 
 namespace leash::sim {
 
@@ -15,7 +14,8 @@ nlohmann::json round_json(const RoundReport& round) {
   return {{"round", round.round},           {"object", round.object},
           {"corrections", round.corrections}, {"collisions", round.collisions},
           {"completed", round.completed},   {"place_cells", round.place_cells},
-          {"contexts", round.contexts},     {"sim_time_s", round.sim_time_s}};
+          {"contexts", round.contexts},     {"sim_time_s", round.sim_time_s},
+          {"occasional_blocks_present", round.occasional_blocks_present}};
 }
 
 std::vector<RoundReport> all_rounds(const RunSummary& summary) {
@@ -47,16 +47,11 @@ nlohmann::json correction_starts_json(const SilScenario& scenario) {
 /// recruited: the paper's Fig. 5 asks which contexts still influence the behaviour once the task is learned.
 nlohmann::json winner_changing_contexts_json(const SilScenario& scenario) {
   const auto& layer = scenario.simulation().controller().navigator().network().contexts;
-  using Layer = std::decay_t<decltype(layer)>;
   const WorldDescription& world = scenario.simulation().world();
   nlohmann::json contexts = nlohmann::json::array();
   for (std::size_t j = 0; j < scenario.contexts().size() && j < layer.size(); ++j) {
     const ContextRecord& context = scenario.contexts()[j];
     if (context.changed_winner_steps == 0) continue;
-    std::size_t gripper = 0;
-    for (std::size_t g = 0; g < leash::kGripperNeurons; ++g) {
-      if (layer.weight(Layer::kGripperOffset + g, j) > 0.0F) gripper = g;
-    }
     const FloorPoint& at = context.recruited_at;
     const float wall_distance_m =
         std::min({at.x_m, world.room_width_m - at.x_m, at.y_m, world.room_depth_m - at.y_m});
@@ -64,8 +59,8 @@ nlohmann::json winner_changing_contexts_json(const SilScenario& scenario) {
                         {"x_m", at.x_m},
                         {"y_m", at.y_m},
                         {"wall_distance_m", wall_distance_m},
-                        {"obstacle_ahead", layer.weight(Layer::kObstacleOffset, j) > 0.0F},
-                        {"gripper", to_string(static_cast<leash::GripperWidthClass>(gripper))},
+                        {"obstacle_ahead", layer.encodes_obstacle(j)},
+                        {"gripper", to_string(layer.encoded_gripper(j))},
                         {"changed_winner_steps", context.changed_winner_steps}});
   }
   return contexts;

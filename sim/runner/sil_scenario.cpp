@@ -7,6 +7,11 @@
 
 namespace leash::sim {
 
+namespace {
+/// Mixed into the run's seed for the occasional blocks' draws, so that they are a stream of their own.
+constexpr std::uint64_t kPresenceStream = 0x6F63636173696F6EULL;
+}  // namespace
+
 const char* to_string(ScenarioKind kind) {
   return kind == ScenarioKind::circuit ? "circuit" : "pick-and-place";
 }
@@ -17,7 +22,8 @@ SilScenario::SilScenario(const WorldDescription& world, const SimulationParamete
       simulation_(world, simulation),
       teacher_(parameters.teacher),
       circuit_(parameters.circuit),
-      pick_and_place_(world, parameters.pick_and_place) {
+      pick_and_place_(world, parameters.pick_and_place),
+      presence_draws_(simulation.devices.seed ^ kPresenceStream) {
   if (parameters.kind == ScenarioKind::pick_and_place && !pick_and_place_.valid()) {
     throw std::runtime_error(PickAndPlaceTask::required_blocks(parameters.pick_and_place));
   }
@@ -118,12 +124,26 @@ std::vector<ExcursionReport> SilScenario::run_excursions() {
   return reports;
 }
 
+std::uint32_t SilScenario::place_occasional_blocks() {
+  std::uint32_t present_count = 0;
+  const std::vector<Block>& blocks = simulation_.world().blocks;
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    if (!blocks[i].occasional()) continue;
+    const bool present = presence_draws_.uniform(0.0, 1.0) < static_cast<double>(blocks[i].presence);
+    simulation_.set_block_present(i, present);
+    pick_and_place_.set_block_present(i, present);
+    present_count += present ? 1U : 0U;
+  }
+  return present_count;
+}
+
 RoundReport SilScenario::run_round() {
   RoundReport report;
   report.round = ++rounds_;
   const std::uint32_t corrections_before = teacher_.corrections();
   const std::uint32_t collisions_before = simulation_.collisions();
   const double end_s = simulation_.time_s() + parameters_.max_round_time_s;
+  report.occasional_blocks_present = place_occasional_blocks();
   if (parameters_.kind == ScenarioKind::circuit && rounds_ == 1) circuit_.restart_round();
   // For pick-and-place, the first round starts with the approach to P and its first pick.
   round_completed_ = false;

@@ -2,6 +2,8 @@
 // A software-in-the-loop scenario: the Simulation, a task, and the teacher who knows the task and the true pose.
 // Rounds are laps for `circuit` (the paper's first experiment) and pick-and-place rounds for `pick-and-place`
 // (the second: fetch at P, drop a small object at A and a big one at B, back to P; objects alternate small, big).
+// A world's occasional blocks (Block::presence) stand in the room in a round or not, drawn from the run's seed as
+// the round starts.
 // While it runs it records what the figures need: the trajectory, where each place cell and context was recruited,
 // and, in reproduction, how often each context changed the winning place cell.
 
@@ -17,6 +19,7 @@
 #include "sim/teacher/circuit_task.hpp"
 #include "sim/teacher/heading_teacher.hpp"
 #include "sim/teacher/pick_and_place_task.hpp"
+#include "sim/world/splitmix64.hpp"
 
 namespace leash::sim {
 
@@ -43,6 +46,7 @@ struct RoundReport {
   std::size_t place_cells = 0;
   std::size_t contexts = 0;
   double sim_time_s = 0.0;      ///< at the end of the round
+  std::uint32_t occasional_blocks_present = 0;  ///< the world's occasional blocks standing in this round
 };
 
 struct PlaceCellRecord {
@@ -95,6 +99,8 @@ class SilScenario {
 
  private:
   Guidance guide();
+  /// Draws, for each occasional block of the world, whether it stands in the room this round; returns how many do.
+  std::uint32_t place_occasional_blocks();
   void step();
   void record();
   void record_correction();
@@ -104,6 +110,7 @@ class SilScenario {
   HeadingTeacher teacher_;
   CircuitTask circuit_;
   PickAndPlaceTask pick_and_place_;
+  SplitMix64 presence_draws_;  ///< the occasional blocks' rounds, from the run's seed
   int rounds_ = 0;
   bool reproducing_ = false;
   bool round_completed_ = false;

@@ -50,6 +50,8 @@ class SimRobot {
   const WorldDescription& world() const { return physics_.scene().world(); }
   /// Ground truth: times the body has met a wall or a block since the start (SimPhysics::collisions).
   std::uint32_t collisions() const { return physics_.collisions(); }
+  /// An occasional block stands in the room, or not (BulletScene::set_block_present): for bodies, camera and sonar.
+  void set_block_present(std::size_t block, bool present) { physics_.scene().set_block_present(block, present); }
 
   SimWheelMotors& wheels() { return wheels_; }
   SimCompass& compass() { return compass_; }

@@ -35,6 +35,8 @@ class Simulation {
 
   /// The teacher's hand on the joystick for the next step: turn axis, and a button held for that step only.
   void set_joystick(float turn_axis, GripperAction press);
+  /// Block `block` of the world stands in the room, or not, from the next step on (an occasional obstacle).
+  void set_block_present(std::size_t block, bool present) { robot_.set_block_present(block, present); }
   /// Ignore the wheel commands (measurements that need the robot to stand still while the controller runs).
   void hold_wheels(bool hold) { hold_wheels_ = hold; }
 

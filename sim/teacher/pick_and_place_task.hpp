@@ -68,6 +68,9 @@ class PickAndPlaceTask {
   /// What the teacher should do now. `next_object` is the size to pick at the next visit to P.
   Guidance update(const Pose2D& pose, double time_s, ObjectSize next_object);
 
+  /// Block `index` of the world stands in the room this round, or not: the teacher leads around it only if it does.
+  void set_block_present(std::size_t index, bool present) { detour_.set_present(index, present); }
+
   PickAndPlacePhase phase() const { return phase_; }
   /// The object held (or to be dropped) in the current round.
   ObjectSize object() const { return object_; }

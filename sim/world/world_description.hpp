@@ -43,6 +43,10 @@ struct Block {
   float size_y_m = 0.3F;
   float height_m = 0.4F;
   float yaw_rad = 0.0F;
+  /// The share of rounds the block stands in the room: 1, always; below 1, an obstacle that a task's rounds find
+  /// there or not, drawn per round from the run's seed (sim/runner/sil_scenario.hpp).
+  float presence = 1.0F;
+  bool occasional() const { return presence < 1.0F; }
 };
 
 struct RobotStart {

@@ -66,6 +66,13 @@ float read_angle_rad(const Field& field) {
   return degrees * (std::numbers::pi_v<float> / 180.0F);
 }
 
+/// A share of rounds in [0, 1].
+float read_share(const Field& field) {
+  const float value = read_number(field);
+  if (!(value >= 0.0F && value <= 1.0F)) reject(field, "must be within 0..1, found " + number_text(value));
+  return value;
+}
+
 std::uint8_t read_gray(const Field& field) { return static_cast<std::uint8_t>(read_integer(field, 0, 255)); }
 
 RgbColour read_colour(const Field& field) {
@@ -220,7 +227,8 @@ void check_inside_room(const Block& block, const Field& x, const Field& y, const
 
 /// A block, checked against the room, the robot's start and the blocks read before it.
 Block read_block(const Field& field, const WorldDescription& world) {
-  const Mapping map(field, {"name", "colour", "x_m", "y_m", "size_x_m", "size_y_m", "height_m", "yaw_deg"});
+  const Mapping map(field,
+                    {"name", "colour", "x_m", "y_m", "size_x_m", "size_y_m", "height_m", "yaw_deg", "presence"});
   Block block;
   const Field name = map.required("name");
   block.name = read_text(name);
@@ -233,6 +241,7 @@ Block read_block(const Field& field, const WorldDescription& world) {
   if (const auto size = map.optional("size_y_m")) block.size_y_m = read_length(*size, kLargestLengthM);
   block.height_m = read_length(map.required("height_m"), world.wall_height_m);
   if (const auto yaw = map.optional("yaw_deg")) block.yaw_rad = read_angle_rad(*yaw);
+  if (const auto presence = map.optional("presence")) block.presence = read_share(*presence);
 
   check_inside_room(block, x, y, world);
 

@@ -91,7 +91,9 @@ void write_block(std::ostringstream& out, const Block& block) {
       << integer(block.colour.green) << ", " << integer(block.colour.blue) << "], x_m: " << number(block.x_m)
       << ", y_m: " << number(block.y_m) << ", size_x_m: " << number(block.size_x_m)
       << ", size_y_m: " << number(block.size_y_m) << ", height_m: " << number(block.height_m)
-      << ", yaw_deg: " << degrees(block.yaw_rad) << "}\n";
+      << ", yaw_deg: " << degrees(block.yaw_rad);
+  if (block.occasional()) out << ", presence: " << number(block.presence);
+  out << "}\n";
 }
 
 void write_route(std::ostringstream& out, const TeachingRoute& route) {

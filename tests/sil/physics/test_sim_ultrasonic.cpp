@@ -86,3 +86,15 @@ TEST_CASE("Ultrasonic: pressed against a wall reads out of range, keeping the la
   CHECK(last_ok.value >= 0.02F);
   CHECK(last_ok.value < 0.03F);  // 1 mm per step at this speed: the last ok reading was just above the minimum
 }
+
+TEST_CASE("Ultrasonic: a block taken out of the room is not heard, and is again once put back") {
+  // The sensor at 2.5 + 0.12 m; the block's face at 3.5 - 0.15 m; behind it, the east wall at 6 m.
+  SimRig rig(room(6.0F, 6.0F, {2.5F, 3.0F, 0.0F}, {square_block("O", 3.5F, 3.0F, 0.3F)}));
+  CHECK(rig.ultrasonic.read().value == Approx(3.35F - 2.62F).margin(kTolerance_m));
+  rig.physics.scene().set_block_present(0, false);
+  CHECK_FALSE(rig.physics.scene().block_present(0));
+  CHECK(rig.ultrasonic.read().value == Approx(6.0F - 2.62F).margin(kTolerance_m));
+  rig.physics.scene().set_block_present(0, false);  // already out: nothing changes
+  rig.physics.scene().set_block_present(0, true);
+  CHECK(rig.ultrasonic.read().value == Approx(3.35F - 2.62F).margin(kTolerance_m));
+}

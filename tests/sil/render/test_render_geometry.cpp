@@ -180,3 +180,21 @@ TEST_CASE("Renderer: a block lower than the camera shows its top face between it
   // Over the block, the foot of the north wall.
   CHECK(image.at(x, first_top_row - 2) == world.wall_gray);
 }
+
+TEST_CASE("Renderer: a block taken out of the room is not seen, and the room looks as if it had none") {
+  sim::WorldDescription world = test::empty_room();
+  world.blocks = {{"O", {200, 30, 30}, 3.0F, 4.0F, 0.4F, 0.4F, 0.4F, 0.0F}};
+  const sim::CameraPose pose{3.0F, 3.0F, sim::kCameraMountHeight_m, kHalfPi};
+  sim::BulletScene scene(world);
+  sim::CameraRenderer renderer(scene, test::noiseless());
+  GrayImage with_block;
+  renderer.render(pose, with_block, 1);
+  scene.set_block_present(0, false);
+  GrayImage without_block;
+  renderer.render(pose, without_block, 1);
+  sim::WorldDescription empty = world;
+  empty.blocks.clear();
+  const GrayImage empty_room = render(empty, pose);
+  CHECK(without_block.pixels == empty_room.pixels);
+  CHECK(with_block.pixels != empty_room.pixels);
+}

@@ -16,11 +16,12 @@ using namespace leash::sim;
 
 namespace {
 
-WorldDescription fig4_world() {
-  const WorldLoad world = load_world_file(std::string(LEASH_WORLDS_DIR) + "/fig4.yaml");
+WorldDescription world_named(const std::string& file) {
+  const WorldLoad world = load_world_file(std::string(LEASH_WORLDS_DIR) + "/" + file);
   REQUIRE(world.ok());
   return world.world();
 }
+WorldDescription fig4_world() { return world_named("fig4.yaml"); }
 
 /// A scenario running the model `model` (firmware/control/model_description.hpp).
 std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed, const std::string& model = "leash") {
@@ -168,6 +169,34 @@ TEST_CASE("the paper's model as written runs pick-and-place and recruits context
   CHECK(corrections > 0);
   CHECK(state.counters.contexts > 0);
   CHECK(state.counters.place_cells > 1);  // more than the first couple: V^PC recruited
+}
+
+// The detour world: the obstacle O stands on the way from P to B in about half the rounds. Seed 2 (measured
+// 2026-12-23): taught in 18 rounds, O there in 19 of them; in reproduction, two contexts recruited with the obstacle
+// ahead change the winner there, and those recruited just after (the obstacle out of the sonar's cone) change it
+// more. The run is not learned: 8 corrections in its 20 reproduction rounds (docs/results.md has sixty seeds).
+TEST_CASE("in the detour world the obstacle comes and goes, and a context on the obstacle changes the winner") {
+  SimulationParameters simulation;
+  simulation.devices.seed = 2;
+  auto run = std::make_unique<SilScenario>(world_named("detour.yaml"), simulation, SilScenarioParameters{});
+  std::vector<RoundReport> teaching;
+  std::uint32_t rounds_with_obstacle = 0;
+  while (teaching.size() < 40 && !teaching_complete(teaching, 2)) {
+    teaching.push_back(run->run_round());
+    CHECK(teaching.back().completed);
+    rounds_with_obstacle += teaching.back().occasional_blocks_present;
+  }
+  CAPTURE(teaching.size(), rounds_with_obstacle);
+  CHECK(rounds_with_obstacle > teaching.size() / 4);
+  CHECK(rounds_with_obstacle < teaching.size() * 3 / 4);
+  run->start_reproduction();
+  for (int round = 0; round < 10; ++round) CHECK(run->run_round().completed);
+  const auto& contexts = run->simulation().controller().navigator().network().contexts;
+  std::size_t on_obstacle = 0;
+  for (std::size_t j = 0; j < run->contexts().size(); ++j) {
+    if (run->contexts()[j].changed_winner_steps > 0 && contexts.encodes_obstacle(j)) ++on_obstacle;
+  }
+  CHECK(on_obstacle > 0);
 }
 
 // The varied teacher (each correction's threshold drawn in 0.4-0.9 rad and reaction time in 0.5-2 s, the hand

@@ -118,8 +118,9 @@ class ResultsTest(unittest.TestCase):
                                   "--excursions", "4", "--switch-seeds", "2")
         self.assertEqual(completed.returncode, 0, completed.stderr)
         calls = [call for call in (self.folder / "calls.txt").read_text().splitlines() if call != "--model-switches"]
-        # 2 default + 3 worlds x 2 + 2 circuit + 2 varied + 2 excursions + 2 paper + 2 switches x 2.
-        self.assertEqual(len(calls), 20)
+        # 2 default + 3 worlds x 2 + 2 circuit + 2 varied + 2 excursions + 2 detour + 2 paper + 2 switches x 2.
+        self.assertEqual(len(calls), 22)
+        self.assertEqual(sum("sim/worlds/detour.yaml" in call for call in calls), 2)
         self.assertEqual(sum("--model paper" in call for call in calls), 6)
         self.assertEqual(sum("--excursions 4" in call for call in calls), 2)
         self.assertEqual(sum("--teacher varied" in call for call in calls), 2)

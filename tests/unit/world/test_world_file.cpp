@@ -102,7 +102,20 @@ TEST_CASE("optional keys take their documented defaults, and degrees become radi
   CHECK(world.blocks[0].yaw_rad == 0.0F);
   CHECK_THAT(world.blocks[1].yaw_rad, WithinAbs(-kHalfPi / 2.0F, 1e-6));
   CHECK_THAT(world.start.heading_rad, WithinAbs(kHalfPi, 1e-6));
+  CHECK(world.blocks[0].presence == 1.0F);
+  CHECK_FALSE(world.blocks[0].occasional());
   CHECK(load.describe().empty());
+}
+
+TEST_CASE("the detour world is the default world with an occasional obstacle on the way from P to B") {
+  const WorldLoad load = load_world_file(std::string(LEASH_WORLDS_DIR) + "/detour.yaml");
+  INFO(load.describe());
+  REQUIRE(load.ok());
+  const Block* obstacle = load.world().block("O");
+  REQUIRE(obstacle != nullptr);
+  CHECK(obstacle->presence == 0.5F);
+  CHECK(obstacle->occasional());
+  for (const char* name : {"P", "A", "B"}) CHECK_FALSE(load.world().block(name)->occasional());
 }
 
 TEST_CASE("blocks may touch each other and the walls") {

@@ -249,3 +249,15 @@ TEST_CASE("an empty file and a file of several documents are rejected") {
   CHECK_THAT(two.error().message, Contains("expected one YAML document, found a second one here"));
   CHECK(two.error().line == 4);
 }
+
+TEST_CASE("an occasional obstacle's presence must be a share of rounds, named at its line") {
+  const std::string obstacle = "  - {name: O, colour: [90, 90, 90], x_m: 2, y_m: 2, height_m: 0.25, presence: ";
+  check_rejections({
+      {"presence above 1", kSmallRoomHead + "blocks:\n" + kBlockP + obstacle + "1.5}\n", 6, "blocks[1].presence",
+       "must be within 0..1, found 1.5"},
+      {"negative presence", kSmallRoomHead + "blocks:\n" + kBlockP + obstacle + "-0.5}\n", 6, "blocks[1].presence",
+       "must be within 0..1"},
+      {"presence not a number", kSmallRoomHead + "blocks:\n" + kBlockP + obstacle + "half}\n", 6,
+       "blocks[1].presence", "expected a number, found 'half'"},
+  });
+}

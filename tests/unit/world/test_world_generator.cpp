@@ -112,6 +112,7 @@ void check_same_world(const WorldDescription& loaded, const WorldDescription& dr
     CHECK(a.size_y_m == b.size_y_m);
     CHECK(a.height_m == b.height_m);
     CHECK(a.yaw_rad == b.yaw_rad);
+    CHECK(a.presence == b.presence);
   }
   REQUIRE(loaded.routes.size() == drawn.routes.size());
   for (std::size_t i = 0; i < drawn.routes.size(); ++i) {
@@ -299,6 +300,24 @@ TEST_CASE("generated routes keep each way out apart from its way back and meet i
       check_path_clear({drop, back->via[0], approach, pick}, world, p.leg_block_clearance_m);
     }
   }
+}
+
+TEST_CASE("a world with an occasional obstacle is written with its presence and loaded back the same") {
+  WorldDescription world = generated_worlds()[0];
+  Block obstacle = block_named(world, "P");
+  obstacle.name = "O";
+  obstacle.presence = 0.25F;
+  obstacle.x_m = 0.5F * world.room_width_m;
+  obstacle.y_m = 0.5F * world.room_depth_m + 1.0F;
+  world.blocks.push_back(obstacle);
+  const leash::test::TemporaryDirectory folder;
+  const std::string path = (folder / "occasional.yaml").string();
+  REQUIRE_FALSE(write_world_file(path, world, "# an occasional obstacle\n"));
+  CHECK_THAT(read_file_bytes(path).value_or(""), Contains("presence: 0.25}"));
+  const WorldLoad load = load_world_file(path);
+  INFO(load.describe());
+  REQUIRE(load.ok());
+  check_same_world(load.world(), world);
 }
 
 TEST_CASE("a seed always writes the same bytes, and different seeds different worlds") {
