@@ -38,17 +38,16 @@ struct NavigatorParameters {
   ActionEvaluationParameters evaluation;
   HeadingControlParameters heading;
   /// During an interaction, a couple is recruited on a new place cell when no place cell's raw activity reaches
-  /// this; above it the place is known, and a V^PC couple shares the raw winner's place. 0.4 halved the late
-  /// pick-and-place corrections against 0.5, with half as many place cells (docs/experiment-log.md); 0.3 was too few places
-  /// to hold the routes.
+  /// this; above it the place is known, and a V^PC couple shares the raw winner's place. Lower recruits too few
+  /// places to hold the routes, higher recruits places the routes do not need (docs/experiment-log.md).
   float place_recruitment_floor = 0.4F;
   /// The weight of a new panorama in PC^R: PC^R <- w * recognition + (1 - w) * PC^R, once per panorama (1: the
   /// last panorama alone). A place cell's recognition varies from one sweep to the next at the same spot (image
   /// noise, a few degrees of heading), so near the border of two places the raw winner flipped for one panorama, a
   /// couple with no context for the gripper state won for that second, and the teacher corrected a robot that the
-  /// next panorama would have put right. 0.5 about halved the late pick-and-place corrections against 1 over forty
-  /// seeds; 0.4 and 0.7 gave more on twenty, but by less than twenty seeds scatter (docs/experiment-log.md, ninth and tenth
-  /// rounds). The first panorama after a start or a reset is taken whole.
+  /// next panorama would have put right. Averaging two panoramas makes such flips rare while PC^R still follows
+  /// the robot within a couple of sweeps (measured in docs/experiment-log.md). The first panorama after a start or
+  /// a reset is taken whole.
   float panorama_weight = 0.5F;
   /// US: an echo closer than this is a frontal obstacle.
   float obstacle_range_m = 0.5F;

@@ -27,9 +27,8 @@
 // it is taught at, so it starts uninhibited there and, with width_specific_couples, inhibited at the other widths:
 // a couple taught on the way to P, gripper open, is not followed away from P with the object before the teacher
 // has shown the way there. The contexts of the paper are specific to one raw winner, and most of the corrections
-// left after teaching began where no context knew the situation: on pick-and-place the gripper contexts took the
-// seeds that learn the task from 28 to 46 of 180, and width-specific couples to 106 (docs/experiment-log.md, twelfth and
-// thirteenth rounds). Where no new couple can be recruited (a full place-cell memory), the navigator
+// left after teaching began where no context knew the situation, which is what the general contexts answer
+// (measured in docs/model.md). Where no new couple can be recruited (a full place-cell memory), the navigator
 // releases the raw winner's place from the gripper context of the current width (release_gripper), and the
 // specific contexts choose among its couples again; without that, a full memory ends with every couple silenced.
 

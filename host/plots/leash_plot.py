@@ -116,6 +116,11 @@ class _Node:
             raise self.fail("expected a count (>= 0)")
         return value
 
+    def boolean(self) -> bool:
+        if not isinstance(self.value, bool):
+            raise self.fail("expected true or false")
+        return self.value
+
     def string(self) -> str:
         if not isinstance(self.value, str):
             raise self.fail("expected a string")
@@ -167,6 +172,7 @@ class Context:
     place_cell: int  # negative: recruited in no place cell, drawn at its own position
     inhibits: int
     changed_winner_steps: int
+    obstacle_ahead: bool = False  # it encodes the obstacle neuron on; run-data files before 2026-12-23 lack it
 
 
 @dataclass(frozen=True)
@@ -270,6 +276,7 @@ def _context(node: _Node, place_cell_indices: set[int]) -> Context:
         place_cell=place_cell,
         inhibits=node.key("inhibits").count(),
         changed_winner_steps=node.key("changed_winner_steps").count(),
+        obstacle_ahead=obstacle.boolean() if (obstacle := node.optional_key("obstacle_ahead")) is not None else False,
     )
 
 
@@ -278,11 +285,8 @@ def _basin_trajectory(node: _Node) -> BasinTrajectory:
     points = points_node.points_m()
     if len(points) == 0:
         raise points_node.fail("expected at least one point (the start)")
-    reached_node = node.key("reached_target")
-    if not isinstance(reached_node.value, bool):
-        raise reached_node.fail("expected true or false")
     return BasinTrajectory(points_m=points, first_block=node.key("first_block").string(),
-                           reached_target=reached_node.value)
+                           reached_target=node.key("reached_target").boolean())
 
 
 def _basins(node: _Node) -> dict[str, BasinMap]:
@@ -412,13 +416,14 @@ class ContextRole:
 CONTEXT_IDLE = ContextRole("o", 5.0, "white", "context, inhibits nothing")
 CONTEXT_INHIBITS = ContextRole("s", 5.0, "white", "context, inhibits PCs that do not win")
 CONTEXT_USED = ContextRole("*", 12.0, "gold", "context, changes the winner")
-CONTEXT_ROLES = (CONTEXT_IDLE, CONTEXT_INHIBITS, CONTEXT_USED)
+CONTEXT_USED_ON_OBSTACLE = ContextRole("*", 12.0, "red", "context with an obstacle ahead, changes the winner")
+CONTEXT_ROLES = (CONTEXT_IDLE, CONTEXT_INHIBITS, CONTEXT_USED, CONTEXT_USED_ON_OBSTACLE)
 
 
 def context_role(context: Context) -> ContextRole:
     """Star wins over square: a context that changed the winner is 'used' whatever it inhibits at the end."""
     if context.changed_winner_steps > 0:
-        return CONTEXT_USED
+        return CONTEXT_USED_ON_OBSTACLE if context.obstacle_ahead else CONTEXT_USED
     if context.inhibits > 0:
         return CONTEXT_INHIBITS
     return CONTEXT_IDLE

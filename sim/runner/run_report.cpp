@@ -236,6 +236,7 @@ nlohmann::json run_data_json(const SilScenario& scenario, const RunSummary& summ
     contexts.push_back({{"index", j}, {"x_m", context.recruited_at.x_m}, {"y_m", context.recruited_at.y_m},
                         {"place_cell", known_cell ? context.place_cell : -1},
                         {"inhibits", network.inhibition.inhibited_count(j)},
+                        {"obstacle_ahead", j < network.contexts.size() && network.contexts.encodes_obstacle(j)},
                         {"changed_winner_steps", context.changed_winner_steps}});
   }
   nlohmann::json corrections = nlohmann::json::array();

@@ -277,6 +277,14 @@ class ContextMarkers(unittest.TestCase):
     def test_a_context_that_changed_the_winner_is_used_even_if_it_inhibits_nothing_at_the_end(self) -> None:
         self.assertEqual(self.role(inhibits=0, changed_winner_steps=1), "*")
 
+    def test_a_context_on_an_obstacle_that_changed_the_winner_is_a_red_star(self) -> None:
+        used = self.tool.Context(index=0, x_m=0.0, y_m=0.0, place_cell=0, inhibits=1, changed_winner_steps=4,
+                                 obstacle_ahead=True)
+        self.assertEqual(self.tool.context_role(used), self.tool.CONTEXT_USED_ON_OBSTACLE)
+        idle = self.tool.Context(index=0, x_m=0.0, y_m=0.0, place_cell=0, inhibits=0, changed_winner_steps=0,
+                                 obstacle_ahead=True)
+        self.assertEqual(self.tool.context_role(idle).marker, "o")
+
     def test_contexts_of_one_place_cell_are_spread_around_its_dot(self) -> None:
         cell = self.tool.PlaceCell(index=4, x_m=2.0, y_m=3.0, orientation_rad=0.0)
         contexts = [self.tool.Context(index=i, x_m=9.0, y_m=9.0, place_cell=4, inhibits=0, changed_winner_steps=0)
