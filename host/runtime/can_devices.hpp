@@ -26,7 +26,6 @@ class CanDevices final : public RobotDevices {
   void activate() noexcept override { robot_.wheels.start(); }
   void stop_motors() noexcept override { robot_.wheels.stop(); }
   void emergency_stop() noexcept override { emergency_stop_.send(); }
-  void hold_motors() noexcept override { robot_.wheels.command(0.0F, 0.0F); }
   bool motor_error() const noexcept override;
   void flush(double timeout_s) noexcept override;
   hal::RobotIo& io() noexcept override { return io_; }

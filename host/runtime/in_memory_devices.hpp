@@ -81,7 +81,6 @@ class InMemoryDevices final : public RobotDevices {
   void stop_motors() noexcept override { wheels_.stop(); }
   /// Counted only: the in-memory wheels belong to the loop thread (the wheels of a stalled loop stand still anyway).
   void emergency_stop() noexcept override { emergency_stops_.fetch_add(1); }
-  void hold_motors() noexcept override { wheels_.command(0.0F, 0.0F); }
   bool motor_error() const noexcept override { return false; }
   void flush(double /*timeout_s*/) noexcept override {}
   hal::RobotIo& io() noexcept override { return io_; }

@@ -46,8 +46,6 @@ class RobotDevices {
   /// The same stop, from any thread and at once: the watchdog's, when the loop has stalled and will not poll the
   /// bus (hal/can/drivers/odrive_emergency_stop.hpp).
   virtual void emergency_stop() noexcept = 0;
-  /// Zero velocity, axes kept in closed loop (the supervisor's hold_zero).
-  virtual void hold_motors() noexcept = 0;
   virtual bool motor_error() const noexcept = 0;
   /// Tries to get queued commands onto the wire, at most timeout_s.
   virtual void flush(double timeout_s) noexcept = 0;

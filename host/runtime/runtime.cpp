@@ -6,22 +6,19 @@
 #include <memory>
 #include <string>
 
-#include "firmware/control/controller.hpp"
 #include "hal/linux/monotonic_clock.hpp"
+#include "host/runtime/control_cycle.hpp"
 #include "host/runtime/loop_timer.hpp"
 #include "host/runtime/loop_watchdog.hpp"
 #include "host/runtime/memory_store.hpp"
 #include "host/runtime/realtime.hpp"
 #include "host/runtime/robot_devices.hpp"
-#include "host/runtime/safety_supervisor.hpp"
 #include "host/runtime/signals.hpp"
 #include "host/telemetry/controller_adapter.hpp"
 #include "host/telemetry/telemetry_publisher.hpp"
 
 namespace leash::runtime {
 namespace {
-
-using RuntimeController = Controller<DefaultCapacity>;
 
 void say(std::FILE* out, const std::string& line) {
   std::fprintf(out, "leash_runtime: %s\n", line.c_str());
@@ -38,54 +35,6 @@ struct LoopCounters {
   std::uint64_t saves_requested = 0;
   std::uint64_t telemetry_dropped = 0;
 };
-
-/// The conditions the supervisor judges, from one snapshot.
-class ConditionReader {
- public:
-  explicit ConditionReader(const RuntimeConfig& config)
-      : teaching_(config.control.teaching), camera_timeout_s_(config.controller.safety.camera_timeout_s) {}
-
-  SupervisorConditions read(const SensorSnapshot& snapshot, bool motor_error, double loop_age_s, bool reset) {
-    if (snapshot.camera.ok()) last_frame_s_ = snapshot.camera.stamp_s;
-    const bool camera_ok = last_frame_s_ >= 0.0 && snapshot.time_s - last_frame_s_ <= camera_timeout_s_;
-    SupervisorConditions conditions;
-    conditions.sensors_ok = snapshot.compass_heading_rad.ok() && snapshot.ultrasonic_range_m.ok() &&
-                            snapshot.pan_servo.ok() && snapshot.wheels.ok() && camera_ok;
-    conditions.motor_error = motor_error || snapshot.wheels.status == SampleStatus::fault;
-    conditions.teaching = teaching_;
-    conditions.joystick_ok = snapshot.joystick.ok() && snapshot.joystick.value.connected;
-    conditions.loop_age_s = loop_age_s;
-    conditions.reset_requested = reset;
-    return conditions;
-  }
-
- private:
-  bool teaching_;
-  double camera_timeout_s_;
-  double last_frame_s_ = -1.0;
-};
-
-/// The supervisor decides what reaches the wheels; the pan servo and the gripper always get the controller's.
-void apply(const ControllerCommand& command, MotorAction action, RobotDevices& devices) {
-  hal::RobotIo& io = devices.io();
-  switch (action) {
-    case MotorAction::drive: io.apply(command); return;
-    case MotorAction::hold_zero: {
-      ControllerCommand held = command;
-      held.wheels = {};
-      io.apply(held);
-      return;
-    }
-    case MotorAction::idle:
-    case MotorAction::estop:
-      // The CAN wheel driver's stop() idles the axes (CanWheelMotorsParameters::estop_on_stop is off): both latched
-      // states end with the motors unpowered, which is what estop asks for.
-      if (command.gripper.action != GripperAction::hold_current) io.gripper.command(command.gripper);
-      io.pan_servo.command(command.pan_servo.angle_rad, command.pan_servo.speed_radps);
-      devices.stop_motors();
-      return;
-  }
-}
 
 /// `devices` configured: remote teaching's counters, if it runs, go into telemetry_stats.
 std::unique_ptr<telemetry::TelemetryPublisher> start_telemetry(const TelemetryConfig& config,
@@ -183,9 +132,7 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
   devices->activate();
   LoopWatchdog watchdog([&devices] { devices->emergency_stop(); },
                         WatchdogParameters{.stall_after_s = config.control.stall_after_s, .check_period_s = 0.02});
-  SafetySupervisor supervisor(SupervisorParameters{.stall_after_s = config.control.stall_after_s,
-                                                   .recover_after_s = config.control.recover_after_s});
-  ConditionReader conditions(config);
+  ControlCycle cycle(config);
   telemetry::StreamSample sample;
   telemetry::EventDetector events;
   LoopCounters loop;
@@ -209,23 +156,22 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
     if (requests.save) ++loop.saves_requested;
 
     devices->poll(now_s);
-    const SensorSnapshot snapshot = devices->io().read_snapshot();
-    const ControllerCommand command = controller->step(snapshot);
-    const SupervisorOutput verdict = supervisor.update(
-        conditions.read(snapshot, devices->motor_error(), snapshot.time_s - last_step_s, requests.reset),
-        snapshot.time_s);
-    apply(command, verdict.motors, *devices);
+    const CycleOutput step = cycle.run(*controller, devices->io(),
+                                       CycleInput{.motor_error = devices->motor_error(),
+                                                  .last_step_s = last_step_s,
+                                                  .reset_requested = requests.reset});
     devices->poll(clock.now_s());  // the commands go on the wire now, not at the next step
     watchdog.kick();
     last_step_s = clock.now_s();
     loop.total_step_s += last_step_s - now_s;
     loop.max_step_s = std::max(loop.max_step_s, last_step_s - now_s);
     ++loop.steps;
-    ++loop.supervisor_steps[static_cast<std::size_t>(verdict.state)];
+    ++loop.supervisor_steps[static_cast<std::size_t>(step.supervisor.state)];
     if (controller->navigator().state().interaction) ++loop.taught_steps;
 
     if (publisher) {
-      telemetry::fill_stream_sample(controller->navigator(), snapshot, command, config.controller.drive, sample);
+      telemetry::fill_stream_sample(controller->navigator(), step.snapshot, step.command, config.controller.drive,
+                                     sample);
       const telemetry::StepEvents step_events = events.detect(controller->navigator().state());
       for (std::size_t i = 0; i < step_events.count; ++i) publisher->publish(step_events.events[i]);
       if (!publisher->publish(sample)) ++loop.telemetry_dropped;

@@ -8,7 +8,7 @@
 //   condition                                   state          motors     leaves when
 //   control loop older than stall_after_s       loop_stalled   estop      reset requested, loop running again
 //   a motor controller reports an error         motor_fault    idle       reset requested, error cleared
-//   a required sensor not ok                    sensor_stop    hold_zero  sensors ok for recover_after_s
+//   the controller stops on a sensor            sensor_stop    hold_zero  sensors ok for recover_after_s
 //   teaching, and the joystick lost             teacher_lost   hold_zero  joystick back for recover_after_s
 //   (none)                                      running        drive      -
 //
@@ -33,7 +33,9 @@ const char* to_string(SupervisorState state);
 const char* to_string(MotorAction action);
 
 struct SupervisorConditions {
-  bool sensors_ok = false;       ///< every required sensor sample is ok (compass, ultrasonic, pan servo, camera, wheels)
+  /// The controller's SafetyMonitor let the robot move (command.safety_stop is none): the one judge of the sensors
+  /// (host/runtime/control_cycle.hpp), so an ultrasonic too close to measure is "blocked ahead", not a stop.
+  bool sensors_ok = false;
   bool motor_error = false;      ///< an axis reports an error
   bool teaching = false;         ///< a teaching session is on: the teacher's joystick is required
   bool joystick_ok = false;      ///< the joystick sample is ok and it is connected

@@ -10,3 +10,5 @@ leash_add_test(test_runtime_process LABEL unit SOURCES test_runtime_process.cpp 
 target_compile_definitions(test_runtime_process PRIVATE LEASH_RUNTIME_EXE="$<TARGET_FILE:leash_runtime>")
 add_dependencies(test_runtime_process leash_runtime)
 leash_add_test(test_loop_timer LABEL unit SOURCES test_loop_timer.cpp LIBRARIES leash_runtime_lib)
+# The control step on fake devices: the firmware's safety verdict is the one judge of the sensors.
+leash_add_test(test_control_cycle LABEL unit SOURCES test_control_cycle.cpp LIBRARIES leash_runtime_lib)
