@@ -177,7 +177,7 @@ class Navigator {
     return state_.motion;
   }
 
-  /// Forget the short-term state (the robot was stopped, or a memory was loaded); learned weights stay.
+  /// Forget the short-term state (the robot was stopped); learned weights stay.
   void reset_short_term() {
     evaluation_.reset_short_term();
     has_recognition_ = false;
@@ -187,8 +187,16 @@ class Navigator {
 
   const NavigatorState& state() const { return state_; }
   const Network<Capacity>& network() const { return network_; }
-  /// For loading a memory: call reset_short_term() afterwards.
-  Network<Capacity>& mutable_network() { return network_; }
+  /// Replaces what was learned with `network` (a loaded memory, or one taught elsewhere) and forgets everything
+  /// that was about the old one: the short-term state and the place cells' activities, which were indexed by its
+  /// place cells.
+  void load_network(const Network<Capacity>& network) {
+    network_ = network;
+    reset_short_term();
+    recognition_.fill(0.0F);
+    raw_.fill(0.0F);
+    biased_.fill(0.0F);
+  }
   /// PC^R, integrated over the last panoramas (`panorama_weight`).
   const Layer& raw_activities() const { return raw_; }
   /// The place cells' recognition of the last panorama alone, before that integration: what one view says.

@@ -52,7 +52,9 @@ std::unique_ptr<telemetry::TelemetryPublisher> start_telemetry(const TelemetryCo
 /// Memory and devices up to (not including) activation; nullptr after saying why, with `exit_code` set.
 std::unique_ptr<RobotDevices> bring_up(const RuntimeConfig& config, hal::Clock& clock, RuntimeController& controller,
                                        std::FILE* log, int& exit_code) {
-  const MemoryStartResult memory = start_memory(config.memory.file, controller.mutable_navigator().mutable_network());
+  // On the heap: a network is megabytes. Loaded beside the controller's, then handed over with what depends on it.
+  auto network = std::make_unique<RuntimeNetwork>(config.controller.navigator.network);
+  const MemoryStartResult memory = start_memory(config.memory.file, *network);
   if (memory.stale_removed > 0) {
     say(log, "memory: removed " + std::to_string(memory.stale_removed) + " temporary file(s) of an interrupted save");
   }
@@ -61,6 +63,7 @@ std::unique_ptr<RobotDevices> bring_up(const RuntimeConfig& config, hal::Clock& 
     exit_code = kExitMemory;
     return nullptr;
   }
+  if (memory.outcome == MemoryStart::loaded) controller.mutable_navigator().load_network(*network);
   say(log, memory.message);
 
   auto devices = make_robot_devices(config, clock);
@@ -206,9 +209,9 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
 
 int check_robot(const RuntimeConfig& config, std::FILE* log) {
   hal::MonotonicClock clock;
-  auto controller = std::make_unique<RuntimeController>(config.controller);
   int exit_code = kExitOk;
-  const MemoryStartResult memory = start_memory(config.memory.file, controller->mutable_navigator().mutable_network());
+  auto network = std::make_unique<RuntimeNetwork>(config.controller.navigator.network);
+  const MemoryStartResult memory = start_memory(config.memory.file, *network);
   say(log, memory.message);
   auto devices = make_robot_devices(config, clock);
   const std::string configured = devices->configure();

@@ -111,8 +111,7 @@ std::vector<ExcursionReport> SilScenario::run_excursions() {
     auto network = std::make_unique<Network<DefaultCapacity>>(navigator.network());
     reports.push_back(run_excursion(simulation_.world(), simulation_.parameters(), teacher, parameters_.pick_and_place,
                                     excursions, *network, starts[k], kStates[k % kStates.size()]));
-    navigator.mutable_network() = *network;
-    navigator.reset_short_term();
+    navigator.load_network(*network);
     for (const ExcursionRecruitment& recruitment : reports.back().recruitments) {
       if (recruitment.context) {
         contexts_.push_back({{recruitment.pose.x_m, recruitment.pose.y_m}, recruitment.raw_winner, 0});

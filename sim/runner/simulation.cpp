@@ -26,9 +26,7 @@ std::unique_ptr<Simulation> simulation_at(const WorldDescription& world, const S
   WorldDescription moved = world;
   moved.start = {start.x_m, start.y_m, start.heading_rad};
   auto simulation = std::make_unique<Simulation>(moved, parameters);
-  auto& navigator = simulation->mutable_controller().mutable_navigator();
-  navigator.mutable_network() = network;
-  navigator.reset_short_term();
+  simulation->mutable_controller().mutable_navigator().load_network(network);
   return simulation;
 }
 

@@ -54,9 +54,13 @@ int main(int argc, char** argv) {
   recipe.place_cells = Full::place_cells;
   recipe.distinct_views = Full::landmark_prototypes;
   recipe.contexts = Full::contexts;
-  if (!leash::test::learn_synthetic(navigator->mutable_network(), recipe)) {
-    std::fprintf(stderr, "could not fill the network to capacity\n");
-    return 1;
+  {
+    auto learned = std::make_unique<Network<Full>>();
+    if (!leash::test::learn_synthetic(*learned, recipe)) {
+      std::fprintf(stderr, "could not fill the network to capacity\n");
+      return 1;
+    }
+    navigator->load_network(*learned);
   }
   const auto& network = navigator->network();
   std::printf("network at capacity: %zu place cells, %zu prototypes, %zu contexts (N_L = %zu per place, %zu per "

@@ -32,7 +32,8 @@ struct Rig {
   explicit Rig(const NavigatorParameters& parameters, bool context = true, float vigilance = 0.0F,
                bool inhibits = true, const Panorama<SmallCapacity>& seen = view_of_place(0))
       : navigator(std::make_unique<TestNavigator>(parameters)), view(seen) {
-    Network<SmallCapacity>& network = navigator->mutable_network();
+    auto learned = std::make_unique<Network<SmallCapacity>>(parameters.network);
+    Network<SmallCapacity>& network = *learned;
     int index = kNone;
     REQUIRE(network.place_cells.recruit(view_of_place(0), network.landmarks, index) == PlaceRecruitment::recruited);
     network.couples.add(0, kHeading_rad, kNone, false);
@@ -43,7 +44,7 @@ struct Rig {
       network.vigilance.weight(0) = vigilance;
       network.inhibition.weight(0, 0) = inhibits ? 1.0F : 0.0F;
     }
-    navigator->reset_short_term();
+    navigator->load_network(network);
   }
 
   /// A step at place 0, heading kHeading_rad, the teacher interacting or not; a panorama on the first step.
@@ -127,10 +128,11 @@ TEST_CASE("home-context ties: a copy recruited in the active context wins its ti
     NavigatorParameters parameters = with_ours();
     parameters.home_context_ties = home_context_ties;
     Rig rig(parameters, true, 0.0F, false);
-    Network<SmallCapacity>& network = rig.navigator->mutable_network();
+    auto network = std::make_unique<Network<SmallCapacity>>(rig.navigator->network());
     int copy = kNone;
-    REQUIRE(network.place_cells.recruit_copy(0, copy) == PlaceRecruitment::recruited);
-    network.couples.add(static_cast<std::size_t>(copy), kHeading_rad + 1.0F, 0, false);
+    REQUIRE(network->place_cells.recruit_copy(0, copy) == PlaceRecruitment::recruited);
+    network->couples.add(static_cast<std::size_t>(copy), kHeading_rad + 1.0F, 0, false);
+    rig.navigator->load_network(*network);
     rig.step(false);
     return rig.step(false).competition.winner;
   };
@@ -198,11 +200,11 @@ TEST_CASE("panorama integration: ours averages the panoramas into PC^R; the pape
     NavigatorParameters parameters = with_ours();
     parameters.panorama_weight = panorama_weight;
     auto navigator = std::make_unique<TestNavigator>(parameters);
-    Network<SmallCapacity>& network = navigator->mutable_network();
+    auto network = std::make_unique<Network<SmallCapacity>>(parameters.network);
     int index = kNone;
-    REQUIRE(network.place_cells.recruit(view_of_place(0), network.landmarks, index) == PlaceRecruitment::recruited);
-    network.couples.add(0, kHeading_rad, kNone, false);
-    navigator->reset_short_term();
+    REQUIRE(network->place_cells.recruit(view_of_place(0), network->landmarks, index) == PlaceRecruitment::recruited);
+    network->couples.add(0, kHeading_rad, kNone, false);
+    navigator->load_network(*network);
     NavigatorInput input;
     input.range_m = 5.0F;
     const Panorama<SmallCapacity> at_place = view_of_place(0);
