@@ -14,7 +14,10 @@
 // --telemetry publishes every control step and the learning events over DDS (--domain-id, --dds-config;
 // docs/telemetry.md); faster than real time it waits for the publisher rather than drop a sample, and
 // --wait-for-subscribers S lets a recorder started beside it join before the first step.
-// Exit code: 0 learned and reproduced without a correction, 1 not, 2 bad arguments or world file.
+// --load-memory FILE starts from a saved memory, --save-memory FILE saves it when the run ends (sim/apps/sil_memory.hpp,
+// docs/deploy.md).
+// Exit code: 0 learned and reproduced without a correction, 1 not, 2 bad arguments or world file, 3 the
+// --load-memory file does not load, 4 the memory could not be saved.
 
 #include <CLI/CLI.hpp>
 
@@ -30,6 +33,7 @@
 #include <vector>
 
 #include "firmware/control/model_description.hpp"
+#include "sim/apps/sil_memory.hpp"
 #include "sim/apps/sil_telemetry.hpp"
 #include "sim/runner/probes.hpp"
 #include "sim/runner/run_report.hpp"
@@ -47,6 +51,7 @@ struct Options {
   bool list_model_switches = false;
   std::string teacher = "scripted";
   std::uint64_t seed = 1;
+  float circuit_radius_m = 1.2F;
   std::string out = "out/sil";
   int max_rounds = 80;
   int clean_rounds = 2;
@@ -59,6 +64,7 @@ struct Options {
   bool telemetry = false;
   leash::telemetry::ParticipantParameters dds;
   double wait_for_subscribers_s = 0.0;
+  SilMemoryOptions memory;
 };
 
 void print_round(const char* phase, const RoundReport& round) {
@@ -96,6 +102,7 @@ int open_space_cell(const SilScenario& scenario) {
   int best = leash::kNone;
   float best_clearance_m = 0.0F;
   for (std::size_t i = 0; i < scenario.place_cells().size(); ++i) {
+    if (scenario.place_cells()[i].loaded) continue;
     const Pose2D& at = scenario.place_cells()[i].recruited_at;
     float clearance_m = std::min({at.x_m, at.y_m, world.room_width_m - at.x_m, world.room_depth_m - at.y_m});
     for (const Block& block : world.blocks) clearance_m = std::min(clearance_m, std::hypot(block.x_m - at.x_m, block.y_m - at.y_m));
@@ -111,6 +118,9 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--scenario", options.scenario, "circuit or pick-and-place")
       ->check(CLI::IsMember({"circuit", "pick-and-place"}));
   app.add_option("--world", options.world, "world file (YAML, docs/world-format.md)");
+  app.add_option("--radius-m", options.circuit_radius_m,
+                 "the circuit's radius around the room's centre, as leash_sim_bridge's --radius-m (default 1.2)")
+      ->check(CLI::Range(0.2F, 2.5F));
   app.add_option("--seed", options.seed, "seed of every random stream");
   app.add_option("--model", options.model,
                  "leash (ours) or paper (Sec. II as written), then +switch / -switch to turn one of ours on or off "
@@ -146,6 +156,7 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--wait-for-subscribers", options.wait_for_subscribers_s,
                  "with --telemetry: wait up to S seconds for a subscriber on every topic before the run starts")
       ->check(CLI::NonNegativeNumber);
+  add_memory_options(app, options.memory);
 }
 
 /// Everything a run keeps open while it runs.
@@ -183,6 +194,7 @@ bool set_up(const Options& options, Experiment& experiment) {
   SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
+  parameters.circuit.radius_m = options.circuit_radius_m;
   parameters.excursions.per_gripper_state = options.excursions;
   try {
     experiment.scenario = std::make_unique<SilScenario>(experiment.world, experiment.simulation, parameters);
@@ -359,10 +371,31 @@ int main(int argc, char** argv) {
   }
   Experiment experiment;
   if (!set_up(options, experiment)) return 2;
+  if (!options.memory.load_file.empty()) {
+    const std::string problem =
+        load_sil_memory(options.memory.load_file, experiment.simulation.controller.navigator.network, *experiment.scenario);
+    if (!problem.empty()) {
+      std::fprintf(stderr, "leash_sil: %s\n", problem.c_str());
+      return kExitMemoryLoad;
+    }
+    const auto& loaded = experiment.scenario->simulation().controller().navigator().network();
+    std::printf("leash_sil: memory loaded from %s: %zu place cells, %zu contexts\n", options.memory.load_file.c_str(),
+                loaded.place_cells.size(), loaded.contexts.size());
+  }
   std::printf("leash_sil: %s in %s, seed %llu, model %s, teacher %s\n", options.scenario.c_str(),
               options.world.c_str(), static_cast<unsigned long long>(options.seed),
               leash::to_string(experiment.model).c_str(), options.teacher.c_str());
   const RunSummary summary = teach_and_reproduce(options, experiment);
+  std::string save_problem;
+  if (!options.memory.save_file.empty()) {
+    save_problem = save_sil_memory(options.memory.save_file, *experiment.scenario);
+    if (save_problem.empty()) {
+      std::printf("leash_sil: memory saved to %s\n", options.memory.save_file.c_str());
+    } else {
+      std::fprintf(stderr, "leash_sil: memory: %s\n", save_problem.c_str());
+    }
+  }
   const Probes probes = measure(options, experiment);
-  return report(options, experiment, summary, probes);
+  const int status = report(options, experiment, summary, probes);
+  return save_problem.empty() ? status : kExitMemorySave;
 }

@@ -224,7 +224,14 @@ nlohmann::json run_data_json(const SilScenario& scenario, const RunSummary& summ
   }
   const auto& network = scenario.simulation().controller().navigator().network();
   nlohmann::json place_cells = nlohmann::json::array();
+  // Cells and contexts of a loaded memory have no recruitment pose: they are left out, their indices kept.
+  auto recorded_cell = [&](int cell) {
+    return cell != kNone && static_cast<std::size_t>(cell) < scenario.place_cells().size() &&
+           static_cast<std::size_t>(cell) < network.place_cells.size() &&
+           !scenario.place_cells()[static_cast<std::size_t>(cell)].loaded;
+  };
   for (std::size_t i = 0; i < scenario.place_cells().size() && i < network.place_cells.size(); ++i) {
+    if (scenario.place_cells()[i].loaded) continue;
     const Pose2D& at = scenario.place_cells()[i].recruited_at;
     place_cells.push_back({{"index", i}, {"x_m", at.x_m}, {"y_m", at.y_m},
                            {"orientation_rad", network.couples.orientation_rad(i)}});
@@ -232,7 +239,8 @@ nlohmann::json run_data_json(const SilScenario& scenario, const RunSummary& summ
   nlohmann::json contexts = nlohmann::json::array();
   for (std::size_t j = 0; j < scenario.contexts().size(); ++j) {
     const ContextRecord& context = scenario.contexts()[j];
-    const bool known_cell = context.place_cell != kNone && static_cast<std::size_t>(context.place_cell) < place_cells.size();
+    if (context.loaded) continue;
+    const bool known_cell = recorded_cell(context.place_cell);
     contexts.push_back({{"index", j}, {"x_m", context.recruited_at.x_m}, {"y_m", context.recruited_at.y_m},
                         {"place_cell", known_cell ? context.place_cell : -1},
                         {"inhibits", network.inhibition.inhibited_count(j)},

@@ -29,6 +29,16 @@ SilScenario::SilScenario(const WorldDescription& world, const SimulationParamete
   }
 }
 
+void SilScenario::load_memory(const Network<DefaultCapacity>& network) {
+  simulation_.mutable_controller().mutable_navigator().load_network(network);
+  PlaceCellRecord loaded_cell;
+  loaded_cell.loaded = true;
+  ContextRecord loaded_context;
+  loaded_context.loaded = true;
+  place_cells_.assign(network.place_cells.size(), loaded_cell);
+  contexts_.assign(network.contexts.size(), loaded_context);
+}
+
 Guidance SilScenario::guide() {
   const Pose2D pose = simulation_.pose();
   if (parameters_.kind == ScenarioKind::circuit) return circuit_.update(pose, GripperWidthClass::open);

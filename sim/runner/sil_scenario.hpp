@@ -51,6 +51,7 @@ struct RoundReport {
 
 struct PlaceCellRecord {
   Pose2D recruited_at;  ///< ground truth where (and heading when) the cell was recruited
+  bool loaded = false;  ///< from a loaded memory (load_memory): recruited by an earlier run, where is not known
 };
 
 /// One teacher correction, as it started: where, in which part of the task, and what the controller saw.
@@ -68,6 +69,7 @@ struct ContextRecord {
   FloorPoint recruited_at;
   int place_cell = kNone;                  ///< the raw winner it encodes
   std::uint64_t changed_winner_steps = 0;  ///< reproduction steps where its inhibition changed the winner
+  bool loaded = false;                     ///< from a loaded memory (load_memory): where is not known
 };
 
 class SilScenario {
@@ -75,6 +77,9 @@ class SilScenario {
   SilScenario(const WorldDescription& world, const SimulationParameters& simulation,
               const SilScenarioParameters& parameters);
 
+  /// Starts from `network` (a memory an earlier run or the robot saved) instead of an empty one, before the first
+  /// round. Its place cells and contexts are recorded as loaded: the file does not say where they were recruited.
+  void load_memory(const Network<DefaultCapacity>& network);
   /// Runs one round (for pick-and-place the first call also drives the approach to P).
   RoundReport run_round();
   /// The excursions of the parameters, open, small and big in turn, from starts drawn from the run's seed; what they
