@@ -16,6 +16,9 @@ packages=(
   libcli11-dev
   # The runtime's webcam (hal/linux/v4l2_camera.hpp): OpenCV's V4L2 capture and its image conversion.
   libopencv-core-dev libopencv-imgproc-dev libopencv-videoio-dev
+  # The runtime's log (host/runtime/log/): sd-journal's structured logging with a priority per line, so
+  # `journalctl -p` filters the service's log by level (docs/runtime.md#logging).
+  libsystemd-dev
   # Telemetry (host/telemetry, docs/telemetry.md): Cyclone DDS's C library and its IDL compiler idlc.
   cyclonedds-dev cyclonedds-tools
   # Remote teaching over DDS Security: libddsc0debian holds Cyclone's authentication, access-control and crypto

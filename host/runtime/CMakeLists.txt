@@ -7,13 +7,20 @@ add_library(leash_runtime_safety STATIC safety_supervisor.cpp loop_watchdog.cpp)
 target_include_directories(leash_runtime_safety PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_runtime_safety PUBLIC Threads::Threads PRIVATE leash_warnings)
 
+# The log: levels, the journal under systemd (sd-journal, libsystemd-dev), plain stderr elsewhere.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+add_library(leash_runtime_log STATIC log/log_level.cpp log/logger.cpp)
+target_include_directories(leash_runtime_log PUBLIC ${LEASH_SOURCE_ROOT})
+target_link_libraries(leash_runtime_log PRIVATE PkgConfig::LIBSYSTEMD leash_warnings)
+
 # The config, the memory on disk, the devices' lifecycle, the loop's timer: everything but main(), for the tests.
 add_library(leash_runtime_lib STATIC runtime_config.cpp memory_store.cpp device_readings.cpp robot_devices.cpp
   can_devices.cpp in_memory_devices.cpp runtime_joystick.cpp runtime_camera.cpp synthetic_camera.cpp realtime.cpp loop_timer.cpp
   signals.cpp control_cycle.cpp runtime.cpp)
 target_include_directories(leash_runtime_lib PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_runtime_lib
-  PUBLIC leash_runtime_safety leash_yaml_fields leash_host_memory_file leash_can_drivers leash_hal_linux
+  PUBLIC leash_runtime_safety leash_runtime_log leash_yaml_fields leash_host_memory_file leash_can_drivers leash_hal_linux
          leash_telemetry leash_firmware
   PRIVATE leash_warnings)
 

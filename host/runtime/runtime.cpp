@@ -20,11 +20,6 @@
 namespace leash::runtime {
 namespace {
 
-void say(std::FILE* out, const std::string& line) {
-  std::fprintf(out, "leash_runtime: %s\n", line.c_str());
-  std::fflush(out);
-}
-
 /// What the loop counted, for the exit report.
 struct LoopCounters {
   std::uint64_t steps = 0;
@@ -36,56 +31,73 @@ struct LoopCounters {
   std::uint64_t telemetry_dropped = 0;
 };
 
+/// A change of the supervisor's state, with its cause when the controller stopped on a sensor. The latched states
+/// wait for an operator, so they are warnings; the others come and go by themselves (their steps are counted in the
+/// exit report) and are for debugging.
+void log_transition(const Logger& log, SupervisorState from, const CycleOutput& step) {
+  const SupervisorState to = step.supervisor.state;
+  const bool latched = to == SupervisorState::loop_stalled || to == SupervisorState::motor_fault;
+  const LogLevel level = latched ? LogLevel::warning : LogLevel::debug;
+  if (!log.enabled(level)) return;
+  std::string line = std::string("supervisor: ") + to_string(from) + " -> " + to_string(to) + ", motors " +
+                     to_string(step.supervisor.motors);
+  if (step.command.safety_stop != SafetyStop::none) {
+    line += std::string(" (") + to_string(step.command.safety_stop) + " " +
+            to_string(static_cast<SampleStatus>(step.command.safety_stop_status)) + ")";
+  }
+  log.log(level, line);
+}
+
 /// `devices` configured: remote teaching's counters, if it runs, go into telemetry_stats.
 std::unique_ptr<telemetry::TelemetryPublisher> start_telemetry(const TelemetryConfig& config,
-                                                               const RobotDevices& devices, std::FILE* log) {
+                                                               const RobotDevices& devices, const Logger& log) {
   if (!config.enabled) return nullptr;
   telemetry::PublisherParameters parameters;
   parameters.participant.domain_id = config.domain_id;
   parameters.participant.config_file = config.cyclone_config;
   parameters.remote_teaching_counters = devices.teacher_joystick().remote_counters();
   auto publisher = std::make_unique<telemetry::TelemetryPublisher>(parameters);
-  say(log, "telemetry: publishing on DDS domain " + std::to_string(config.domain_id));
+  log.info("telemetry: publishing on DDS domain " + std::to_string(config.domain_id));
   return publisher;
 }
 
 /// Memory and devices up to (not including) activation; nullptr after saying why, with `exit_code` set.
 std::unique_ptr<RobotDevices> bring_up(const RuntimeConfig& config, hal::Clock& clock, RuntimeController& controller,
-                                       std::FILE* log, int& exit_code) {
+                                       const Logger& log, int& exit_code) {
   // On the heap: a network is megabytes. Loaded beside the controller's, then handed over with what depends on it.
   auto network = std::make_unique<RuntimeNetwork>(config.controller.navigator.network);
   const MemoryStartResult memory = start_memory(config.memory.file, *network);
   if (memory.stale_removed > 0) {
-    say(log, "memory: removed " + std::to_string(memory.stale_removed) + " temporary file(s) of an interrupted save");
+    log.info("memory: removed " + std::to_string(memory.stale_removed) + " temporary file(s) of an interrupted save");
   }
   if (memory.outcome == MemoryStart::refused) {
-    std::fprintf(stderr, "leash_runtime: %s\n", memory.message.c_str());
+    log.error(memory.message);
     exit_code = kExitMemory;
     return nullptr;
   }
   if (memory.outcome == MemoryStart::loaded) controller.mutable_navigator().load_network(*network);
-  say(log, memory.message);
+  log.info(memory.message);
 
   auto devices = make_robot_devices(config, clock);
   const std::string configured = devices->configure();
   if (!configured.empty()) {
-    std::fprintf(stderr, "leash_runtime: configure: %s\n", configured.c_str());
+    log.error("configure: " + configured);
     exit_code = kExitDevice;
     return nullptr;
   }
-  say(log, "devices: configured (" + std::string(to_string(config.devices)) + ", camera " +
+  log.info("devices: configured (" + std::string(to_string(config.devices)) + ", camera " +
                to_string(config.camera.source) + ", joystick " + to_string(config.joystick.source) + ")");
   if (config.joystick.source == JoystickSource::remote) {
-    say(log, "joystick: remote teaching on DDS domain " + std::to_string(config.joystick.remote.domain_id) +
+    log.info("joystick: remote teaching on DDS domain " + std::to_string(config.joystick.remote.domain_id) +
                  " with the robot's credentials in " + config.joystick.remote.credentials_dir);
   }
   const std::string not_ready = check_ready(*devices, clock, config.control.check_timeout_s);
   if (!not_ready.empty()) {
-    std::fprintf(stderr, "leash_runtime: check: devices not ready:\n%s\n", not_ready.c_str());
+    log.error("check: devices not ready:\n" + not_ready);
     exit_code = kExitDevice;
     return nullptr;
   }
-  say(log, "devices: every first sample ok");
+  log.info("devices: every first sample ok");
   return devices;
 }
 
@@ -113,7 +125,7 @@ void print_report(const LoopCounters& loop, const LoopTimer& timer, const Runtim
 
 }  // namespace
 
-int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE* log) {
+int run_robot(const RuntimeConfig& config, const RunOptions& options, const Logger& log) {
   install_signal_handlers();
   hal::MonotonicClock clock;
   // A few megabytes of fixed memory: on the heap, made once.
@@ -126,11 +138,14 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
   try {
     publisher = start_telemetry(config.telemetry, *devices, log);
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "leash_runtime: telemetry: %s\n", error.what());
+    log.error(std::string("telemetry: ") + error.what());
     return kExitDevice;
   }
   NetworkSaver saver(config.memory.file);
-  say(log, enter_realtime(config.control.realtime_priority, config.control.lock_memory).message);
+  const RealtimeOutcome realtime = enter_realtime(config.control.realtime_priority, config.control.lock_memory);
+  const bool realtime_as_asked = (realtime.fifo || config.control.realtime_priority == 0) &&
+                                 (realtime.locked || !config.control.lock_memory);
+  log.log(realtime_as_asked ? LogLevel::info : LogLevel::warning, realtime.message);
 
   devices->activate();
   LoopWatchdog watchdog([&devices] { devices->emergency_stop(); },
@@ -143,12 +158,13 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
   char running[160];
   std::snprintf(running, sizeof running, "running at %g Hz; autosave every %g s to ", config.control.rate_hz,
                 config.memory.autosave_period_s);
-  say(log, running + config.memory.file);
+  log.info(running + config.memory.file);
 
   const double start_s = clock.now_s();
   double last_step_s = start_s;
   double next_autosave_s = start_s + config.memory.autosave_period_s;
   bool save_pending = false;
+  SupervisorState supervisor_state = SupervisorState::starting;
   timer.start();
   while (true) {
     const SignalRequests requests = take_signal_requests();
@@ -156,7 +172,11 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
     const double now_s = clock.now_s();
     if (options.duration_s > 0.0 && now_s - start_s >= options.duration_s) break;
     save_pending = save_pending || requests.save;
-    if (requests.save) ++loop.saves_requested;
+    if (requests.save) {
+      ++loop.saves_requested;
+      log.notice("memory: save requested (SIGUSR1)");
+    }
+    if (requests.reset) log.notice("supervisor: reset requested (SIGUSR2)");
 
     devices->poll(now_s);
     const CycleOutput step = cycle.run(*controller, devices->io(),
@@ -170,6 +190,10 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
     loop.max_step_s = std::max(loop.max_step_s, last_step_s - now_s);
     ++loop.steps;
     ++loop.supervisor_steps[static_cast<std::size_t>(step.supervisor.state)];
+    if (step.supervisor.state != supervisor_state) {
+      log_transition(log, supervisor_state, step);
+      supervisor_state = step.supervisor.state;
+    }
     if (controller->navigator().state().interaction) ++loop.taught_steps;
 
     if (publisher) {
@@ -194,29 +218,29 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE*
   // Motors first: zero velocity, then idle, on the wire before anything slower happens.
   devices->stop_motors();
   devices->flush(0.1);
-  say(log, "stopping: motors stopped (zero velocity, then idle)");
+  log.notice("stopping: motors stopped (zero velocity, then idle)");
   saver.wait_idle();
   const FileStatus saved = save_memory(config.memory.file, controller->navigator().network());
   if (saved.ok()) {
-    say(log, "memory: saved " + config.memory.file + " (" +
+    log.info("memory: saved " + config.memory.file + " (" +
                  std::to_string(controller->navigator().network().place_cells.size()) + " place cells)");
   } else {
-    std::fprintf(stderr, "leash_runtime: memory: save failed: %s\n", saved.message.c_str());
+    log.error("memory: save failed: " + saved.message);
   }
   print_report(loop, timer, *controller, saver, *devices);
   return saved.ok() ? kExitOk : kExitSaveFailed;
 }
 
-int check_robot(const RuntimeConfig& config, std::FILE* log) {
+int check_robot(const RuntimeConfig& config, const Logger& log) {
   hal::MonotonicClock clock;
   int exit_code = kExitOk;
   auto network = std::make_unique<RuntimeNetwork>(config.controller.navigator.network);
   const MemoryStartResult memory = start_memory(config.memory.file, *network);
-  say(log, memory.message);
+  log.log(memory.outcome == MemoryStart::refused ? LogLevel::error : LogLevel::info, memory.message);
   auto devices = make_robot_devices(config, clock);
   const std::string configured = devices->configure();
   if (!configured.empty()) {
-    std::fprintf(stderr, "leash_runtime: configure: %s\n", configured.c_str());
+    log.error("configure: " + configured);
     return kExitDevice;
   }
   // The same wait as bring-up, then one more probe for the table.
@@ -226,7 +250,7 @@ int check_robot(const RuntimeConfig& config, std::FILE* log) {
   std::printf("%s", format_probe_table(devices->probe(now_s)).c_str());
   std::fflush(stdout);
   if (!not_ready.empty()) {
-    std::fprintf(stderr, "leash_runtime: check: devices not ready:\n%s\n", not_ready.c_str());
+    log.error("check: devices not ready:\n" + not_ready);
     exit_code = kExitDevice;
   }
   if (memory.outcome == MemoryStart::refused) exit_code = kExitMemory;

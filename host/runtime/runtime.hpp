@@ -13,8 +13,7 @@
 // not load (it is left untouched); 4 the memory could not be saved at shutdown. The config's own errors (exit 2)
 // are the caller's (load_config).
 
-#include <cstdio>
-
+#include "host/runtime/log/logger.hpp"
 #include "host/runtime/runtime_config.hpp"
 
 namespace leash::runtime {
@@ -33,9 +32,9 @@ struct RunOptions {
 
 /// Runs the robot until a stop signal (or duration_s); the exit code. Log lines go to `log`, the exit report
 /// (key=value lines) to stdout.
-int run_robot(const RuntimeConfig& config, const RunOptions& options, std::FILE* log);
+int run_robot(const RuntimeConfig& config, const RunOptions& options, const Logger& log);
 
 /// Probes every device and prints the status table to stdout; 0 when every device is ok.
-int check_robot(const RuntimeConfig& config, std::FILE* log);
+int check_robot(const RuntimeConfig& config, const Logger& log);
 
 }  // namespace leash::runtime

@@ -225,10 +225,19 @@ void read_telemetry(const Field& field, TelemetryConfig& out) {
   if (const auto file = telemetry.optional("cyclone_config")) out.cyclone_config = config::read_text(*file);
 }
 
+void read_log(const Field& field, LogConfig& out) {
+  const Mapping log(field, {"level"});
+  const Field level = log.required("level");
+  const std::string name = config::read_text(level);
+  const std::optional<LogLevel> parsed = parse_log_level(name);
+  if (!parsed) reject(level, "expected error, warning, notice, info or debug, found '" + name + "'");
+  out.level = *parsed;
+}
+
 RuntimeConfig read_runtime_config(const YAML::Node& root, const std::string& path) {
   const Mapping top({root, "", config::line_of(root, 1)},
                     {"version", "devices", "can", "camera", "joystick", "control", "controller", "memory",
-                     "telemetry"});
+                     "telemetry", "log"});
   const Field version = top.required("version");
   if (config::read_integer(version, 0, 1000) != kFormatVersion) {
     reject(version, "this runtime reads version " + std::to_string(kFormatVersion));
@@ -257,6 +266,7 @@ RuntimeConfig read_runtime_config(const YAML::Node& root, const std::string& pat
   if (const auto control = top.optional("control")) read_control(*control, out.control);
   if (const auto controller = top.optional("controller")) read_controller(*controller, out.controller);
   read_memory(top.required("memory"), out.memory);
+  if (const auto log = top.optional("log")) read_log(*log, out.log);
   return out;
 }
 

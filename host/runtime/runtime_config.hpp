@@ -10,6 +10,7 @@
 #include "firmware/control/controller.hpp"
 #include "hal/can/codec/node_ids.hpp"
 #include "hal/linux/evdev_gamepad.hpp"
+#include "host/runtime/log/log_level.hpp"
 
 namespace leash::runtime {
 
@@ -71,6 +72,11 @@ struct TelemetryConfig {
   std::string cyclone_config;  ///< empty: Cyclone's default (or $CYCLONEDDS_URI)
 };
 
+/// The runtime's log (host/runtime/log/logger.hpp): lines less severe than `level` are not written.
+struct LogConfig {
+  LogLevel level = LogLevel::info;
+};
+
 struct RuntimeConfig {
   std::string path;  ///< the file it was read from, for messages
   DeviceBackend devices = DeviceBackend::can;
@@ -83,6 +89,7 @@ struct RuntimeConfig {
   ControllerParameters controller;
   MemoryConfig memory;
   TelemetryConfig telemetry;
+  LogConfig log;
 };
 
 struct ConfigLoad {

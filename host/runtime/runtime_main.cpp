@@ -8,10 +8,12 @@
 
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "host/runtime/log/logger.hpp"
 #include "host/runtime/runtime.hpp"
 #include "host/runtime/runtime_config.hpp"
 
@@ -38,11 +40,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "leash_runtime: %s\n", load.error.c_str());
     return runtime::kExitConfig;
   }
+  // The journal under systemd, stderr elsewhere (host/runtime/log/logger.hpp), at the config's log.level.
+  const std::unique_ptr<runtime::LogSink> sink = runtime::make_log_sink();
+  const runtime::Logger log(load.config.log.level, *sink);
   try {
-    if (run->parsed()) return runtime::run_robot(load.config, options, stdout);
-    return runtime::check_robot(load.config, stdout);
+    if (run->parsed()) return runtime::run_robot(load.config, options, log);
+    return runtime::check_robot(load.config, log);
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "leash_runtime: %s\n", error.what());
+    log.error(error.what());
     return runtime::kExitDevice;
   }
 }

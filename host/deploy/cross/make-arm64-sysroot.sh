@@ -26,6 +26,7 @@ packages=(
   libeigen3-dev catch2 libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libbullet-dev
   cyclonedds-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-videoio-dev
+  libsystemd-dev
 )
 toolchain_provides='^(libc6-dev|libc-dev-bin|linux-libc-dev|libcrypt-dev|libgcc-12-dev|libstdc\+\+-12-dev|rpcsvc-proto|libnsl-dev|libtirpc-dev)_'
 

@@ -58,6 +58,9 @@ memory:
   file: /var/lib/leash/memory.leash
   autosave_period_s: 60
 
+log:
+  level: info           # error, warning, notice, info or debug (every supervisor transition); docs/runtime.md#logging
+
 telemetry:
   enabled: false
   domain_id: 0

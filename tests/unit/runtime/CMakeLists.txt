@@ -12,3 +12,5 @@ add_dependencies(test_runtime_process leash_runtime)
 leash_add_test(test_loop_timer LABEL unit SOURCES test_loop_timer.cpp LIBRARIES leash_runtime_lib)
 # The control step on fake devices: the firmware's safety verdict is the one judge of the sensors.
 leash_add_test(test_control_cycle LABEL unit SOURCES test_control_cycle.cpp LIBRARIES leash_runtime_lib)
+# The log's level filtering, its stderr lines and the choice of the journal.
+leash_add_test(test_runtime_log LABEL unit SOURCES test_runtime_log.cpp LIBRARIES leash_runtime_log)

@@ -176,6 +176,22 @@ TEST_CASE("A camera key of the other source, a wrong version and bad YAML are re
   CHECK(error_of("").find("robot.yaml: the file holds no YAML document") == 0);
 }
 
+TEST_CASE("The log level is info by default, set by log.level, and a bad level is named with its line") {
+  CHECK(load_config(LEASH_DEFAULT_CONFIG).config.log.level == LogLevel::info);
+  const ConfigLoad absent = parse_config(kMinimal, "robot.yaml");
+  REQUIRE(absent.ok());
+  CHECK(absent.config.log.level == LogLevel::info);
+  const ConfigLoad debug = parse_config(std::string(kMinimal) + "log:\n  level: debug\n", "robot.yaml");
+  INFO(debug.error);
+  REQUIRE(debug.ok());
+  CHECK(debug.config.log.level == LogLevel::debug);
+  CHECK(error_of(std::string(kMinimal) + "log:\n  level: loud\n") ==
+        "robot.yaml:10: log.level: expected error, warning, notice, info or debug, found 'loud'");
+  CHECK(error_of(std::string(kMinimal) + "log:\n  level: 3\n") ==
+        "robot.yaml:10: log.level: expected error, warning, notice, info or debug, found '3'");
+  CHECK(error_of(std::string(kMinimal) + "log:\n  levels: info\n").find("robot.yaml:10: log.levels: unknown key") == 0);
+}
+
 TEST_CASE("With in-memory devices the can section may be left out") {
   const ConfigLoad load =
       parse_config("version: 1\ndevices: in_memory\ncamera:\n  source: synthetic\nmemory:\n  file: m\n", "r.yaml");

@@ -31,6 +31,7 @@ struct ConfigOptions {
   std::string joystick{};  ///< the joystick section's lines, if any
   double autosave_period_s = 0.02;
   bool teaching = false;
+  std::string log_level = "info";
 };
 
 std::filesystem::path write_config(const TemporaryDirectory& directory, const ConfigOptions& options = {}) {
@@ -42,7 +43,8 @@ std::filesystem::path write_config(const TemporaryDirectory& directory, const Co
       << "control:\n  rate_hz: 50\n  realtime_priority: 0\n  lock_memory: false\n  check_timeout_s: 2\n"
       << "  teaching: " << (options.teaching ? "true" : "false") << "\n"
       << "memory:\n  file: " << (directory / "memory.leash").string()
-      << "\n  autosave_period_s: " << options.autosave_period_s << "\n";
+      << "\n  autosave_period_s: " << options.autosave_period_s << "\n"
+      << "log:\n  level: " << options.log_level << "\n";
   return path;
 }
 
@@ -172,6 +174,25 @@ TEST_CASE("The supervisor's verdict reaches the report: teaching without a joyst
       CHECK(index_of(rest, "supervisor_teacher_lost_steps=0") >= 0);
     }
   }
+}
+
+TEST_CASE("log.level: debug names every supervisor transition, error leaves a clean run silent but for its report") {
+  TemporaryDirectory directory;
+  const auto run_for_a_second = [&](const std::string& level) {
+    auto child = start_runtime("run --duration-s 1", write_config(directory, {.autosave_period_s = 3600.0,
+                                                                               .log_level = level}));
+    std::vector<std::string> lines = read_all(*child, 10.0);
+    CHECK(child->wait(5.0) == 0);
+    return lines;
+  };
+  const std::vector<std::string> debug = run_for_a_second("debug");
+  INFO(joined(debug));
+  CHECK(index_of(debug, "leash_runtime: debug: supervisor: starting -> running, motors drive") >= 0);
+  CHECK(index_of(debug, "leash_runtime: running at") >= 0);
+  const std::vector<std::string> quiet = run_for_a_second("error");
+  INFO(joined(quiet));
+  CHECK(index_of(quiet, "leash_runtime:") < 0);
+  CHECK(index_of(quiet, "steps=") >= 0);
 }
 
 TEST_CASE("SIGUSR1 saves the memory at once") {
