@@ -44,6 +44,14 @@ function(leash_add_vcan_program target)
   set_property(GLOBAL APPEND PROPERTY LEASH_VCAN_TEST_ARGUMENTS --program ${target}=$<TARGET_FILE:${target}>)
 endfunction()
 
+# leash_add_vcan_data(<name> <file> FIXTURE <fixture>)
+# Puts a file made on the host into the guest at /leash/data/<name>; the ctest fixture that makes it runs first.
+function(leash_add_vcan_data name file)
+  cmake_parse_arguments(ARG "" "FIXTURE" "" ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY LEASH_VCAN_TEST_ARGUMENTS --data ${name}=${file})
+  set_property(GLOBAL APPEND PROPERTY LEASH_VCAN_FIXTURES ${ARG_FIXTURE})
+endfunction()
+
 # The one boot that runs every registered vcan test. The kernel package is cached in vcan-cache (downloaded on the
 # first run only); vcan-work holds the last run's initramfs and console.log. The timeout covers a first download
 # (the harness caps it at 600 s) and the boot (capped at 180 s).
@@ -52,6 +60,11 @@ function(leash_add_vcan_boot)
   add_test(NAME vcan COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vcan/vm/run_vcan_vm.py
     --cache-dir ${CMAKE_BINARY_DIR}/vcan-cache --work-dir ${CMAKE_BINARY_DIR}/vcan-work --can-utils ${tests})
   set_tests_properties(vcan PROPERTIES LABELS vcan TIMEOUT 900)
+  get_property(fixtures GLOBAL PROPERTY LEASH_VCAN_FIXTURES)
+  if(fixtures)
+    list(REMOVE_DUPLICATES fixtures)
+    set_tests_properties(vcan PROPERTIES FIXTURES_REQUIRED "${fixtures}")
+  endif()
 endfunction()
 
 add_subdirectory(unit)

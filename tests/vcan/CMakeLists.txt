@@ -35,3 +35,13 @@ leash_add_vcan_program(leash_sim_bridge)
 leash_add_vcan_program(leash_runtime)
 leash_add_vcan_test(runtime_teach SCRIPT runtime_round.sh)
 leash_add_vcan_test(runtime_reproduce SCRIPT runtime_round.sh)
+
+# The deployment of docs/deploy.md: leash_sil teaches the bridge's circuit on the host and saves the memory
+# (teach_in_sil.sh, a ctest fixture the vcan boot requires); in the guest, leash_runtime loads it and drives the
+# bridge round the circuit.
+add_test(NAME vcan_sil_memory COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/teach_in_sil.sh $<TARGET_FILE:leash_sil>
+  ${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml ${CMAKE_BINARY_DIR}/vcan-sil)
+set_tests_properties(vcan_sil_memory PROPERTIES LABELS vcan TIMEOUT 330 FIXTURES_SETUP vcan_sil_memory)
+leash_add_vcan_data(sil-circuit.leash ${CMAKE_BINARY_DIR}/vcan-sil/sil-circuit.leash FIXTURE vcan_sil_memory)
+leash_add_vcan_data(sil-circuit.txt ${CMAKE_BINARY_DIR}/vcan-sil/sil-circuit.txt FIXTURE vcan_sil_memory)
+leash_add_vcan_test(runtime_sil_memory SCRIPT runtime_round.sh)

@@ -6,6 +6,10 @@
 #   runtime_reproduce  leash_runtime restarts with the memory it saved, loads it, and the robot goes round the
 #                      circuit again from it; the teacher still watches and corrects where the robot strays, and
 #                      the corrections of both laps are printed
+#   runtime_sil_memory leash_runtime starts from the memory leash_sil taught on the host (teach_in_sil.sh, in
+#                      /leash/data) and the robot goes round the same circuit: the deployment of docs/deploy.md,
+#                      with the bridge for the robot: a lap with no more corrections than leash_sil's own lap from
+#                      that memory
 # Two tests, not one: a lap is about 28 s at real time, and two do not fit in the guest's 60 s per test. Bounded:
 # the bridge's --max-s 45, the waits below, the guest's cap.
 dir=/tmp/runtime
@@ -176,8 +180,35 @@ reproduce() {
     "(teaching: $(cat "$dir/taught_corrections")), place cells $taught -> $(value "$dir/runtime_out.txt" place_cells)"
 }
 
+from_sil() {
+  sil=/leash/data/sil-circuit
+  [ -s "$sil.leash" ] || fail "no memory from leash_sil in $sil.leash"
+  taught=$(value "$sil.txt" place_cells)
+  sil_lap=$(value "$sil.txt" fresh_lap_corrections)
+  [ -n "$taught" ] && [ -n "$sil_lap" ] || fail "$sil.txt: $(cat "$sil.txt")"
+  cp "$sil.leash" "$dir/memory.leash"
+
+  start_pair 0
+  grep -q "memory: loaded $dir/memory.leash: $taught place cells" "$dir/runtime_out.txt" ||
+    fail "the runtime did not load the $taught place cells leash_sil saved"
+  wait_for "$dir/bridge_out.txt" "round 1 (object none) completed" 45 "$bridge" || fail "no lap within 45 s"
+  stop_pair
+  at_least "$dir/bridge_report.txt" rounds_completed 1
+  corrections=$(value "$dir/bridge_report.txt" corrections)
+  # No more corrections than leash_sil's own lap from the same memory, started the same way.
+  awk -v c="$corrections" -v s="$sil_lap" 'BEGIN { exit !(c + 0 <= s + 0) }' ||
+    fail "$corrections corrections on the bridge, $sil_lap in leash_sil's lap from the same memory"
+  echo "runtime_sil_memory: ok: lap with $corrections corrections from the memory leash_sil taught" \
+    "(leash_sil's lap from it: $sil_lap; its reproduction right after teaching:" \
+    "$(value "$sil.txt" reproduction_corrections) in $(value "$sil.txt" reproduction_rounds) laps), place cells" \
+    "$taught -> $(value "$dir/runtime_out.txt" place_cells), sensor_stop steps" \
+    "$(value "$dir/runtime_out.txt" supervisor_sensor_stop_steps) of $(value "$dir/runtime_out.txt" steps)," \
+    "overruns $(value "$dir/runtime_out.txt" overruns)"
+}
+
 case "$(basename "$0")" in
   runtime_teach) teach ;;
   runtime_reproduce) reproduce ;;
-  *) fail "run as runtime_teach or runtime_reproduce, not $0" ;;
+  runtime_sil_memory) from_sil ;;
+  *) fail "run as runtime_teach, runtime_reproduce or runtime_sil_memory, not $0" ;;
 esac

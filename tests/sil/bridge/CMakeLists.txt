@@ -1,5 +1,5 @@
 # The CAN bridge end to end on a bus in memory (sim/bridge, docs/can/bridge.md).
-leash_add_test(test_can_bridge LABEL sil SOURCES test_can_bridge.cpp LIBRARIES leash_sim_bridge_lib)
+leash_add_test(test_can_bridge LABEL sil SOURCES test_can_bridge.cpp LIBRARIES leash_sim_bridge_lib leash_sim_report)
 
 # Bad input to the programs: a message naming what is wrong (and exit code 2, checked in the vcan test).
 add_test(NAME leash_sim_bridge_rejects_a_missing_world

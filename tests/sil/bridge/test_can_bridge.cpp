@@ -16,6 +16,8 @@
 #include "sim/bridge/builtin_world.hpp"
 #include "sim/bridge/can_bridge.hpp"
 #include "hal/linux/shared_frame_camera.hpp"
+#include "sim/runner/run_report.hpp"
+#include "sim/runner/sil_scenario.hpp"
 #include "sim/world/world_file.hpp"
 #include "tests/support/fake_can_bus.hpp"
 #include "tests/support/fake_devices.hpp"
@@ -41,8 +43,33 @@ struct BridgeRun {
   bool holding_at_end = false;
 };
 
-/// 1 ms bus polls, a control step every 50 ms: the controller at its default 20 Hz.
-BridgeRun run_until_first_round(const bridge::CanBridgeParameters& parameters, double max_s) {
+/// The bridge's 0.6 m circuit in lockstep SIL, seed 1 (the bridge's default), from `memory` when given.
+std::unique_ptr<leash::sim::SilScenario> sil_circuit(const leash::Network<leash::DefaultCapacity>* memory = nullptr) {
+  const leash::sim::WorldLoad world = fig4();
+  REQUIRE(world.ok());
+  leash::sim::SimulationParameters simulation;
+  simulation.devices.seed = 1;
+  leash::sim::SilScenarioParameters parameters;
+  parameters.kind = leash::sim::ScenarioKind::circuit;
+  parameters.circuit.radius_m = 0.6F;
+  auto scenario = std::make_unique<leash::sim::SilScenario>(world.world(), simulation, parameters);
+  if (memory != nullptr) scenario->load_memory(*memory);
+  return scenario;
+}
+
+/// Taught in SIL until three laps in a row need no correction: what `leash_sil --scenario circuit --radius-m 0.6
+/// --clean-rounds 3` saves (tests/vcan/teach_in_sil.sh).
+std::unique_ptr<leash::Network<leash::DefaultCapacity>> taught_in_sil() {
+  auto scenario = sil_circuit();
+  std::vector<leash::sim::RoundReport> rounds;
+  while (rounds.size() < 40 && !leash::sim::teaching_complete(rounds, 3)) rounds.push_back(scenario->run_round());
+  REQUIRE(leash::sim::teaching_complete(rounds, 3));
+  return std::make_unique<leash::Network<leash::DefaultCapacity>>(scenario->simulation().controller().navigator().network());
+}
+
+/// 1 ms bus polls, a control step every 50 ms: the controller at its default 20 Hz, from `memory` when given.
+BridgeRun run_until_first_round(const bridge::CanBridgeParameters& parameters, double max_s,
+                                const leash::Network<leash::DefaultCapacity>* memory = nullptr) {
   const leash::sim::WorldLoad world = fig4();
   REQUIRE(world.ok());
   leash::test::FakeClock clock;
@@ -57,6 +84,7 @@ BridgeRun run_until_first_round(const bridge::CanBridgeParameters& parameters, d
   leash::hal::SharedFrameCamera camera(path, clock);
   leash::hal::can::CanRobot robot(robot_bus, clock, camera);
   auto controller = std::make_unique<leash::Controller<leash::DefaultCapacity>>();
+  if (memory != nullptr) controller->mutable_navigator().load_network(*memory);
   robot.wheels.start();
 
   BridgeRun run;
@@ -109,6 +137,27 @@ TEST_CASE("The controller on CAN drivers is taught one lap of the circuit throug
   CHECK(run.unknown_ids == 0);
   WARN("lap in " << run.rounds[0].sim_time_s << " s of sim time, " << run.rounds[0].corrections << " corrections, "
                  << run.place_cells << " place cells, " << run.moving_steps << " moving steps");
+}
+
+TEST_CASE("A circuit taught in SIL is driven through the bridge from its memory with no more corrections than SIL") {
+  const auto memory = taught_in_sil();
+  // The simulator's own first lap from the memory, from the start pose at standstill as on a robot: the measure to
+  // meet. Its reproduction laps right after teaching start on the circle, moving, and need fewer.
+  const leash::sim::RoundReport sil_lap = sil_circuit(memory.get())->run_round();
+  REQUIRE(sil_lap.completed);
+  bridge::CanBridgeParameters parameters;
+  parameters.circuit.radius_m = 0.6F;
+  const BridgeRun from_memory = run_until_first_round(parameters, 150.0, memory.get());
+  const BridgeRun from_scratch = run_until_first_round(parameters, 150.0);
+  REQUIRE(from_memory.rounds.size() == 1);
+  REQUIRE(from_scratch.rounds.size() == 1);
+  CHECK(from_memory.rounds[0].corrections <= sil_lap.corrections);
+  CHECK(from_memory.rounds[0].corrections < from_scratch.rounds[0].corrections);
+  CHECK(from_memory.stops_after_first_move == 0);
+  WARN("SIL's memory, " << memory->place_cells.size() << " place cells: first lap " << sil_lap.corrections
+                        << " corrections in SIL, " << from_memory.rounds[0].corrections << " through the bridge ("
+                        << from_memory.place_cells << " place cells after); from scratch through the bridge "
+                        << from_scratch.rounds[0].corrections);
 }
 
 TEST_CASE("A pick-and-place round through the bridge closes the gripper on the small object and opens it") {

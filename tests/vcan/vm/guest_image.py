@@ -7,6 +7,7 @@ Layout in the guest:
   /leash/tests/NAME and /leash/tests.list        one line per test: NAME [ARGUMENTS...]
   /usr/bin/cansend, candump, cangen              when can-utils are asked for
   /usr/bin/NAME                                  each program given (not run itself; tests start it)
+  /leash/data/NAME                               each data file given (made on the host: a memory leash_sil taught)
 """
 
 from __future__ import annotations
@@ -83,9 +84,9 @@ def _add_program(archive: NewcArchive, host_path: pathlib.Path, guest_path: str)
 
 
 def build_image(target: pathlib.Path, modules: list[pathlib.Path], tests: list[GuestTest],
-                can_utils: bool, programs: tuple[GuestTest, ...] = ()) -> int:
+                can_utils: bool, programs: tuple[GuestTest, ...] = (), data: tuple[GuestTest, ...] = ()) -> int:
     """Writes the initramfs to target and returns its compressed size in bytes. Programs go to /usr/bin, on
-    the guest's PATH, for tests to start."""
+    the guest's PATH, for tests to start; data files to /leash/data, as they are."""
     names = [test.name for test in tests]
     malformed = [name for name in names if not name or "/" in name or name.split() != [name]]
     if malformed:
@@ -111,6 +112,10 @@ def build_image(target: pathlib.Path, modules: list[pathlib.Path], tests: list[G
                                               for test in tests).encode())
     for program in programs:
         _add_program(archive, program.path, f"/usr/bin/{program.name}")
+    for item in data:
+        if not item.path.is_file():
+            raise ImageError(f"data file {item.path} does not exist")
+        archive.file(f"/leash/data/{item.name}", item.path.read_bytes())
     if can_utils:
         for tool in CAN_UTILS:
             found = shutil.which(tool)

@@ -61,6 +61,8 @@ def parse_arguments() -> argparse.Namespace:
                         help="any executable or /bin/sh script to run in the guest; exit 0 passes")
     parser.add_argument("--program", dest="programs", action="append", default=[], type=guest_test,
                         metavar="NAME=EXE", help="an executable put on the guest's PATH for tests to start")
+    parser.add_argument("--data", dest="data", action="append", default=[], type=guest_test, metavar="NAME=FILE",
+                        help="a file put in the guest's /leash/data for tests to read")
     parser.add_argument("--can-utils", action="store_true", help="put cansend, candump and cangen in the guest")
     parser.add_argument("--boot-timeout-s", type=float, default=float(os.environ.get("LEASH_VCAN_TIMEOUT_S", 180)),
                         help="hard cap on the whole boot, tests included (default 180, or LEASH_VCAN_TIMEOUT_S)")
@@ -186,7 +188,7 @@ def main() -> int:
         image_start = time.monotonic()
         initramfs = arguments.work_dir / "initramfs.cpio.gz"
         image_bytes = build_image(initramfs, kernel.modules, arguments.tests, arguments.can_utils,
-                                  tuple(arguments.programs))
+                                  tuple(arguments.programs), tuple(arguments.data))
         image_s = time.monotonic() - image_start
     except (KernelError, ImageError, OSError, subprocess.SubprocessError) as error:
         print(f"vcan-vm: {error}", file=sys.stderr)

@@ -1,0 +1,39 @@
+#!/bin/sh
+# Host side of runtime_sil_memory (runtime_round.sh): leash_sil teaches the CAN bridge's circuit (the default world,
+# radius 0.6 m, seed 1: the bridge's) until three laps in a row need no correction, reproduces it, and saves the
+# memory for the guest; then it drives one lap from that memory in a fresh run, from the start pose at standstill as
+# the robot (and the bridge) starts. Three clean laps, not two: with two, seed 1 still needed 2 corrections in its
+# 5 reproduction laps. Writes, in OUT:
+#   sil-circuit.leash   the memory, in the runtime's format
+#   sil-circuit.txt     what the guest compares with: place_cells=N, reproduction_rounds=R,
+#                       reproduction_corrections=C (the laps right after teaching), fresh_lap_corrections=F (the
+#                       lap from the memory in a fresh run: the measure the runtime on the bridge must meet)
+# Usage: teach_in_sil.sh LEASH_SIL WORLD_FILE OUT. Each run is bounded by timeout (300 s); exit 1 when the circuit
+# was not learned (no memory worth deploying).
+set -eu
+sil=$1
+world=$2
+out=$3
+mkdir -p "$out"
+rm -f "$out/sil-circuit.leash" "$out/sil-circuit.txt"
+rc=0
+timeout 300 "$sil" --scenario circuit --world "$world" --radius-m 0.6 --seed 1 --clean-rounds 3 --reproduce 10 \
+  --save-memory "$out/sil-circuit.leash" --out "$out/sil-circuit" > "$out/sil-circuit.log" 2>&1 || rc=$?
+cat "$out/sil-circuit.log"
+[ "$rc" = 0 ] || { echo "teach_in_sil: leash_sil exit code $rc: the circuit was not learned"; exit 1; }
+# One lap from the memory (one teaching round, so exit 1: not taught in one round; the lap is what counts).
+rc=0
+timeout 300 "$sil" --scenario circuit --world "$world" --radius-m 0.6 --seed 1 --max-rounds 1 --reproduce 0 \
+  --load-memory "$out/sil-circuit.leash" --out "$out/sil-fresh-lap" > "$out/sil-fresh-lap.log" 2>&1 || rc=$?
+cat "$out/sil-fresh-lap.log"
+[ "$rc" -le 1 ] || { echo "teach_in_sil: the lap from the memory: leash_sil exit code $rc"; exit 1; }
+/usr/bin/python3 - "$out/sil-circuit/result.json" "$out/sil-fresh-lap/result.json" > "$out/sil-circuit.txt" << 'PY'
+import json, sys
+taught = json.load(open(sys.argv[1]))
+fresh = json.load(open(sys.argv[2]))
+print(f"place_cells={taught['place_cells']}")
+print(f"reproduction_rounds={taught['reproduction']['rounds']}")
+print(f"reproduction_corrections={taught['reproduction']['corrections']}")
+print(f"fresh_lap_corrections={fresh['rounds'][0]['corrections']}")
+PY
+cat "$out/sil-circuit.txt"
