@@ -4,23 +4,19 @@
 // sentence, which the switch's unit test checks. The switches only set parameters of the modules that implement
 // them; no code is forked.
 //
-// A description is written as a base and changes: "leash" (every switch on, the default), "paper" (every switch
-// off: Sec. II as written), then "+name" turns a switch on and "-name" off, left to right. "paper+place_copies" is
-// the paper's model with our copies of known places; "leash-gripper_contexts" ours without the gripper contexts.
+// As text (host/config/model_description_text.hpp) a description is a base and changes: "leash" (every switch on,
+// the default), "paper" (every switch off: Sec. II as written), then "+name" turns a switch on and "-name" off.
 
 #include <array>
 #include <cstddef>
-#include <optional>
-#include <string>
-#include <string_view>
 
 #include "firmware/control/controller.hpp"
 
 namespace leash {
 
 struct ModelSwitch {
-  std::string_view name;
-  std::string_view paper;                   ///< what the paper has instead: what the switch restores when off
+  const char* name;
+  const char* paper;                        ///< what the paper has instead: what the switch restores when off
   void (*restore_paper)(ControllerParameters&);  ///< sets the paper's value
 };
 
@@ -77,58 +73,6 @@ struct ModelDescription {
     return true;
   }
 };
-
-/// The index of the switch `name` in kModelSwitches, or nullopt.
-inline std::optional<std::size_t> model_switch_index(std::string_view name) {
-  for (std::size_t i = 0; i < kModelSwitches.size(); ++i) {
-    if (kModelSwitches[i].name == name) return i;
-  }
-  return std::nullopt;
-}
-
-/// Parses "leash", "paper" and their "+name" / "-name" changes (header). On failure returns nullopt and says why
-/// in `error`.
-inline std::optional<ModelDescription> parse_model_description(std::string_view text, std::string& error) {
-  const std::size_t base_end = text.find_first_of("+-");
-  const std::string_view base = text.substr(0, base_end);
-  ModelDescription description;
-  if (base == "leash") {
-    description = ModelDescription::leash();
-  } else if (base == "paper") {
-    description = ModelDescription::paper();
-  } else {
-    error = "model '" + std::string(text) + "': the base must be 'leash' or 'paper'";
-    return std::nullopt;
-  }
-  std::size_t at = base_end;
-  while (at != std::string_view::npos) {
-    const bool on = text[at] == '+';
-    const std::size_t next = text.find_first_of("+-", at + 1);
-    const std::string_view name = text.substr(at + 1, next == std::string_view::npos ? next : next - at - 1);
-    const std::optional<std::size_t> index = model_switch_index(name);
-    if (!index) {
-      error = "model '" + std::string(text) + "': no switch named '" + std::string(name) + "'";
-      return std::nullopt;
-    }
-    description.ours[*index] = on;
-    at = next;
-  }
-  return description;
-}
-
-/// The shortest text that parses back to `description`: the base nearer to it, then the switches that differ.
-inline std::string to_string(const ModelDescription& description) {
-  std::size_t on = 0;
-  for (bool ours : description.ours) on += ours ? 1U : 0U;
-  const bool from_leash = 2 * on >= description.ours.size();
-  std::string text = from_leash ? "leash" : "paper";
-  for (std::size_t i = 0; i < kModelSwitches.size(); ++i) {
-    if (description.ours[i] == from_leash) continue;
-    text += description.ours[i] ? '+' : '-';
-    text += kModelSwitches[i].name;
-  }
-  return text;
-}
 
 /// Sets, in `parameters`, the paper's value of every switch `description` turns off; the others keep theirs.
 inline void apply_model_description(const ModelDescription& description, ControllerParameters& parameters) {

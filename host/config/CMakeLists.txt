@@ -6,3 +6,8 @@ find_package(yaml-cpp REQUIRED)
 add_library(leash_yaml_fields STATIC yaml_fields.cpp)
 target_include_directories(leash_yaml_fields PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_yaml_fields PUBLIC yaml-cpp PRIVATE leash_warnings)
+
+# The model description as text (--model on leash_sil, controller.model in the runtime's config).
+add_library(leash_model_text STATIC model_description_text.cpp)
+target_include_directories(leash_model_text PUBLIC ${LEASH_SOURCE_ROOT})
+target_link_libraries(leash_model_text PUBLIC leash_firmware PRIVATE leash_warnings)

@@ -21,7 +21,7 @@ add_library(leash_runtime_lib STATIC runtime_config.cpp memory_store.cpp device_
 target_include_directories(leash_runtime_lib PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_runtime_lib
   PUBLIC leash_runtime_safety leash_runtime_log leash_yaml_fields leash_host_memory_file leash_can_drivers leash_hal_linux
-         leash_telemetry leash_firmware
+         leash_telemetry leash_model_text leash_firmware
   PRIVATE leash_warnings)
 
 add_executable(leash_runtime runtime_main.cpp)

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "firmware/control/model_description.hpp"
+#include "host/config/model_description_text.hpp"
 #include "host/config/yaml_fields.hpp"
 #include "host/memory_file/read_file.hpp"
 

@@ -8,7 +8,8 @@ add_library(leash_sil_memory STATIC sil_memory.cpp)
 target_include_directories(leash_sil_memory PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_sil_memory PUBLIC leash_sim_runner leash_host_memory_file CLI11::CLI11 PRIVATE leash_warnings)
 add_executable(leash_sil sil_main.cpp sil_telemetry.cpp)
-target_link_libraries(leash_sil PRIVATE leash_sim_report leash_sil_memory leash_telemetry CLI11::CLI11 leash_warnings)
+target_link_libraries(leash_sil PRIVATE leash_sim_report leash_sil_memory leash_telemetry leash_model_text CLI11::CLI11
+                                leash_warnings)
 
 # World files drawn from seeds (sim/world/world_generator.hpp): leash_world_gen --seed N --out FILE.
 add_executable(leash_world_gen world_gen_main.cpp)

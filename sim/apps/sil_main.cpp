@@ -32,7 +32,7 @@
 #include <thread>
 #include <vector>
 
-#include "firmware/control/model_description.hpp"
+#include "host/config/model_description_text.hpp"
 #include "sim/apps/sil_memory.hpp"
 #include "sim/apps/sil_telemetry.hpp"
 #include "sim/runner/probes.hpp"
@@ -364,8 +364,7 @@ int main(int argc, char** argv) {
   }
   if (options.list_model_switches) {
     for (const leash::ModelSwitch& model_switch : leash::kModelSwitches) {
-      std::printf("%.*s: %.*s\n", static_cast<int>(model_switch.name.size()), model_switch.name.data(),
-                  static_cast<int>(model_switch.paper.size()), model_switch.paper.data());
+      std::printf("%s: %s\n", model_switch.name, model_switch.paper);
     }
     return 0;
   }

@@ -1,4 +1,4 @@
-leash_add_test(test_sil_scenarios LABEL sil SOURCES test_sil_scenarios.cpp LIBRARIES leash_sim_report leash_sim_world)
+leash_add_test(test_sil_scenarios LABEL sil SOURCES test_sil_scenarios.cpp LIBRARIES leash_sim_report leash_sim_world leash_model_text)
 target_compile_definitions(test_sil_scenarios PRIVATE LEASH_WORLDS_DIR="${LEASH_SOURCE_ROOT}/sim/worlds")
 
 # The command line names the field and the line of a bad world file, and refuses to run.

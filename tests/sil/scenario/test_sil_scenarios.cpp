@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "firmware/control/model_description.hpp"
+#include "host/config/model_description_text.hpp"
 #include "sim/runner/probes.hpp"
 #include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"

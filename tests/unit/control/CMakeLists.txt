@@ -1,6 +1,6 @@
 leash_add_test(test_control LABEL unit
   SOURCES test_controller.cpp test_model_switches.cpp test_navigator_load.cpp
-  LIBRARIES leash_firmware)
+  LIBRARIES leash_firmware leash_model_text)
 
 # Its own binary: it interposes the allocator, and compiles Eigen with run-time malloc checks armed
 # (EIGEN_RUNTIME_NO_MALLOC, assertions on even in release builds).

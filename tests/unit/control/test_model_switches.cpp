@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "firmware/control/model_description.hpp"
+#include "host/config/model_description_text.hpp"
 #include "firmware/control/navigator.hpp"
 #include "tests/support/small_capacity.hpp"
 #include "tests/support/synthetic_network.hpp"
@@ -68,7 +68,7 @@ NavigatorParameters with_ours() { return NavigatorParameters{}; }
 
 }  // namespace
 
-TEST_CASE("recruitment floor: ours recruits where no place cell reaches the floor; the paper waits for V^PC") {
+TEST_CASE("recruitment floor: ours recruits where no place cell reaches the floor, while the paper waits for V^PC") {
   NavigatorParameters parameters = with_ours();
   parameters.place_recruitment_floor = 1.5F;  // no recognition reaches it: every place is unknown
   Rig ours(parameters, false);
@@ -93,7 +93,7 @@ TEST_CASE("recruitment floor off: the first couple is still recruited where no p
   CHECK(navigator->network().place_cells.size() == 1);
 }
 
-TEST_CASE("exhausted place: ours recruits where the place's only couple is inhibited; the paper waits for V^PC") {
+TEST_CASE("exhausted place: ours recruits where the place's only couple is inhibited, while the paper waits for V^PC") {
   // V = 0, so V^PC = H0(0 - PC^I) never fires: only the exhausted-place rule can recruit.
   Rig ours(with_ours());
   ours.step(true);
@@ -107,7 +107,7 @@ TEST_CASE("exhausted place: ours recruits where the place's only couple is inhib
   CHECK(paper.network().place_cells.size() == 1);
 }
 
-TEST_CASE("place copies: ours puts the couple on the known place's cell; the paper learns a new place cell") {
+TEST_CASE("place copies: ours puts the couple on the known place's cell, while the paper learns a new place cell") {
   Rig ours(with_ours(), true, 0.0F, true, view_near_place_0());
   ours.step(true);
   ours.step(true);
@@ -123,7 +123,7 @@ TEST_CASE("place copies: ours puts the couple on the known place's cell; the pap
   CHECK_FALSE(paper.network().place_cells.same_place(0, 1));
 }
 
-TEST_CASE("home-context ties: a copy recruited in the active context wins its tie; the paper's argmax takes cell 0") {
+TEST_CASE("home-context ties: a copy recruited in the active context wins its tie, while the paper's argmax takes cell 0") {
   auto winner_with = [](bool home_context_ties) {
     NavigatorParameters parameters = with_ours();
     parameters.home_context_ties = home_context_ties;
@@ -140,7 +140,7 @@ TEST_CASE("home-context ties: a copy recruited in the active context wins its ti
   CHECK(winner_with(false) == 0);
 }
 
-TEST_CASE("vigilance reset: ours forgets V at every recruitment; Eq. 10 only when V^PC recruits") {
+TEST_CASE("vigilance reset: ours forgets V at every recruitment, while Eq. 10 forgets it only when V^PC recruits") {
   // The floor recruits (every place unknown) while the context is active with V = 0.3, below the winner's PC^I:
   // V^PC does not fire.
   auto vigilance_after = [](bool reset_on_every_recruitment) {
@@ -157,7 +157,7 @@ TEST_CASE("vigilance reset: ours forgets V at every recruitment; Eq. 10 only whe
   CHECK(vigilance_after(false) == 0.3F);
 }
 
-TEST_CASE("Eq. 9's V^PC term: the paper resets the context's inhibitions when V^PC recruits; ours keeps them") {
+TEST_CASE("Eq. 9's V^PC term: the paper resets the context's inhibitions when V^PC recruits, while ours keeps them") {
   // V = 0.5 and place 0's couple inhibited in the context: no winner, PC^I = 0 < V, V^PC fires.
   auto inhibition_after = [](bool reset_on_recruitment) {
     NavigatorParameters parameters = with_ours();
@@ -175,7 +175,7 @@ TEST_CASE("Eq. 9's V^PC term: the paper resets the context's inhibitions when V^
   CHECK(inhibition_after(true) == 0.0F);
 }
 
-TEST_CASE("V^PC outside an interaction: ours waits for the teacher; the paper recruits a couple on the heading") {
+TEST_CASE("V^PC outside an interaction: ours waits for the teacher, while the paper recruits a couple on the heading") {
   auto recruit_without_teacher = [](bool only_during_interaction) {
     NavigatorParameters parameters = with_ours();
     parameters.recruit_only_during_interaction = only_during_interaction;
@@ -195,7 +195,7 @@ TEST_CASE("V^PC outside an interaction: ours waits for the teacher; the paper re
   CHECK(paper.network().couples.orientation_rad(1) == kHeading_rad);
 }
 
-TEST_CASE("panorama integration: ours averages the panoramas into PC^R; the paper's PC^R is the last one's") {
+TEST_CASE("panorama integration: ours averages the panoramas into PC^R, while the paper's PC^R is the last one's") {
   auto raw_after_two_places = [](float panorama_weight) {
     NavigatorParameters parameters = with_ours();
     parameters.panorama_weight = panorama_weight;

@@ -28,7 +28,7 @@ EvaluationResult first_wrong_step(const ActionEvaluationParameters& parameters) 
 
 }  // namespace
 
-TEST_CASE("C^C: recruiting a context is not a change of context (ours); as written it empties M^W at once") {
+TEST_CASE("C^C: recruiting a context is not a change of context (ours), while as written it empties M^W at once") {
   const EvaluationResult ours = first_wrong_step(ActionEvaluationParameters{});
   REQUIRE(ours.wrong_winner == 0);
   REQUIRE(ours.context.recruited);
