@@ -172,9 +172,10 @@ TEST_CASE("the paper's model as written runs pick-and-place and recruits context
 }
 
 // The detour world: the obstacle O stands on the way from P to B in about half the rounds. Seed 2 (measured
-// 2026-12-23): taught in 18 rounds, O there in 19 of them; in reproduction, two contexts recruited with the obstacle
+// 2026-12-23): taught in 18 rounds, O there in 10 of them; in reproduction, two contexts recruited with the obstacle
 // ahead change the winner there, and those recruited just after (the obstacle out of the sonar's cone) change it
-// more. The run is not learned: 8 corrections in its 20 reproduction rounds (docs/results.md has sixty seeds).
+// more. The run is not learned: 8 corrections in its 20 reproduction rounds (docs/results-model.md has sixty
+// seeds).
 TEST_CASE("in the detour world the obstacle comes and goes, and a context on the obstacle changes the winner") {
   SimulationParameters simulation;
   simulation.devices.seed = 2;
