@@ -65,13 +65,6 @@ struct ModelDescription {
     return description;
   }
   static ModelDescription paper() { return ModelDescription{}; }
-
-  bool all_ours() const {
-    for (bool on : ours) {
-      if (!on) return false;
-    }
-    return true;
-  }
 };
 
 /// Sets, in `parameters`, the paper's value of every switch `description` turns off; the others keep theirs.

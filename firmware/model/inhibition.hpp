@@ -77,26 +77,20 @@ class InhibitionLayer {
     if (parameters_.gripper_contexts) {
       for (std::size_t i = 0; i < kPlaceCells; ++i) gripper_weight(i, g) += wrong[i] * (1.0F - gripper_weight(i, g));
     }
-    const bool has_active = active_context != kNone;
-    const auto j = has_active ? static_cast<std::size_t>(active_context) : 0U;
-    for (std::size_t i = 0; i < kPlaceCells; ++i) {
-      inhibition_[i] = clamp_unit(wrong[i] + (has_active ? weight(i, j) : 0.0F) + gripper_weight(i, g));
-    }
     if (!parameters_.learning_gated_by_context) forget_wrong_elsewhere(wrong, active_context);
-    if (!has_active) return inhibition_;
-    if (!parameters_.reset_before_learning) {
-      // Both terms from w^I(t - dt): Delta w_ij = W_i (I_i - w_ij) - NC w_ij.
-      const float reset = new_correction ? 1.0F : 0.0F;
-      for (std::size_t i = 0; i < kPlaceCells; ++i) {
-        weight(i, j) += wrong[i] * (inhibition_[i] - weight(i, j)) - reset * weight(i, j);
-      }
+    if (active_context == kNone) {
+      for (std::size_t i = 0; i < kPlaceCells; ++i) inhibition_[i] = clamp_unit(wrong[i] + gripper_weight(i, g));
       return inhibition_;
     }
-    if (new_correction) {
-      forget(j);
-      for (std::size_t i = 0; i < kPlaceCells; ++i) inhibition_[i] = clamp_unit(wrong[i] + gripper_weight(i, g));
+    const auto j = static_cast<std::size_t>(active_context);
+    // NC resets the context before this phase's couples are learned, or, as written, in the same step from
+    // w^I(t - dt): Delta w_ij = W_i (I_i - w_ij) - NC w_ij.
+    if (new_correction && parameters_.reset_before_learning) forget(j);
+    const float reset_with_learning = new_correction && !parameters_.reset_before_learning ? 1.0F : 0.0F;
+    for (std::size_t i = 0; i < kPlaceCells; ++i) {
+      inhibition_[i] = clamp_unit(wrong[i] + weight(i, j) + gripper_weight(i, g));
+      weight(i, j) += wrong[i] * (inhibition_[i] - weight(i, j)) - reset_with_learning * weight(i, j);
     }
-    for (std::size_t i = 0; i < kPlaceCells; ++i) weight(i, j) += wrong[i] * (inhibition_[i] - weight(i, j));
     return inhibition_;
   }
 

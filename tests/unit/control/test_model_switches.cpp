@@ -227,7 +227,7 @@ TEST_CASE("a model description parses its base and changes, and prints back the 
   std::string error;
   const auto leash = parse_model_description("leash", error);
   REQUIRE(leash.has_value());
-  CHECK(leash->all_ours());
+  for (bool on : leash->ours) CHECK(on);
   CHECK(to_string(*leash) == "leash");
 
   const auto paper = parse_model_description("paper", error);
