@@ -46,9 +46,10 @@ inline constexpr TopicQos kRemoteJoyQos = TopicQos::stream;
 dds_entity_t create_remote_joy_topic(dds_entity_t participant);
 
 /// A reader that records or echoes keeps this many samples per topic, so a subscriber descheduled for a while
-/// (a loaded host: 12 s at 20 Hz) loses none: history depth is a reader's own choice, and depth 1 would let
-/// a second sample overwrite the first before the reader takes it.
-inline constexpr int kRecorderHistoryDepth = 256;
+/// loses none: 200 s of a robot's 20 Hz, 1.6 s of a SIL run at full speed (2500 steps/s on a 2-core host).
+/// History depth is a reader's own choice, and depth 1 would let a second sample overwrite the first before
+/// the reader takes it. Cyclone allocates a sample when it arrives, so an idle reader holds none of this.
+inline constexpr int kRecorderHistoryDepth = 4096;
 
 /// A new QoS object for writers of `qos` and for readers that only want the latest value (free it with
 /// dds_delete_qos).

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include "host/telemetry/message_mapping.hpp"
 
@@ -67,6 +68,25 @@ std::uint32_t TelemetryPublisher::matched_readers(Topic topic) const {
   dds_publication_matched_status_t status{};
   if (dds_get_publication_matched_status(writers_[static_cast<std::size_t>(topic)], &status) < 0) return 0;
   return status.current_count;
+}
+
+bool TelemetryPublisher::wait_for_subscribers(double timeout_s) {
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  const auto every_topic_matched = [this] {
+    for (const TopicInfo& info : topics()) {
+      if (matched_readers(info.topic) == 0) return false;
+    }
+    return true;
+  };
+  while (!every_topic_matched()) {
+    if (Clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  static_assert(static_cast<std::size_t>(Topic::telemetry_stats) == kTopicCount - 1,
+                "the acknowledgement proves the readers' matches only if telemetry_stats's writer is created last");
+  write_stats(0.0);
+  const auto left_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - Clock::now()).count();
+  return left_ns > 0 && dds_wait_for_acks(writers_[static_cast<std::size_t>(Topic::telemetry_stats)], left_ns) == DDS_RETCODE_OK;
 }
 
 bool TelemetryPublisher::wait_until_drained(double timeout_s) const {

@@ -72,6 +72,13 @@ class TelemetryPublisher {
   PublisherStats stats() const;
   /// How many readers the writer of `topic` has matched (for tests and tools that wait for subscribers).
   std::uint32_t matched_readers(Topic topic) const;
+  /// Setup, before the first publish(): waits until every topic has a subscriber that will receive what is
+  /// written from now on, or `timeout_s` passes; true when one does. A writer's match says nothing of the
+  /// reader's: discovery matches each side separately, and a best-effort reader drops what comes from a writer
+  /// it has not matched yet. So this also writes the stats (all zero) and waits for their acknowledgement: the
+  /// telemetry_stats writer is created last, and discovery announces a participant's writers in order over a
+  /// reliable channel, so a reader that acknowledges it has matched every writer before it.
+  bool wait_for_subscribers(double timeout_s);
   /// Control thread: the stream ring is full, so publish(stream) would drop. A producer that owns its clock (the
   /// simulator) may wait for room instead; a robot's control loop never does.
   bool streams_full() const { return streams_->full(); }

@@ -11,23 +11,12 @@ namespace {
 /// write takes this long, and the sample is then dropped (and counted) rather than the run hung.
 constexpr double kMaxRoomWait_s = 1.0;
 
-bool every_topic_matched(const telemetry::TelemetryPublisher& publisher) {
-  for (const telemetry::TopicInfo& info : telemetry::topics()) {
-    if (publisher.matched_readers(info.topic) == 0) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 SilTelemetry::SilTelemetry(const SilTelemetryParameters& parameters)
     : parameters_(parameters), publisher_(parameters.publisher) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(parameters.wait_for_subscribers_s);
-  while (parameters.wait_for_subscribers_s > 0.0 && !subscribers_found_) {
-    subscribers_found_ = every_topic_matched(publisher_);
-    if (std::chrono::steady_clock::now() >= deadline) break;
-    if (!subscribers_found_) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  subscribers_found_ = parameters.wait_for_subscribers_s > 0.0 &&
+                       publisher_.wait_for_subscribers(parameters.wait_for_subscribers_s);
 }
 
 void SilTelemetry::on_step(const Simulation& simulation) {

@@ -75,17 +75,6 @@ TelemetryEvent event(EventKind kind, int index) {
   return result;
 }
 
-bool wait_for_readers(const TelemetryPublisher& publisher, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
-    bool all = true;
-    for (const TopicInfo& info : topics()) all = all && publisher.matched_readers(info.topic) > 0;
-    if (all) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return false;
-}
-
 }  // namespace
 
 TEST_CASE("A subscriber in another process receives every stream and event with its content") {
@@ -101,7 +90,7 @@ TEST_CASE("A subscriber in another process receives every stream and event with 
     std::string line;
     REQUIRE(subscriber.read_line(line, kDiscoveryTimeout_s));
     REQUIRE(line == "{\"ready\":true}");
-    REQUIRE(wait_for_readers(publisher, kDiscoveryTimeout_s));
+    REQUIRE(publisher.wait_for_subscribers(kDiscoveryTimeout_s));
 
     REQUIRE(publisher.publish(event(EventKind::correction_started, 1)));
     REQUIRE(publisher.publish(event(EventKind::context_recruited, 4)));
