@@ -406,14 +406,20 @@ TEST_CASE("leash_telemetry teach-listen prints what the robot accepts and refuse
   while (listen.read_line(line, 10.0)) lines.push_back(line);
   CHECK(listen.wait(kProcessTimeout_s) == 0);
   REQUIRE(lines.size() >= 4);
-  CHECK(lines.front() == "{\"status\":\"stale\",\"axes\":[0.0000,0.0000,0.0000,0.0000],\"buttons\":0,\"age_ms\":null}");
-  const auto has = [&](const std::string& text) {
-    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+  std::vector<nlohmann::json> states;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) states.push_back(nlohmann::json::parse(lines[i]));
+  const nlohmann::json totals = nlohmann::json::parse(lines.back());
+  CHECK(states.front() == nlohmann::json::parse(R"({"status":"stale","axes":[0,0,0,0],"buttons":0,"age_ms":null})"));
+  const auto has = [&](const std::string& status, double first_axis) {
+    return std::any_of(states.begin(), states.end(), [&](const nlohmann::json& state) {
+      return state["status"] == status && state["axes"][0] == first_axis && state["age_ms"].is_number();
+    });
   };
-  CHECK(has("{\"status\":\"ok\",\"axes\":[0.2500,0.0000,0.0000,0.0000]"));
-  CHECK(has("{\"status\":\"out_of_range\",\"axes\":[0.2500,0.0000,0.0000,0.0000]"));
-  CHECK(lines[lines.size() - 2].find("{\"status\":\"stale\",\"axes\":[0.2500,") == 0);
+  CHECK(has("ok", 0.25));
+  CHECK(has("out_of_range", 0.25));
+  CHECK(states.back()["status"] == "stale");
+  CHECK(states.back()["axes"][0] == 0.25);
   // The 5 refused follow 20 good ones, so none of them is lost to the handshake's last steps.
-  CHECK(lines.back().find("{\"received\":") == 0);
-  CHECK(lines.back().find(",\"refused_out_of_range\":5,") != std::string::npos);
+  CHECK(totals["refused_out_of_range"] == 5);
+  CHECK(totals["accepted"].get<int>() >= 1);
 }

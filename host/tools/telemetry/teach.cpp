@@ -1,6 +1,7 @@
 #include "host/tools/telemetry/teach.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -13,7 +14,16 @@
 #include "host/telemetry/remote_joy_writer.hpp"
 #include "host/telemetry/remote_joystick.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace leash::telemetry {
+
+namespace {
+
+/// `value` to 1/`per_unit`: what a person reading the line needs, without float noise (0.1F is 0.100000001).
+double rounded(double value, double per_unit) { return std::round(value * per_unit) / per_unit; }
+
+}  // namespace
 
 int teach(const TeachOptions& options, const std::function<bool()>& stop) {
   const hal::MonotonicClock clock;
@@ -87,13 +97,14 @@ int listen(const ListenOptions& options, const std::function<bool()>& stop) {
     const bool changed = !printed || sample.status != previous.status || sample.value.axes != previous.value.axes ||
                          sample.value.buttons != previous.value.buttons;
     if (changed) {
-      const auto& axes = sample.value.axes;
+      nlohmann::json axes = nlohmann::json::array();
+      for (const float axis : sample.value.axes) axes.push_back(rounded(axis, 1e4));
       // The age of the last accepted command; none before the first (connected is set by acceptance only).
-      char age_ms[32] = "null";
-      if (sample.value.connected) std::snprintf(age_ms, sizeof age_ms, "%.1f", (clock.now_s() - sample.stamp_s) * 1e3);
-      std::printf("{\"status\":\"%s\",\"axes\":[%.4f,%.4f,%.4f,%.4f],\"buttons\":%u,\"age_ms\":%s}\n",
-                  to_string(sample.status), static_cast<double>(axes[0]), static_cast<double>(axes[1]),
-                  static_cast<double>(axes[2]), static_cast<double>(axes[3]), sample.value.buttons, age_ms);
+      const nlohmann::json age_ms =
+          sample.value.connected ? nlohmann::json(rounded((clock.now_s() - sample.stamp_s) * 1e3, 10.0)) : nullptr;
+      const nlohmann::json line{{"status", to_string(sample.status)}, {"axes", axes},
+                                {"buttons", sample.value.buttons}, {"age_ms", age_ms}};
+      std::printf("%s\n", line.dump().c_str());
       std::fflush(stdout);
       previous = sample;
       printed = true;
@@ -103,10 +114,9 @@ int listen(const ListenOptions& options, const std::function<bool()>& stop) {
     std::this_thread::sleep_until(next);
   }
   const RemoteJoystickCounters counters = joystick.counters();
-  std::printf("{\"received\":%llu,\"refused_out_of_range\":%llu,\"accepted\":%llu,\"ignored_stale\":%llu}\n",
-              static_cast<unsigned long long>(counters.received),
-              static_cast<unsigned long long>(counters.refused_out_of_range),
-              static_cast<unsigned long long>(counters.accepted), static_cast<unsigned long long>(counters.ignored_stale));
+  const nlohmann::json totals{{"received", counters.received}, {"refused_out_of_range", counters.refused_out_of_range},
+                              {"accepted", counters.accepted}, {"ignored_stale", counters.ignored_stale}};
+  std::printf("%s\n", totals.dump().c_str());
   return 0;
 }
 
