@@ -50,7 +50,7 @@ target_link_libraries(leash_sim_runner PUBLIC leash_sim_render leash_sim_devices
 
 # Measurements on a taught network (basins, place fields) and the files a SIL run writes.
 find_package(nlohmann_json 3 REQUIRED)
-add_library(leash_sim_report STATIC runner/probes.cpp runner/run_report.cpp)
+add_library(leash_sim_report STATIC runner/probes.cpp runner/round_statistics.cpp runner/run_report.cpp)
 target_include_directories(leash_sim_report PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_sim_report PUBLIC leash_sim_runner nlohmann_json::nlohmann_json PRIVATE leash_warnings)
 

@@ -36,6 +36,7 @@
 #include "sim/apps/sil_memory.hpp"
 #include "sim/apps/sil_telemetry.hpp"
 #include "sim/runner/probes.hpp"
+#include "sim/runner/round_statistics.hpp"
 #include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"
 #include "sim/world/world_file.hpp"

@@ -4,7 +4,6 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
-#include <map>
 
 namespace leash::sim {
 
@@ -128,39 +127,6 @@ const char* to_string(GripperWidthClass gripper) {
     case GripperWidthClass::big_object: return "big";
   }
   return "unknown";
-}
-
-std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundReport::*count) {
-  std::uint32_t sum = 0;
-  for (const RoundReport& round : rounds) sum += round.*count;
-  return sum;
-}
-
-bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds) {
-  std::map<std::string, int> clean_tail;
-  for (const RoundReport& round : rounds) {
-    int& tail = clean_tail[round.object];
-    tail = (round.completed && round.corrections == 0) ? tail + 1 : 0;
-  }
-  if (clean_tail.empty()) return false;
-  for (const auto& [object, tail] : clean_tail) {
-    if (tail < clean_rounds) return false;
-  }
-  return true;
-}
-
-std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds, const std::string& object) {
-  int seen = 0;
-  int last_corrected = 0;
-  bool last_needed_correction = false;
-  for (const RoundReport& round : rounds) {
-    if (round.object != object) continue;
-    ++seen;
-    last_needed_correction = round.corrections > 0 || !round.completed;
-    if (last_needed_correction) last_corrected = seen;
-  }
-  if (seen == 0 || last_needed_correction) return std::nullopt;
-  return last_corrected;
 }
 
 nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenario, const BasinMaps* basins) {

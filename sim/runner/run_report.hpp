@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/runner/probes.hpp"
+#include "sim/runner/round_statistics.hpp"
 #include "sim/runner/sil_scenario.hpp"
 
 namespace leash::sim {
@@ -21,25 +22,14 @@ struct RunSummary {
   std::string model;  ///< the model description (firmware/control/model_description.hpp)
   std::string teacher = "scripted";  ///< "scripted" or "varied" (HeadingTeacherParameters::variability set)
   std::vector<RoundReport> learning;
-  bool taught = false;  ///< the teaching ended by teaching_complete(), not by the round limit
+  bool taught = false;  ///< the teaching ended by teaching_complete() (round_statistics.hpp), not by the round limit
   std::vector<ExcursionReport> excursions;  ///< after the first teaching, if any (excursion.hpp)
   std::vector<RoundReport> reproduction;
   double wall_time_s = 0.0;
 };
 
-/// Teaching ends when the last `clean_rounds` rounds of every object kind seen were completed without a correction.
-bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds);
-
-/// Rounds of one object kind ("none", "small", "big") after which none needed a correction: the count of that
-/// kind's rounds up to and including its last corrected one (0: never corrected). nullopt when the kind's last
-/// round still needed a correction, or when there is no round of that kind.
-std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds, const std::string& object);
-
 /// "open", "small" or "big": a gripper state as result.json, run-data.json and the terminal name it.
 const char* to_string(GripperWidthClass gripper);
-
-/// Sums one count of the rounds (e.g. &RoundReport::corrections).
-std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundReport::*count);
 
 /// `basins` (nullptr: not traced) adds each gripper state's basin coverage and the overall one.
 nlohmann::json result_json(const RunSummary& summary, const SilScenario& scenario, const BasinMaps* basins);

@@ -4,8 +4,9 @@
 // clearance for the robot's body; a heading that would run into a circle is swung to the circle's nearer tangent,
 // and a robot already inside a circle (pressed against the block) is led along it, around the block. The block
 // the robot is heading for is not avoided. An occasional block (Block::presence below 1) is avoided only while it
-// stands in the room, and only once the robot is near enough to sense it: the teacher shows the way around at the
-// place the robot can tell the obstacle is there, as in the paper's Fig. 1.
+// stands in the room, and only once the robot's sonar reads it as an obstacle: the teacher shows the way around
+// where the robot can tell the obstacle is there, as in the paper's Fig. 1. Leading it away earlier asks the robot
+// to turn at a place where, to its sensors, nothing tells the two kinds of rounds apart.
 
 #include <string>
 #include <vector>
@@ -21,9 +22,12 @@ struct BlockDetourParameters {
   float clearance_m = 0.20F;
   /// Blocks further than this from the robot are not in the way yet.
   float look_ahead_m = 1.2F;
-  /// The same for an occasional block: 0.35 m beyond its circle puts the robot's centre about 0.76 m from a 0.3 m
-  /// block's, where the sonar (0.12 m ahead of the centre) reads it within the obstacle range of 0.5 m.
-  float occasional_look_ahead_m = 0.35F;
+  /// An occasional block is in the way once it is this near the sonar (the nearest point of its footprint): within
+  /// the controller's obstacle range (NavigatorParameters::obstacle_range_m, 0.5 m), with 0.05 m to spare for the
+  /// sonar's cone, whose edge rays reach a face a little further than the nearest point.
+  float occasional_sensed_range_m = 0.45F;
+  /// Where the sonar sits: this far ahead of the robot's centre, on its front (RobotBody::body_radius_m).
+  float sonar_ahead_m = 0.12F;
 };
 
 class BlockDetour {
@@ -42,8 +46,15 @@ class BlockDetour {
     FloorPoint centre;
     float radius_m = 0.0F;
     float look_ahead_m = 0.0F;
+    float half_x_m = 0.0F;  ///< the footprint, before yaw
+    float half_y_m = 0.0F;
+    float yaw_rad = 0.0F;
+    bool occasional = false;
     bool present = true;
   };
+  /// The robot is near enough to be led around `obstacle`: within the look-ahead of its circle, or, occasional,
+  /// once the sonar reads it.
+  bool near(const Obstacle& obstacle, const Pose2D& pose, float distance_m) const;
   std::vector<Obstacle> obstacles_;
   BlockDetourParameters parameters_;
 };

@@ -16,6 +16,7 @@
 #include "sim/bridge/builtin_world.hpp"
 #include "sim/bridge/can_bridge.hpp"
 #include "hal/linux/shared_frame_camera.hpp"
+#include "sim/runner/round_statistics.hpp"
 #include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"
 #include "sim/world/world_file.hpp"

@@ -17,3 +17,5 @@ leash_add_test(test_sil_memory LABEL sil SOURCES test_sil_memory.cpp
 target_compile_definitions(test_sil_memory PRIVATE LEASH_SIL_EXE="$<TARGET_FILE:leash_sil>"
   LEASH_WORLDS_DIR="${LEASH_SOURCE_ROOT}/sim/worlds")
 add_dependencies(test_sil_memory leash_sil)
+
+leash_add_test(test_round_statistics LABEL sil SOURCES test_round_statistics.cpp LIBRARIES leash_sim_report)

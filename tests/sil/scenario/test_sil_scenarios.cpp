@@ -8,6 +8,7 @@
 
 #include "host/config/model_description_text.hpp"
 #include "sim/runner/probes.hpp"
+#include "sim/runner/round_statistics.hpp"
 #include "sim/runner/run_report.hpp"
 #include "sim/runner/sil_scenario.hpp"
 #include "sim/world/world_file.hpp"

@@ -1,0 +1,25 @@
+#pragma once
+// What a SIL run's rounds add up to: when the teaching is over, after how many rounds no correction was needed,
+// and the sums of their counts. The runner and the report both ask; neither owns the rules.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/runner/sil_scenario.hpp"
+
+namespace leash::sim {
+
+/// Teaching ends when the last `clean_rounds` rounds of every object kind seen were completed without a correction.
+bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds);
+
+/// Rounds of one object kind ("none", "small", "big") after which none needed a correction: the count of that
+/// kind's rounds up to and including its last corrected one (0: never corrected). nullopt when the kind's last
+/// round still needed a correction, or when there is no round of that kind.
+std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds, const std::string& object);
+
+/// Sums one count of the rounds (e.g. &RoundReport::corrections).
+std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundReport::*count);
+
+}  // namespace leash::sim
