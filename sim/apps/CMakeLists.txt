@@ -1,7 +1,6 @@
-add_executable(leash_scripted_teach scripted_teach_main.cpp)
-target_link_libraries(leash_scripted_teach PRIVATE leash_sim_scripted leash_warnings)
-
 find_package(CLI11 REQUIRED)
+add_executable(leash_scripted_teach scripted_teach_main.cpp)
+target_link_libraries(leash_scripted_teach PRIVATE leash_sim_scripted CLI11::CLI11 leash_warnings)
 find_package(nlohmann_json 3 REQUIRED)
 # leash_sil's memory files, in the runtime's format (sil_memory.hpp): a library, for the SIL tests too.
 add_library(leash_sil_memory STATIC sil_memory.cpp)
@@ -15,4 +14,4 @@ target_link_libraries(leash_sil PRIVATE leash_sim_report leash_sil_memory leash_
 add_executable(leash_world_gen world_gen_main.cpp)
 target_link_libraries(leash_world_gen PRIVATE leash_sim_world CLI11::CLI11 leash_warnings)
 # The CLI11 false positive of hal/can/CMakeLists.txt (CLI::detail::split inlined into main, GCC 12 at -O2).
-set_source_files_properties(world_gen_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+set_source_files_properties(world_gen_main.cpp scripted_teach_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

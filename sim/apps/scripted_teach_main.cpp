@@ -5,10 +5,10 @@
 //   leash_scripted_teach [--seed N] [--max-laps N]
 
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "firmware/common/capacity.hpp"
 #include "sim/scripted/scripted_scenario.hpp"
@@ -22,21 +22,6 @@ struct Options {
   std::uint64_t seed = 1;
   int max_laps = 60;
 };
-
-bool parse(int argc, char** argv, Options& options) {
-  for (int i = 1; i < argc; ++i) {
-    const bool has_value = i + 1 < argc;
-    if (std::strcmp(argv[i], "--seed") == 0 && has_value) {
-      options.seed = std::strtoull(argv[++i], nullptr, 10);
-    } else if (std::strcmp(argv[i], "--max-laps") == 0 && has_value) {
-      options.max_laps = std::atoi(argv[++i]);
-    } else {
-      std::fprintf(stderr, "usage: %s [--seed N] [--max-laps N]\n", argv[0]);
-      return false;
-    }
-  }
-  return options.max_laps > 0;
-}
 
 const char* name(GripperWidthClass gripper) {
   switch (gripper) {
@@ -56,7 +41,10 @@ void print(const leash::sim::LapResult& lap) {
 
 int main(int argc, char** argv) {
   Options options;
-  if (!parse(argc, argv, options)) return 2;
+  CLI::App app{"leash scripted teaching: loops in a synthetic landmark world, no physics or images"};
+  app.add_option("--seed", options.seed, "seed of the landmark world and the teacher");
+  app.add_option("--max-laps", options.max_laps, "give up after this many laps")->check(CLI::Range(1, 100000));
+  CLI11_PARSE(app, argc, argv);
 
   leash::sim::ScriptedScenarioParameters parameters;
   parameters.world.seed = options.seed;

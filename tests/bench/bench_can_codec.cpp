@@ -4,15 +4,14 @@
 //
 //   bench_can_codec [--batches N]
 
-#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <tuple>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "tests/support/can_messages.hpp"
 #include "tests/support/percentiles.hpp"
@@ -75,14 +74,9 @@ void bench_all(int batches, Costs& all, std::tuple<Messages...>* /*list*/) {
 
 int main(int argc, char** argv) {
   int batches = 2000;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--batches") == 0 && i + 1 < argc) {
-      batches = std::max(11, std::atoi(argv[++i]));
-    } else {
-      std::fprintf(stderr, "usage: %s [--batches N]\n", argv[0]);
-      return 2;
-    }
-  }
+  CLI::App app{"the CAN codec's cost per frame, for every message of both protocols"};
+  app.add_option("--batches", batches, "batches of calls per message and direction")->check(CLI::Range(11, 1000000));
+  CLI11_PARSE(app, argc, argv);
   std::printf("CAN codec cost per frame: %d batches of %d calls per message and direction\n", batches,
               kCallsPerBatch);
   Costs all;

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "firmware/control/controller.hpp"
 #include "tests/support/synthetic_network.hpp"
@@ -39,14 +39,9 @@ double time_us(F&& work) {
 
 int main(int argc, char** argv) {
   int iterations = 20000;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--iterations") == 0 && i + 1 < argc) {
-      iterations = std::max(100, std::atoi(argv[++i]));
-    } else {
-      std::fprintf(stderr, "usage: %s [--iterations N]\n", argv[0]);
-      return 2;
-    }
-  }
+  CLI::App app{"the controller's step cost at full capacity"};
+  app.add_option("--iterations", iterations, "control steps per measurement")->check(CLI::Range(100, 10000000));
+  CLI11_PARSE(app, argc, argv);
 
   using Full = DefaultCapacity;
   auto navigator = std::make_unique<Navigator<Full>>();

@@ -6,9 +6,9 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "sim/runner/sil_scenario.hpp"
 #include "sim/world/world_file.hpp"
@@ -17,11 +17,11 @@ int main(int argc, char** argv) {
   int rounds = 6;
   unsigned long long seed = 1;
   std::string world_file = LEASH_DEFAULT_WORLD;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::strcmp(argv[i], "--rounds") == 0) rounds = std::atoi(argv[i + 1]);
-    if (std::strcmp(argv[i], "--seed") == 0) seed = std::strtoull(argv[i + 1], nullptr, 10);
-    if (std::strcmp(argv[i], "--world") == 0) world_file = argv[i + 1];
-  }
+  CLI::App app{"the Bullet platform's real-time factor on pick-and-place rounds"};
+  app.add_option("--rounds", rounds, "rounds to run")->check(CLI::Range(1, 100000));
+  app.add_option("--seed", seed, "seed of every random stream");
+  app.add_option("--world", world_file, "world file (docs/world-format.md)")->check(CLI::ExistingFile);
+  CLI11_PARSE(app, argc, argv);
   const leash::sim::WorldLoad world = leash::sim::load_world_file(world_file);
   if (!world.ok()) {
     std::fprintf(stderr, "bench_sil_speed: %s\n", world.describe().c_str());

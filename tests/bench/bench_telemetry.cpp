@@ -12,11 +12,11 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "host/telemetry/message_mapping.hpp"
 #include "host/telemetry/telemetry_publisher.hpp"
@@ -94,23 +94,15 @@ void report(const char* what, std::vector<double>& samples_us) {
 
 int main(int argc, char** argv) {
   ParticipantParameters dds;
-  dds.domain_id = 120;
+  dds.domain_id = 125;
   bool subscriber = false;
   double seconds_at_20hz = 5.0;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--subscriber") == 0) {
-      subscriber = true;
-    } else if (std::strcmp(argv[i], "--dds-config") == 0 && i + 1 < argc) {
-      dds.config_file = argv[++i];
-    } else if (std::strcmp(argv[i], "--domain-id") == 0 && i + 1 < argc) {
-      dds.domain_id = static_cast<std::uint32_t>(std::atoi(argv[++i]));
-    } else if (std::strcmp(argv[i], "--seconds-at-20hz") == 0 && i + 1 < argc) {
-      seconds_at_20hz = std::atof(argv[++i]);
-    } else {
-      std::fprintf(stderr, "usage: %s --dds-config FILE [--domain-id N] [--seconds-at-20hz S] [--subscriber]\n", argv[0]);
-      return 2;
-    }
-  }
+  CLI::App app{"the telemetry publisher's cost on the control thread and its latency to a subscriber"};
+  app.add_option("--dds-config", dds.config_file, "Cyclone DDS config file")->required()->check(CLI::ExistingFile);
+  app.add_option("--domain-id", dds.domain_id, "DDS domain id")->check(CLI::Range(0, 230));
+  app.add_option("--seconds-at-20hz", seconds_at_20hz, "length of the 20 Hz part, s")->check(CLI::Range(0.1, 3600.0));
+  app.add_flag("--subscriber", subscriber, "be the subscriber process (the bench starts it)");
+  CLI11_PARSE(app, argc, argv);
   if (subscriber) return subscribe(dds);
 
   leash::test::ChildProcess child({argv[0], "--subscriber", "--dds-config", dds.config_file, "--domain-id",

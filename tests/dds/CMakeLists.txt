@@ -36,7 +36,10 @@ leash_add_python_dds_test(test_record_then_plot 300
 # processes (leash_telemetry teach, and remote_joy_sender for scripted commands with or without credentials).
 # Every test makes fresh credentials into the build folder with host/telemetry/security/make-credentials.sh.
 add_executable(remote_joy_sender remote_joy_sender.cpp)
-target_link_libraries(remote_joy_sender PRIVATE leash_telemetry leash_warnings)
+find_package(CLI11 REQUIRED)
+target_link_libraries(remote_joy_sender PRIVATE leash_telemetry CLI11::CLI11 leash_warnings)
+# The CLI11 false positive of hal/can/CMakeLists.txt (GCC 12 at -O2).
+set_source_files_properties(remote_joy_sender.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 leash_add_test(test_remote_teaching LABEL dds SOURCES test_remote_teaching.cpp
   LIBRARIES leash_telemetry nlohmann_json::nlohmann_json)
 add_dependencies(test_remote_teaching leash_telemetry_tool remote_joy_sender)

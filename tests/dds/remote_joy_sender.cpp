@@ -17,6 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "hal/linux/realtime_clock.hpp"
 #include "host/telemetry/remote_joy_writer.hpp"
 
@@ -53,21 +55,19 @@ int main(int argc, char** argv) {
   std::string identity = "teacher";
   double wait_match_s = 0.0;
   double period_s = 0.05;
+  std::vector<std::string> sends;
+  CLI::App app{"a test's remote-teaching sender: scripted Joy commands on rt/leash/remote_joy"};
+  app.add_option("--domain-id", participant.domain_id, "DDS domain id")->check(CLI::Range(0, 230));
+  app.add_option("--dds-config", participant.config_file, "Cyclone DDS config file");
+  app.add_option("--credentials", credentials, "DDS Security credentials folder (none: plain DDS)");
+  app.add_option("--identity", identity, "the identity in the credentials folder");
+  app.add_option("--wait-match", wait_match_s, "wait this long for a matched reader, s");
+  app.add_option("--period", period_s, "between commands, s");
+  app.add_option("--send", sends, "AXES@AGE_S*COUNT, in order")->type_name("PHASE");
+  CLI11_PARSE(app, argc, argv);
   try {
     std::vector<Phase> phases;
-    for (int i = 1; i + 1 < argc; i += 2) {
-      const std::string option = argv[i];
-      const std::string value = argv[i + 1];
-      if (option == "--domain-id") participant.domain_id = static_cast<std::uint32_t>(std::stoul(value));
-      else if (option == "--dds-config") participant.config_file = value;
-      else if (option == "--credentials") credentials = value;
-      else if (option == "--identity") identity = value;
-      else if (option == "--wait-match") wait_match_s = std::stod(value);
-      else if (option == "--period") period_s = std::stod(value);
-      else if (option == "--send") phases.push_back(parse_phase(value));
-      else throw std::runtime_error("unknown option " + option);
-    }
-    if (argc % 2 == 0) throw std::runtime_error("every option takes a value");
+    for (const std::string& send : sends) phases.push_back(parse_phase(send));
     if (!credentials.empty()) participant.security = leash::telemetry::credentials_in(credentials, identity);
     leash::telemetry::RemoteJoyWriter writer(participant, "leash_test_sender");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_match_s);

@@ -57,7 +57,10 @@ leash_add_fuzzer(fuzz_network_file SEEDS network MAX_LEN 8192 SOURCES fuzz_netwo
 
 add_executable(write_fuzz_seeds write_fuzz_seeds.cpp)
 target_include_directories(write_fuzz_seeds PRIVATE ${LEASH_SOURCE_ROOT})
-target_link_libraries(write_fuzz_seeds PRIVATE leash_warnings leash_can_codec leash_firmware)
+find_package(CLI11 REQUIRED)
+target_link_libraries(write_fuzz_seeds PRIVATE leash_warnings leash_can_codec leash_firmware CLI11::CLI11)
+# The CLI11 false positive of hal/can/CMakeLists.txt (GCC 12 at -O2).
+set_source_files_properties(write_fuzz_seeds.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 add_dependencies(leash_fuzzers write_fuzz_seeds)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.txt CONTENT "${leash_fuzz_manifest}")

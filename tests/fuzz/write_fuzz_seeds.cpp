@@ -13,6 +13,8 @@
 #include <string>
 #include <tuple>
 
+#include <CLI/CLI.hpp>
+
 #include "hal/can/codec/node_ids.hpp"
 #include "tests/fuzz/fuzz_frame_input.hpp"
 #include "tests/fuzz/network_file_reference.hpp"
@@ -71,11 +73,11 @@ bool write_network_seeds(const fs::path& folder) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: write_fuzz_seeds <folder>\n");
-    return 2;
-  }
-  const fs::path root = argv[1];
+  std::string folder;
+  CLI::App app{"writes the fuzzers' seed corpora: every CAN message and reference network files"};
+  app.add_option("folder", folder, "where the can/ and network/ corpora go")->required();
+  CLI11_PARSE(app, argc, argv);
+  const fs::path root = folder;
   for (const char* corpus : {"can", "network"}) {
     std::error_code error;
     fs::create_directories(root / corpus, error);

@@ -5,12 +5,11 @@
 //
 //   bench_camera_renderer [--renders N]
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "firmware/common/angles.hpp"
 #include "firmware/io/gray_image.hpp"
@@ -63,14 +62,9 @@ void run(const char* what, sim::CameraRenderer& renderer, int renders) {
 
 int main(int argc, char** argv) {
   int renders = 5000;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--renders") == 0 && i + 1 < argc) {
-      renders = std::max(10, std::atoi(argv[++i]));
-    } else {
-      std::fprintf(stderr, "usage: %s [--renders N]\n", argv[0]);
-      return 2;
-    }
-  }
+  CLI::App app{"the camera renderer's cost per 160 x 120 image"};
+  app.add_option("--renders", renders, "images per measurement")->check(CLI::Range(10, 1000000));
+  CLI11_PARSE(app, argc, argv);
   const test::PosterFile poster;
   const sim::BulletScene scene(test::fig4_like_room(poster));
   sim::CameraRenderer clean(scene, test::noiseless());

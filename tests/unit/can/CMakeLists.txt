@@ -7,7 +7,10 @@ leash_add_test(test_can_codec LABEL unit
 # The C++ half of the cantools cross-checks: JSON signal values in, frames out, and back.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(can_codec_frames can_codec_frames.cpp)
-target_link_libraries(can_codec_frames PRIVATE leash_can_codec leash_warnings nlohmann_json::nlohmann_json)
+find_package(CLI11 REQUIRED)
+target_link_libraries(can_codec_frames PRIVATE leash_can_codec leash_warnings nlohmann_json::nlohmann_json CLI11::CLI11)
+# The CLI11 false positive of hal/can/CMakeLists.txt (GCC 12 at -O2).
+set_source_files_properties(can_codec_frames.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 target_include_directories(can_codec_frames PRIVATE ${LEASH_SOURCE_ROOT})
 
 set(can_crosscheck_environment

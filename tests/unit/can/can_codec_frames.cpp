@@ -23,6 +23,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <CLI/CLI.hpp>
+
 #include "tests/support/can_messages.hpp"
 
 namespace {
@@ -267,11 +269,12 @@ can::CanFrame frame_of(const json& request) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string command = argc == 2 ? argv[1] : "";
-  if (command != "layout" && command != "encode" && command != "decode") {
-    std::fprintf(stderr, "usage: %s layout | encode | decode (JSON lines on stdin)\n", argv[0]);
-    return 2;
-  }
+  std::string command;
+  CLI::App app{"leash's CAN codec for the cantools cross-check: layout, or encode / decode JSON lines on stdin"};
+  app.add_option("command", command, "layout | encode | decode")
+      ->required()
+      ->check(CLI::IsMember({"layout", "encode", "decode"}));
+  CLI11_PARSE(app, argc, argv);
   try {
     const std::map<std::uint32_t, Entry> entries = all_entries();
     if (command == "layout") {

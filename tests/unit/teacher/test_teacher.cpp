@@ -194,6 +194,24 @@ TEST_CASE("the teacher leads the robot around a block in the way, but not around
   CHECK_THAT(detour.heading_rad({-0.5F, 0.0F, 0.0F}, 0.0F, "P"), WithinAbs(0.0, 1e-6));
 }
 
+TEST_CASE("the teacher leads the robot around an occasional block only while it stands there and the sonar reads it") {
+  // The detour world's O: 0.5 x 0.3 m at (4.45, 2.7), its north face at y = 2.85; the robot drives south past it.
+  Block o{"O", {}, 4.45F, 2.7F, 0.5F, 0.3F};
+  o.presence = 0.5F;
+  BlockDetour detour({o}, {});
+  const float south_rad = 1.5F * kPi;
+  // The sonar, 0.12 m ahead, is 0.53 m from the face: beyond the 0.45 m the teacher waits for, straight on.
+  CHECK_THAT(detour.heading_rad({4.6F, 3.5F, south_rad}, south_rad, "B"), WithinAbs(south_rad, 1e-6));
+  // 0.38 m from it: led past it on the east, the side the robot is already on.
+  const float led_rad = detour.heading_rad({4.6F, 3.35F, south_rad}, south_rad, "B");
+  CHECK(wrap_to_pi(led_rad - south_rad) > 0.3F);
+  // The same where the robot faces away: the sonar is then 0.62 m from it, and the robot cannot tell it is there.
+  CHECK_THAT(detour.heading_rad({4.6F, 3.35F, 0.5F * kPi}, south_rad, "B"), WithinAbs(south_rad, 1e-6));
+  // Taken out of the room: straight on.
+  detour.set_present(0, false);
+  CHECK_THAT(detour.heading_rad({4.6F, 3.35F, south_rad}, south_rad, "B"), WithinAbs(south_rad, 1e-6));
+}
+
 TEST_CASE("pick-and-place: a robot heading straight for the leg's goal is heading right, off the route or not") {
   WorldDescription world = pick_and_place_world();
   world.routes = {{"P", "A", {{1.3F, 4.2F}}}};
