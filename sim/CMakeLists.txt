@@ -29,13 +29,13 @@ target_link_libraries(leash_sim_physics PUBLIC PkgConfig::BULLET leash_sim_world
 
 # Every hal/ device but the camera, implemented on the physics (sim/devices/).
 add_library(leash_sim_devices STATIC
-  devices/gaussian_noise.cpp devices/sim_wheel_motors.cpp devices/sim_compass.cpp devices/sim_ultrasonic.cpp
+  devices/sim_wheel_motors.cpp devices/sim_compass.cpp devices/sim_ultrasonic.cpp
   devices/sim_pan_servo.cpp devices/sim_gripper.cpp)
 target_include_directories(leash_sim_devices PUBLIC ${LEASH_SOURCE_ROOT})
 target_link_libraries(leash_sim_devices PUBLIC leash_sim_physics leash_hal PRIVATE leash_warnings)
 
 # The camera: the ray-cast renderer (render/) and the hal::Camera on it (devices/sim_camera), which needs the
-# renderer and nothing of the other devices; its noise table is drawn with devices/gaussian_noise.
+# renderer and nothing of the other devices; its noise table is drawn with world/gaussian_noise.hpp.
 add_library(leash_sim_render STATIC render/camera_renderer.cpp render/mipmapped_texture.cpp render/wall_coordinates.cpp render/pixel_noise.cpp
   devices/sim_camera.cpp)
 target_include_directories(leash_sim_render PUBLIC ${LEASH_SOURCE_ROOT})

@@ -8,7 +8,7 @@
 #include "firmware/io/sample.hpp"
 #include "hal/clock.hpp"
 #include "hal/compass.hpp"
-#include "sim/devices/gaussian_noise.hpp"
+#include "sim/world/gaussian_noise.hpp"
 #include "sim/physics/robot_body.hpp"
 
 namespace leash::sim {

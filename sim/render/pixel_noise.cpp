@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/devices/gaussian_noise.hpp"
+#include "sim/world/gaussian_noise.hpp"
 
 namespace leash::sim {
 

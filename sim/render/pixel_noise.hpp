@@ -1,7 +1,7 @@
 #pragma once
 // The camera's per-pixel Gaussian noise, cheap enough for every pixel of every frame.
 //
-// Box-Muller (sim/devices/gaussian_noise.hpp) costs a logarithm, a square root and a sine per two pixels: run on
+// Box-Muller (sim/world/gaussian_noise.hpp) costs a logarithm, a square root and a sine per two pixels: run on
 // every pixel it took half the render time. So it runs kTableSize times, once, at construction, and each pixel
 // draws one of those values with 12 bits of a SplitMix64 output (five draws per output, one table lookup each).
 // Draws are independent from pixel to pixel and image to image; the table is shifted and scaled so that the

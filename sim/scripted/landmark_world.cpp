@@ -4,15 +4,15 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <random>
 
 #include "firmware/common/angles.hpp"
+#include "sim/world/gaussian_noise.hpp"
+#include "sim/world/splitmix64.hpp"
 
 namespace leash::sim {
 
 LandmarkWorld::LandmarkWorld(const LandmarkWorldParameters& parameters) : parameters_(parameters) {
-  std::mt19937_64 random(parameters.seed);
-  std::uniform_real_distribution<float> unit(0.0F, 1.0F);
+  SplitMix64 random(parameters.seed);
   const float w = parameters.room_width_m;
   const float d = parameters.room_depth_m;
   const int n = parameters.landmarks_per_wall;
@@ -26,7 +26,7 @@ LandmarkWorld::LandmarkWorld(const LandmarkWorldParameters& parameters) : parame
         case 2: landmark.x_m = (1.0F - along) * w; landmark.y_m = d; break;
         default: landmark.x_m = 0.0F; landmark.y_m = (1.0F - along) * d; break;
       }
-      for (float& value : landmark.signature.values) value = unit(random);
+      for (float& value : landmark.signature.values) value = static_cast<float>(random.uniform(0.0, 1.0));
       landmarks_.push_back(landmark);
     }
   }
@@ -46,15 +46,16 @@ void LandmarkWorld::order_by_distance(const Pose2D& pose) const {
 
 Landmark LandmarkWorld::rendered(const Pose2D& pose, std::size_t index, std::uint64_t noise_seed) const {
   const WorldLandmark& source = landmarks_[index];
-  // The world's seed, the call's and the landmark's index each change the noise.
-  std::seed_seq seeds{parameters_.seed, noise_seed, static_cast<std::uint64_t>(index)};
-  std::mt19937_64 random(seeds);
-  std::normal_distribution<float> noise(0.0F, parameters_.azimuth_noise_rad);
+  // The world's seed, the call's and the landmark's index each change the noise: each is spread over all 64 bits
+  // (odd multipliers of SplitMix64's own kind) before they are mixed into one stream's seed.
+  SplitMix64 mixer(parameters_.seed ^ (noise_seed * 0x9E3779B97F4A7C15ULL) ^
+                   (static_cast<std::uint64_t>(index) * 0xC2B2AE3D27D4EB4FULL));
+  GaussianNoise noise(mixer.next());
   const float dx = source.x_m - pose.x_m;
   const float dy = source.y_m - pose.y_m;
   Landmark landmark;
   landmark.view = source.signature;
-  landmark.azimuth_rad = wrap_to_two_pi(std::atan2(dy, dx) + noise(random));
+  landmark.azimuth_rad = wrap_to_two_pi(std::atan2(dy, dx) + parameters_.azimuth_noise_rad * static_cast<float>(noise.next()));
   landmark.saliency = 1.0F / std::max(std::sqrt(dx * dx + dy * dy), 0.01F);
   return landmark;
 }

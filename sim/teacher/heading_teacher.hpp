@@ -25,8 +25,7 @@ struct TeacherVariability {
   DrawRange reaction_time_s{0.5F, 2.0F};     ///< each correction waits this long, drawn in the range
   DrawRange correct_above_rad{0.4F, 0.9F};   ///< each correction starts beyond this error (23-52 degrees)
   /// Standard deviation of the tremor added to the turn axis while correcting, which stays within [-1, 1]. Uniform,
-  /// within +-sqrt(3) times it (+-0.087 at 0.05): a hand's tremor is bounded, and GaussianNoise lives with the
-  /// devices, on Bullet, which this teacher's library (shared with the platform without physics) does not link.
+  /// within +-sqrt(3) times it (+-0.087 at 0.05): a hand's tremor is bounded, as a normal law is not.
   float joystick_noise = 0.05F;
   /// The run's seed (leash_sil --seed). The teacher draws from it XOR constants of its own, streams apart from the
   /// devices' noise (seeded from SplitMix64(seed)'s outputs, sim_robot.cpp).
