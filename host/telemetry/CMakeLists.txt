@@ -17,7 +17,7 @@ target_include_directories(leash_telemetry_messages SYSTEM PUBLIC ${CMAKE_CURREN
 add_library(leash_telemetry STATIC dds_topics.cpp dds_participant.cpp dds_security.cpp message_mapping.cpp
   telemetry_publisher.cpp controller_adapter.cpp remote_command.cpp remote_joystick.cpp remote_joy_writer.cpp)
 target_link_libraries(leash_telemetry PUBLIC leash_telemetry_messages leash_hal leash_firmware Threads::Threads
-  PRIVATE leash_warnings)
+  PRIVATE leash_host_memory_file leash_warnings)
 # DDS Security's plugins, loaded by Cyclone at run time from these paths (docs/telemetry.md, "Remote teaching").
 target_compile_definitions(leash_telemetry PRIVATE
   LEASH_DDS_SECURITY_AUTH_LIBRARY="$<TARGET_FILE:CycloneDDS::dds_security_auth>"

@@ -1,8 +1,8 @@
 #include "host/telemetry/dds_participant.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include "host/memory_file/read_file.hpp"
 
 namespace leash::telemetry {
 
@@ -12,12 +12,13 @@ std::string dds_error(const char* what, dds_return_t code) {
 
 namespace {
 
+/// A Cyclone config is a few kilobytes; anything past this is not one.
+constexpr std::size_t kMaxConfigBytes = 1U << 20U;
+
 std::string read_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read the Cyclone DDS config " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  const FileBytes file = read_file(path, kMaxConfigBytes);
+  if (!file.status.ok()) throw std::runtime_error("cannot read the Cyclone DDS config: " + file.status.message);
+  return as_text(file);
 }
 
 }  // namespace

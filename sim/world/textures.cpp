@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "sim/world/file_bytes.hpp"
+#include "host/memory_file/read_file.hpp"
 #include "sim/world/splitmix64.hpp"
 
 namespace leash::sim {
@@ -166,9 +166,11 @@ GrayTexture generate_picture(std::uint64_t seed, int width_px, int height_px) {
 }
 
 GrayTexture load_pgm(const std::string& path) {
-  const std::optional<std::string> contents = read_file_bytes(path);
-  if (!contents) fail(path, "cannot read the image file");
-  const std::string& bytes = *contents;
+  // The largest image accepted, with room for its header.
+  constexpr std::size_t kMaxPgmBytes = static_cast<std::size_t>(kMaximumPgmSidePx) * kMaximumPgmSidePx + 4096;
+  const FileBytes file = read_file(path, kMaxPgmBytes);
+  if (!file.status.ok()) fail(path, "cannot read the image file (" + file.status.message + ")");
+  const std::string bytes = as_text(file);
   if (bytes.size() < 2 || bytes[0] != 'P') fail(path, "not a PGM file (no P5 magic number)");
   if (bytes[1] != '5') fail(path, std::string("PGM magic P") + bytes[1] + ": only binary PGM (P5) is read");
   std::size_t position = 2;

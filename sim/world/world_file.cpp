@@ -11,7 +11,7 @@
 
 #include "host/config/yaml_fields.hpp"
 #include "sim/world/block_footprint.hpp"
-#include "sim/world/file_bytes.hpp"
+#include "host/memory_file/read_file.hpp"
 #include "sim/world/textures.hpp"
 
 namespace leash::sim {
@@ -33,6 +33,8 @@ using config::read_unsigned;
 using config::reject;
 
 constexpr std::int64_t kFormatVersion = 1;
+/// fig4.yaml is 4 kB; a generated world of 20 pictures is under 10 kB. A file of a megabyte is not a world file.
+constexpr std::size_t kMaxWorldFileBytes = 1U << 20U;
 /// Larger rooms are not wrong in principle, but a 6 m room typed as 600 is far likelier than a 600 m hall.
 constexpr float kLargestLengthM = 100.0F;
 /// Beyond a full turn either way, a heading is more likely radians or a typo than a deliberate angle.
@@ -345,9 +347,9 @@ WorldLoad parse_world(const std::string& yaml_text, const std::string& source_na
 }
 
 WorldLoad load_world_file(const std::string& path) {
-  const std::optional<std::string> text = read_file_bytes(path);
-  if (!text) return failure(path, 0, "", "cannot read the world file");
-  return parse_world(*text, path, std::filesystem::path(path).parent_path().string());
+  const FileBytes file = read_file(path, kMaxWorldFileBytes);
+  if (!file.status.ok()) return failure(path, 0, "", "cannot read the world file (" + file.status.message + ")");
+  return parse_world(as_text(file), path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace leash::sim

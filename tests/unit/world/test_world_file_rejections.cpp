@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/world/file_bytes.hpp"
+#include "host/memory_file/read_file.hpp"
 #include "sim/world/world_file.hpp"
 #include "tests/unit/memory/temporary_directory.hpp"
 #include "tests/unit/world/world_test_support.hpp"
@@ -211,9 +211,9 @@ TEST_CASE("a teaching route must join two blocks of the world through free floor
 }
 
 TEST_CASE("broken YAML gives an error with a line, not a crash") {
-  const std::optional<std::string> file = read_file_bytes(std::string(LEASH_WORLDS_DIR) + "/fig4.yaml");
-  REQUIRE(file.has_value());
-  const std::string& fig4 = *file;
+  const leash::FileBytes file = leash::read_file(std::string(LEASH_WORLDS_DIR) + "/fig4.yaml", 1U << 20U);
+  REQUIRE(file.status.ok());
+  const std::string fig4 = leash::as_text(file);
   // Cut inside a flow mapping on a picture line: an unterminated "{".
   const std::size_t cut = fig4.find("seed: 202");
   REQUIRE(cut != std::string::npos);

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "sim/world/block_footprint.hpp"
-#include "sim/world/file_bytes.hpp"
+#include "host/memory_file/read_file.hpp"
 #include "sim/world/world_file.hpp"
 #include "sim/world/world_generator.hpp"
 #include "sim/world/world_writer.hpp"
@@ -313,7 +313,7 @@ TEST_CASE("a world with an occasional obstacle is written with its presence and 
   const leash::test::TemporaryDirectory folder;
   const std::string path = (folder / "occasional.yaml").string();
   REQUIRE_FALSE(write_world_file(path, world, "# an occasional obstacle\n"));
-  CHECK_THAT(read_file_bytes(path).value_or(""), Contains("presence: 0.25}"));
+  CHECK_THAT(leash::as_text(leash::read_file(path, 1U << 20U)), Contains("presence: 0.25}"));
   const WorldLoad load = load_world_file(path);
   INFO(load.describe());
   REQUIRE(load.ok());
@@ -332,7 +332,7 @@ TEST_CASE("a seed always writes the same bytes, and different seeds different wo
   const leash::test::TemporaryDirectory folder;
   const std::string path = (folder / "world-42.yaml").string();
   REQUIRE_FALSE(write_world_file(path, first.world(), generated_world_comment(42)));
-  CHECK(read_file_bytes(path) == text);
+  CHECK(leash::as_text(leash::read_file(path, 1U << 20U)) == text);
 
   std::set<std::string> texts;
   for (const WorldDescription& world : generated_worlds()) texts.insert(world_file_text(world));
