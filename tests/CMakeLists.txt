@@ -16,6 +16,11 @@ function(leash_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
+# The tests the tsan and asan presets build and run (docs/testing.md): the threads that share memory without a
+# lock (SpscQueue, LatestValue), the loop watchdog's thread, and the DDS publisher's thread against a subscriber
+# process. The presets' test filter names the same executables.
+add_custom_target(leash_sanitized_tests)
+
 # The PyPI packages of the tests (cantools; pinned in scripts/requirements-python.txt) live in the venv
 # scripts/setup.sh makes under build/.
 set(LEASH_CAN_PYTHON "${LEASH_SOURCE_ROOT}/build/venv/bin/python" CACHE FILEPATH "Python with cantools")
@@ -74,6 +79,7 @@ add_subdirectory(bench)
 add_subdirectory(dds)
 add_subdirectory(vcan)
 add_subdirectory(package)
+add_dependencies(leash_sanitized_tests test_telemetry test_loop_watchdog test_dds_telemetry leash_telemetry_tool)
 # The arm64 build is made from the native build's tests; in build/arm64 itself it would build itself again.
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(cross)
@@ -85,3 +91,13 @@ leash_add_vcan_boot()
 # build from scratch (about 30 s on 2 cores). docs/can/fuzzing.md.
 add_test(NAME fuzz COMMAND ${LEASH_SOURCE_ROOT}/tests/fuzz/run_fuzz.sh 5)
 set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT 400)
+
+# The threaded tests (leash_sanitized_tests above) under ThreadSanitizer and under AddressSanitizer with UBSan, each
+# in a build of its own (build/tsan, build/asan; about 2 and 3 minutes from scratch on 2 cores, then seconds).
+# Not from inside those builds, which would start themselves again.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  foreach(sanitizer tsan asan)
+    add_test(NAME ${sanitizer} COMMAND ${LEASH_SOURCE_ROOT}/tests/sanitizers/run_sanitized.sh ${sanitizer})
+    set_tests_properties(${sanitizer} PROPERTIES LABELS sanitize TIMEOUT 1500)
+  endforeach()
+endif()
