@@ -7,14 +7,17 @@
 //   const auto compass = io_node::decode<io_node::Compass>(ids.io_node, received);
 //   if (compass.ok()) use(compass.message.heading_rad, compass.message.status);
 //
-// Every function is noexcept, allocates nothing and accepts any frame.
+// Every function is noexcept, allocates nothing and accepts any frame. Each message lists its signals once, in
+// fields(), for both directions.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "hal/can/codec/can_frame.hpp"
 #include "hal/can/codec/codec_result.hpp"
 #include "hal/can/codec/io_node_layouts.hpp"
+#include "hal/can/codec/message_codec.hpp"
 
 namespace leash::hal::can::io_node {
 
@@ -51,6 +54,14 @@ struct Heartbeat {
   std::uint8_t protocol_version = kProtocolVersion;
   std::uint8_t counter = 0;
 
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.integer(signals::kUptime, uptime_ms);
+    fields.integer(signals::kNodeState, node_state);
+    fields.integer(signals::kProtocolVersion, protocol_version);
+    fields.integer(signals::kCounter, counter);
+  }
+
   bool operator==(const Heartbeat&) const = default;
 };
 
@@ -62,6 +73,13 @@ struct PanCommand {
   float speed_limit_radps = 0.0F;  ///< [0.001, 20]: it must be positive
   std::uint8_t counter = 0;
 
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.scaled(signals::kTargetAngle, target_angle_rad);
+    fields.scaled(signals::kSpeedLimit, speed_limit_radps);
+    fields.integer(signals::kCounter, counter);
+  }
+
   bool operator==(const PanCommand&) const = default;
 };
 
@@ -72,6 +90,13 @@ struct GripperCommand {
   GripperMotion motion = GripperMotion::open;
   float target_width_m = 0.0F;  ///< [0, 0.25]; closing stops earlier on an object
   std::uint8_t counter = 0;
+
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.integer(signals::kMotion, motion);
+    fields.scaled(signals::kTargetWidth, target_width_m);
+    fields.integer(signals::kCounter, counter);
+  }
 
   bool operator==(const GripperCommand&) const = default;
 };
@@ -85,8 +110,20 @@ struct PanStatus {
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
 
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.scaled(signals::kAngle, angle_rad);
+    fields.flag(signals::kMoving, moving);
+    fields.integer(signals::kStatus, status);
+    fields.integer(signals::kCounter, counter);
+  }
+
   bool operator==(const PanStatus&) const = default;
 };
+
+/// `heading_rad`, or 0 for a heading within half a step below 2 pi: the same direction, which the signal's range
+/// (2 pi itself is outside it) can carry.
+float heading_on_the_wire_rad(float heading_rad) noexcept;
 
 /// Node -> leash, every 20 ms.
 struct Compass {
@@ -97,6 +134,14 @@ struct Compass {
   float heading_rad = 0.0F;
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
+
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    if constexpr (Fields::kWriting) heading_rad = heading_on_the_wire_rad(heading_rad);  // encode's own copy
+    fields.scaled(signals::kHeading, heading_rad);
+    fields.integer(signals::kStatus, status);
+    fields.integer(signals::kCounter, counter);
+  }
 
   bool operator==(const Compass&) const = default;
 };
@@ -109,6 +154,13 @@ struct Ultrasonic {
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
 
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.scaled(signals::kRange, range_m);
+    fields.integer(signals::kStatus, status);
+    fields.integer(signals::kCounter, counter);
+  }
+
   bool operator==(const Ultrasonic&) const = default;
 };
 
@@ -120,6 +172,14 @@ struct GripperStatus {
   GripperWidthState width_state = GripperWidthState::none;
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
+
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.scaled(signals::kWidth, width_m);
+    fields.integer(signals::kWidthState, width_state);
+    fields.integer(signals::kStatus, status);
+    fields.integer(signals::kCounter, counter);
+  }
 
   bool operator==(const GripperStatus&) const = default;
 };
@@ -136,40 +196,22 @@ struct Joystick {
   DeviceStatus status = DeviceStatus::no_data;
   std::uint8_t counter = 0;
 
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    for (std::size_t i = 0; i < signals::kJoystickAxes.size(); ++i) fields.scaled(signals::kJoystickAxes[i], axes[i]);
+    fields.integer(signals::kButtons, buttons);
+    fields.integer(signals::kStatus, status);
+    fields.flag(signals::kConnected, connected);
+    fields.integer(signals::kCounter, counter);
+  }
+
   bool operator==(const Joystick&) const = default;
 };
 
-/// The frame of `message` for the IO node with `node_id`. Errors: invalid_node_id, not_finite (NaN or infinity),
-/// out_of_range (a value outside its signal's range, or no enumerator of its type).
-Encoded encode(std::uint8_t node_id, const Heartbeat& message) noexcept;
-Encoded encode(std::uint8_t node_id, const PanCommand& message) noexcept;
-Encoded encode(std::uint8_t node_id, const GripperCommand& message) noexcept;
-Encoded encode(std::uint8_t node_id, const PanStatus& message) noexcept;
-Encoded encode(std::uint8_t node_id, const Compass& message) noexcept;
-Encoded encode(std::uint8_t node_id, const Ultrasonic& message) noexcept;
-Encoded encode(std::uint8_t node_id, const GripperStatus& message) noexcept;
-Encoded encode(std::uint8_t node_id, const Joystick& message) noexcept;
-
-/// `frame` read as `Message` of the IO node with `node_id`. Errors: invalid_node_id, wrong_id, wrong_length,
-/// out_of_range (a raw value outside its signal's range, or no enumerator of its type).
-template <typename Message>
-Decoded<Message> decode(std::uint8_t node_id, const CanFrame& frame) noexcept;
-
-template <>
-Decoded<Heartbeat> decode<Heartbeat>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<PanCommand> decode<PanCommand>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<GripperCommand> decode<GripperCommand>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<PanStatus> decode<PanStatus>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<Compass> decode<Compass>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<Ultrasonic> decode<Ultrasonic>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<GripperStatus> decode<GripperStatus>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<Joystick> decode<Joystick>(std::uint8_t node_id, const CanFrame& frame) noexcept;
+// encode(node_id, message) and decode<Message>(node_id, frame), the same for every message (message_codec.hpp).
+// Errors: invalid_node_id, wrong_id and wrong_length (decode), not_finite (NaN or infinity), out_of_range (a value
+// outside its signal's range, or no enumerator of its type).
+using can::decode;
+using can::encode;
 
 }  // namespace leash::hal::can::io_node

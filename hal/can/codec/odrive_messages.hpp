@@ -6,12 +6,14 @@
 //   const auto estimates = odrive::decode<odrive::EncoderEstimates>(ids.left_axis, received);
 //   if (estimates.ok()) use(estimates.message.vel_estimate_revps);
 //
-// Every function is noexcept, allocates nothing and accepts any frame.
+// Every function is noexcept, allocates nothing and accepts any frame. Each message lists its signals once, in
+// fields(), for both directions.
 
 #include <cstdint>
 
 #include "hal/can/codec/can_frame.hpp"
 #include "hal/can/codec/codec_result.hpp"
+#include "hal/can/codec/message_codec.hpp"
 #include "hal/can/codec/odrive_layouts.hpp"
 
 namespace leash::hal::can::odrive {
@@ -65,12 +67,21 @@ struct Heartbeat {
   /// The state byte; may hold a value AxisState does not name.
   AxisState current_state() const noexcept { return static_cast<AxisState>(axis_state & 0xFFU); }
 
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.integer(signals::kAxisError, axis_error);
+    fields.integer(signals::kAxisState, axis_state);
+  }
+
   bool operator==(const Heartbeat&) const = default;
 };
 
 /// leash -> axis, on a safety stop: the axis disarms and reports ESTOP_REQUESTED until Clear_Errors.
 struct Estop {
   static constexpr const MessageLayout& kLayout = layouts::kEstop;
+
+  template <typename Fields>
+  void fields(Fields& /*no signals*/) noexcept {}
 
   bool operator==(const Estop&) const = default;
 };
@@ -80,6 +91,11 @@ struct SetAxisState {
   static constexpr const MessageLayout& kLayout = layouts::kSetAxisState;
 
   AxisState requested_state = AxisState::idle;
+
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.integer(signals::kAxisRequestedState, requested_state);
+  }
 
   bool operator==(const SetAxisState&) const = default;
 };
@@ -91,6 +107,12 @@ struct EncoderEstimates {
   float pos_estimate_rev = 0.0F;
   float vel_estimate_revps = 0.0F;
 
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.float32(signals::kPosEstimate, pos_estimate_rev);
+    fields.float32(signals::kVelEstimate, vel_estimate_revps);
+  }
+
   bool operator==(const EncoderEstimates&) const = default;
 };
 
@@ -100,6 +122,12 @@ struct SetControllerMode {
 
   ControlMode control_mode = ControlMode::velocity_control;
   InputMode input_mode = InputMode::passthrough;
+
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.integer(signals::kControlMode, control_mode);
+    fields.integer(signals::kInputMode, input_mode);
+  }
 
   bool operator==(const SetControllerMode&) const = default;
 };
@@ -111,6 +139,12 @@ struct SetInputVel {
   float input_vel_revps = 0.0F;
   float input_torque_ff_nm = 0.0F;
 
+  template <typename Fields>
+  void fields(Fields& fields) noexcept {
+    fields.float32(signals::kInputVel, input_vel_revps);
+    fields.float32(signals::kInputTorqueFf, input_torque_ff_nm);
+  }
+
   bool operator==(const SetInputVel&) const = default;
 };
 
@@ -118,37 +152,16 @@ struct SetInputVel {
 struct ClearErrors {
   static constexpr const MessageLayout& kLayout = layouts::kClearErrors;
 
+  template <typename Fields>
+  void fields(Fields& /*no signals*/) noexcept {}
+
   bool operator==(const ClearErrors&) const = default;
 };
 
-/// The frame of `message` for the axis with `node_id`. Errors: invalid_node_id, not_finite (a NaN or infinite float),
-/// out_of_range (an enumerator ODrive does not define).
-Encoded encode(std::uint8_t node_id, const Heartbeat& message) noexcept;
-Encoded encode(std::uint8_t node_id, const Estop& message) noexcept;
-Encoded encode(std::uint8_t node_id, const SetAxisState& message) noexcept;
-Encoded encode(std::uint8_t node_id, const EncoderEstimates& message) noexcept;
-Encoded encode(std::uint8_t node_id, const SetControllerMode& message) noexcept;
-Encoded encode(std::uint8_t node_id, const SetInputVel& message) noexcept;
-Encoded encode(std::uint8_t node_id, const ClearErrors& message) noexcept;
-
-/// `frame` read as `Message` of the axis with `node_id`. Errors: invalid_node_id, wrong_id, wrong_length,
-/// not_finite (a NaN or infinite float), out_of_range (an enumerator ODrive does not define).
-template <typename Message>
-Decoded<Message> decode(std::uint8_t node_id, const CanFrame& frame) noexcept;
-
-template <>
-Decoded<Heartbeat> decode<Heartbeat>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<Estop> decode<Estop>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<SetAxisState> decode<SetAxisState>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<EncoderEstimates> decode<EncoderEstimates>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<SetControllerMode> decode<SetControllerMode>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<SetInputVel> decode<SetInputVel>(std::uint8_t node_id, const CanFrame& frame) noexcept;
-template <>
-Decoded<ClearErrors> decode<ClearErrors>(std::uint8_t node_id, const CanFrame& frame) noexcept;
+// encode(node_id, message) and decode<Message>(node_id, frame), the same for every message (message_codec.hpp).
+// Errors: invalid_node_id, wrong_id and wrong_length (decode), not_finite (a NaN or infinite float), out_of_range
+// (an enumerator ODrive does not define).
+using can::decode;
+using can::encode;
 
 }  // namespace leash::hal::can::odrive
