@@ -1,11 +1,7 @@
 #pragma once
 // The range sensor on the IO node (Ultrasonic frame, 50 ms): hal::Ultrasonic on CAN.
 
-#include "firmware/io/sample.hpp"
-#include "hal/can/drivers/device_sample.hpp"
-#include "hal/can/drivers/io_node_link.hpp"
-#include "hal/can/transport/can_bus.hpp"
-#include "hal/clock.hpp"
+#include "hal/can/drivers/io_node_device.hpp"
 #include "hal/ultrasonic.hpp"
 
 namespace leash::hal::can {
@@ -17,21 +13,17 @@ struct CanUltrasonicParameters {
   float min_range_m = 0.02F;
 };
 
-class CanUltrasonic final : public Ultrasonic, public CanReceiver {
+struct UltrasonicJudge {
+  float min_range_m = 0.02F;
+  SampleStatus operator()(const io_node::Ultrasonic& message, float& range_m) const noexcept;
+};
+
+class CanUltrasonic final : public Ultrasonic, public IoNodeDevice<io_node::Ultrasonic, float, UltrasonicJudge> {
  public:
-  /// Subscribes to the node's Ultrasonic frame; bus and clock (the clock of the bus's poll()) must outlive it.
-  CanUltrasonic(CanBus& bus, const Clock& clock, const CanUltrasonicParameters& parameters = {});
+  CanUltrasonic(CanBus& bus, const Clock& clock, const CanUltrasonicParameters& parameters = {})
+      : IoNodeDevice(bus, clock, parameters.link, {parameters.min_range_m}) {}
 
-  Sample<float> read() noexcept override { return sample_.read(clock_.now_s(), bus_.bus_off()); }
-  CodecError receive(const CanFrame& frame, double now_s) noexcept override;
-
-  const DeviceSample<float>& device() const noexcept { return sample_; }
-
- private:
-  const CanBus& bus_;
-  const Clock& clock_;
-  CanUltrasonicParameters parameters_;
-  DeviceSample<float> sample_;
+  Sample<float> read() noexcept override { return latest(); }
 };
 
 }  // namespace leash::hal::can
