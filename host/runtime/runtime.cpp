@@ -123,6 +123,146 @@ void print_report(const LoopCounters& loop, const LoopTimer& timer, const Runtim
   std::fflush(stdout);
 }
 
+/// The control loop from activation to the stop request: one control step per period, its telemetry, and the
+/// autosaves. The objects it uses outlive it.
+class ControlLoop {
+ public:
+  ControlLoop(const RuntimeConfig& config, const Logger& log, hal::Clock& clock, RuntimeController& controller,
+              RobotDevices& devices, telemetry::TelemetryPublisher* publisher, NetworkSaver& saver)
+      : config_(config),
+        log_(log),
+        clock_(clock),
+        controller_(controller),
+        devices_(devices),
+        publisher_(publisher),
+        saver_(saver),
+        cycle_(config),
+        timer_(1.0 / config.control.rate_hz) {}
+
+  /// Runs until a stop signal, or for `duration_s` (0: no limit).
+  void run(double duration_s) {
+    char running[160];
+    std::snprintf(running, sizeof running, "running at %g Hz; autosave every %g s to ", config_.control.rate_hz,
+                  config_.memory.autosave_period_s);
+    log_.info(running + config_.memory.file);
+    LoopWatchdog watchdog([this] { devices_.emergency_stop(); },
+                          WatchdogParameters{.stall_after_s = config_.control.stall_after_s, .check_period_s = 0.02});
+    const double start_s = clock_.now_s();
+    last_step_s_ = start_s;
+    next_autosave_s_ = start_s + config_.memory.autosave_period_s;
+    timer_.start();
+    while (true) {
+      const SignalRequests requests = take_signal_requests();
+      if (requests.stop) break;
+      const double now_s = clock_.now_s();
+      if (duration_s > 0.0 && now_s - start_s >= duration_s) break;
+      note_requests(requests);
+      const CycleOutput step = control_step(now_s, requests.reset);
+      watchdog.kick();
+      if (publisher_ != nullptr) publish(step);
+      autosave(now_s);
+      // A signal cuts the sleep short; only a stop ends the wait early (it is seen at the top of the loop).
+      while (!timer_.wait_next() && !stop_requested()) {
+      }
+    }
+  }
+
+  const LoopCounters& counters() const { return counters_; }
+  const LoopTimer& timer() const { return timer_; }
+
+ private:
+  void note_requests(const SignalRequests& requests) {
+    save_pending_ = save_pending_ || requests.save;
+    if (requests.save) {
+      ++counters_.saves_requested;
+      log_.notice("memory: save requested (SIGUSR1)");
+    }
+    if (requests.reset) log_.notice("supervisor: reset requested (SIGUSR2)");
+  }
+
+  /// Read, step, apply and flush; counts the step and logs a change of the supervisor's state.
+  CycleOutput control_step(double now_s, bool reset_requested) {
+    devices_.poll(now_s);
+    const CycleOutput step = cycle_.run(controller_, devices_.io(),
+                                        CycleInput{.motor_error = devices_.motor_error(),
+                                                   .last_step_s = last_step_s_,
+                                                   .reset_requested = reset_requested});
+    devices_.poll(clock_.now_s());  // the commands go on the wire now, not at the next step
+    last_step_s_ = clock_.now_s();
+    counters_.total_step_s += last_step_s_ - now_s;
+    counters_.max_step_s = std::max(counters_.max_step_s, last_step_s_ - now_s);
+    ++counters_.steps;
+    ++counters_.supervisor_steps[static_cast<std::size_t>(step.supervisor.state)];
+    if (step.supervisor.state != supervisor_state_) {
+      log_transition(log_, supervisor_state_, step);
+      supervisor_state_ = step.supervisor.state;
+    }
+    if (controller_.navigator().state().interaction) ++counters_.taught_steps;
+    return step;
+  }
+
+  void publish(const CycleOutput& step) {
+    telemetry::fill_stream_sample(controller_.navigator(), step.snapshot, step.command, config_.controller.drive,
+                                   sample_);
+    const telemetry::StepEvents step_events = events_.detect(controller_.navigator().state());
+    for (std::size_t i = 0; i < step_events.count; ++i) publisher_->publish(step_events.events[i]);
+    if (!publisher_->publish(sample_)) ++counters_.telemetry_dropped;
+  }
+
+  void autosave(double now_s) {
+    if (now_s >= next_autosave_s_) {
+      save_pending_ = true;
+      next_autosave_s_ = now_s + config_.memory.autosave_period_s;
+    }
+    // A save still being written is not waited for: the request stays pending until the saver is free.
+    if (save_pending_ && saver_.request(controller_.navigator().network())) save_pending_ = false;
+  }
+
+  const RuntimeConfig& config_;
+  const Logger& log_;
+  hal::Clock& clock_;
+  RuntimeController& controller_;
+  RobotDevices& devices_;
+  telemetry::TelemetryPublisher* publisher_;
+  NetworkSaver& saver_;
+  ControlCycle cycle_;
+  LoopTimer timer_;
+  telemetry::StreamSample sample_;
+  telemetry::EventDetector events_;
+  LoopCounters counters_;
+  double last_step_s_ = 0.0;
+  double next_autosave_s_ = 0.0;
+  bool save_pending_ = false;
+  SupervisorState supervisor_state_ = SupervisorState::starting;
+};
+
+/// After the loop: motors first, then the last save and the report. The exit code says whether the memory was saved.
+int shut_down(const RuntimeConfig& config, const Logger& log, RuntimeController& controller, RobotDevices& devices,
+              NetworkSaver& saver, const ControlLoop& loop) {
+  // Zero velocity, then idle, on the wire before anything slower happens.
+  devices.stop_motors();
+  devices.flush(0.1);
+  log.notice("stopping: motors stopped (zero velocity, then idle)");
+  saver.wait_idle();
+  const FileStatus saved = save_memory(config.memory.file, controller.navigator().network());
+  if (saved.ok()) {
+    log.info("memory: saved " + config.memory.file + " (" +
+             std::to_string(controller.navigator().network().place_cells.size()) + " place cells)");
+  } else {
+    log.error("memory: save failed: " + saved.message);
+  }
+  print_report(loop.counters(), loop.timer(), controller, saver, devices);
+  return saved.ok() ? kExitOk : kExitSaveFailed;
+}
+
+/// Real-time scheduling and locked memory as the config asks; a shortfall is a warning, not a stop.
+void enter_realtime_as_configured(const ControlConfig& control, const Logger& log) {
+  const RealtimeOutcome realtime = enter_realtime(control.realtime_priority, control.lock_memory);
+  const bool as_asked =
+      (realtime.fifo || control.realtime_priority == 0) && (realtime.locked || !control.lock_memory);
+  log.log(as_asked ? LogLevel::info : LogLevel::warning, realtime.message);
+}
+
 }  // namespace
 
 int run_robot(const RuntimeConfig& config, const RunOptions& options, const Logger& log) {
@@ -133,7 +273,6 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, const Logg
   int exit_code = kExitOk;
   std::unique_ptr<RobotDevices> devices = bring_up(config, clock, *controller, log, exit_code);
   if (!devices) return exit_code;
-
   std::unique_ptr<telemetry::TelemetryPublisher> publisher;
   try {
     publisher = start_telemetry(config.telemetry, *devices, log);
@@ -142,93 +281,12 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, const Logg
     return kExitDevice;
   }
   NetworkSaver saver(config.memory.file);
-  const RealtimeOutcome realtime = enter_realtime(config.control.realtime_priority, config.control.lock_memory);
-  const bool realtime_as_asked = (realtime.fifo || config.control.realtime_priority == 0) &&
-                                 (realtime.locked || !config.control.lock_memory);
-  log.log(realtime_as_asked ? LogLevel::info : LogLevel::warning, realtime.message);
+  enter_realtime_as_configured(config.control, log);
 
   devices->activate();
-  LoopWatchdog watchdog([&devices] { devices->emergency_stop(); },
-                        WatchdogParameters{.stall_after_s = config.control.stall_after_s, .check_period_s = 0.02});
-  ControlCycle cycle(config);
-  telemetry::StreamSample sample;
-  telemetry::EventDetector events;
-  LoopCounters loop;
-  LoopTimer timer(1.0 / config.control.rate_hz);
-  char running[160];
-  std::snprintf(running, sizeof running, "running at %g Hz; autosave every %g s to ", config.control.rate_hz,
-                config.memory.autosave_period_s);
-  log.info(running + config.memory.file);
-
-  const double start_s = clock.now_s();
-  double last_step_s = start_s;
-  double next_autosave_s = start_s + config.memory.autosave_period_s;
-  bool save_pending = false;
-  SupervisorState supervisor_state = SupervisorState::starting;
-  timer.start();
-  while (true) {
-    const SignalRequests requests = take_signal_requests();
-    if (requests.stop) break;
-    const double now_s = clock.now_s();
-    if (options.duration_s > 0.0 && now_s - start_s >= options.duration_s) break;
-    save_pending = save_pending || requests.save;
-    if (requests.save) {
-      ++loop.saves_requested;
-      log.notice("memory: save requested (SIGUSR1)");
-    }
-    if (requests.reset) log.notice("supervisor: reset requested (SIGUSR2)");
-
-    devices->poll(now_s);
-    const CycleOutput step = cycle.run(*controller, devices->io(),
-                                       CycleInput{.motor_error = devices->motor_error(),
-                                                  .last_step_s = last_step_s,
-                                                  .reset_requested = requests.reset});
-    devices->poll(clock.now_s());  // the commands go on the wire now, not at the next step
-    watchdog.kick();
-    last_step_s = clock.now_s();
-    loop.total_step_s += last_step_s - now_s;
-    loop.max_step_s = std::max(loop.max_step_s, last_step_s - now_s);
-    ++loop.steps;
-    ++loop.supervisor_steps[static_cast<std::size_t>(step.supervisor.state)];
-    if (step.supervisor.state != supervisor_state) {
-      log_transition(log, supervisor_state, step);
-      supervisor_state = step.supervisor.state;
-    }
-    if (controller->navigator().state().interaction) ++loop.taught_steps;
-
-    if (publisher) {
-      telemetry::fill_stream_sample(controller->navigator(), step.snapshot, step.command, config.controller.drive,
-                                     sample);
-      const telemetry::StepEvents step_events = events.detect(controller->navigator().state());
-      for (std::size_t i = 0; i < step_events.count; ++i) publisher->publish(step_events.events[i]);
-      if (!publisher->publish(sample)) ++loop.telemetry_dropped;
-    }
-    if (now_s >= next_autosave_s) {
-      save_pending = true;
-      next_autosave_s = now_s + config.memory.autosave_period_s;
-    }
-    // A save still being written is not waited for: the request stays pending until the saver is free.
-    if (save_pending && saver.request(controller->navigator().network())) save_pending = false;
-
-    // A signal cuts the sleep short; only a stop ends the wait early (it is seen at the top of the loop).
-    while (!timer.wait_next() && !stop_requested()) {
-    }
-  }
-
-  // Motors first: zero velocity, then idle, on the wire before anything slower happens.
-  devices->stop_motors();
-  devices->flush(0.1);
-  log.notice("stopping: motors stopped (zero velocity, then idle)");
-  saver.wait_idle();
-  const FileStatus saved = save_memory(config.memory.file, controller->navigator().network());
-  if (saved.ok()) {
-    log.info("memory: saved " + config.memory.file + " (" +
-                 std::to_string(controller->navigator().network().place_cells.size()) + " place cells)");
-  } else {
-    log.error("memory: save failed: " + saved.message);
-  }
-  print_report(loop, timer, *controller, saver, *devices);
-  return saved.ok() ? kExitOk : kExitSaveFailed;
+  ControlLoop loop(config, log, clock, *controller, *devices, publisher.get(), saver);
+  loop.run(options.duration_s);
+  return shut_down(config, log, *controller, *devices, saver, loop);
 }
 
 int check_robot(const RuntimeConfig& config, const Logger& log) {
