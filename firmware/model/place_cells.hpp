@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -116,10 +117,39 @@ class PlaceCells {
   void recognise(const Panorama<Capacity>& panorama, const LandmarkMemory<Capacity>& landmarks) {
     for (std::size_t m = 0; m < panorama.size(); ++m) {
       current_neurons_[m] = azimuth_neuron(panorama[m].azimuth_rad);
-      for (std::size_t p = 0; p < landmarks.size(); ++p) {
-        recognition_[m][p] = landmarks.recognition(local_view_similarity(panorama[m].view, landmarks.prototype(p)));
+      view_ring_sums_[m] = ring_sums(panorama[m].view);
+    }
+    // sum|x - w| >= sum over rings of |sum of x's ring - sum of w's ring| (the triangle inequality, ring by ring),
+    // so a pair whose ring sums already differ by more than (1 - floor) x 256 cannot pass the recognition floor:
+    // its recognition is 0 without the 256-value comparison. The margin covers the rounding of both sums (under
+    // 1e-3 for 256 values in [0, 1]), so the recognitions are the same bit for bit as comparing every pair.
+    const float floor = landmarks.parameters().recognition_floor;
+    const float silent_above = (1.0F - floor) * static_cast<float>(LocalView::kSize) + kRoundingMargin;
+    // Prototype by prototype: each (1 KB) stays in the first-level cache while the panorama's views are compared.
+    for (std::size_t p = 0; p < landmarks.size(); ++p) {
+      const LocalView& prototype = landmarks.prototype(p);
+      const RingSums prototype_sums = ring_sums(prototype);
+      for (std::size_t m = 0; m < panorama.size(); ++m) {
+        float lower_bound = 0.0F;
+        for (std::size_t r = 0; r < prototype_sums.size(); ++r) {
+          lower_bound += std::fabs(view_ring_sums_[m][r] - prototype_sums[r]);
+        }
+        recognition_[p][m] = lower_bound > silent_above
+                                 ? 0.0F
+                                 : landmarks.recognition(local_view_similarity(panorama[m].view, prototype));
       }
     }
+  }
+
+  using RingSums = std::array<float, LocalView::kRings>;
+  static constexpr float kRoundingMargin = 0.01F;
+
+  static RingSums ring_sums(const LocalView& view) {
+    RingSums sums{};
+    for (std::size_t r = 0; r < sums.size(); ++r) {
+      for (std::size_t k = 0; k < LocalView::kSectors; ++k) sums[r] += view.values[r * LocalView::kSectors + k];
+    }
+    return sums;
   }
 
   float activity(const Cell& cell, const Panorama<Capacity>& panorama) const {
@@ -129,7 +159,7 @@ class PlaceCells {
       float best = 0.0F;
       for (std::size_t m = 0; m < panorama.size(); ++m) {
         const float response =
-            recognition_[m][stored.prototype] * tuning_.response(stored.azimuth_neuron, current_neurons_[m]);
+            recognition_[stored.prototype][m] * tuning_.response(stored.azimuth_neuron, current_neurons_[m]);
         if (response > best) best = response;
       }
       sum += best;
@@ -140,9 +170,10 @@ class PlaceCells {
   PlaceCellParameters parameters_;
   AzimuthTuning tuning_;
   BoundedVector<Cell, kCapacity> cells_;
-  /// recognition_[m][p]: soft recognition of prototype p by the current panorama's landmark m.
-  std::array<std::array<float, Capacity::landmark_prototypes>, Capacity::landmarks_per_panorama> recognition_{};
+  /// recognition_[p][m]: soft recognition of prototype p by the current panorama's landmark m.
+  std::array<std::array<float, Capacity::landmarks_per_panorama>, Capacity::landmark_prototypes> recognition_{};
   std::array<std::uint8_t, Capacity::landmarks_per_panorama> current_neurons_{};
+  std::array<RingSums, Capacity::landmarks_per_panorama> view_ring_sums_{};  ///< of the current panorama's views
 };
 
 }  // namespace leash

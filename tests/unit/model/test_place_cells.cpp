@@ -104,3 +104,48 @@ TEST_CASE("a full place-cell memory refuses a copy and is left unchanged") {
   CHECK(index == kNone);
   CHECK(network->place_cells.size() == recruited);
 }
+
+TEST_CASE("PC^R equals the brute-force comparison of every landmark with every prototype, bit for bit") {
+  // The place-cell update skips the 256-value comparison of a pair whose ring sums already rule out the
+  // recognition floor; the result must be what comparing every pair gives. Each learned view blended with an
+  // unrelated one (mean |x - y| about 1/3) is recognised above the floor up to a blend of about 0.6, and not beyond.
+  const test::NetworkRecipe recipe{.place_cells = kCells, .distinct_views = 64, .contexts = 0, .seed = 11};
+  Network<Capacity> network;
+  for (std::size_t c = 0; c < kCells; ++c) {
+    int index = kNone;
+    REQUIRE(network.place_cells.recruit(test::synthetic_panorama<Capacity>(c, recipe), network.landmarks, index) ==
+            PlaceRecruitment::recruited);
+  }
+  const AzimuthTuning tuning(PlaceCellParameters{}.azimuth_sigma_neurons);
+  Layer raw{};
+  int partial = 0;
+  for (std::size_t c = 0; c < kCells; ++c) {
+    for (const float blend : {0.0F, 0.2F, 0.4F, 0.55F, 0.7F, 0.9F}) {
+      Panorama<Capacity> panorama = test::synthetic_panorama<Capacity>(c, recipe);
+      for (std::size_t m = 0; m < panorama.size(); ++m) {
+        const LocalView unrelated = test::synthetic_view(static_cast<std::uint32_t>(7919U + 131U * c + m));
+        for (std::size_t k = 0; k < LocalView::kSize; ++k) {
+          panorama[m].view.values[k] = (1.0F - blend) * panorama[m].view.values[k] + blend * unrelated.values[k];
+        }
+      }
+      network.place_cells.compute(panorama, network.landmarks, raw);
+      for (std::size_t i = 0; i < kCells; ++i) {
+        float sum = 0.0F;
+        for (const auto& stored : network.place_cells.cell(i)) {
+          float best = 0.0F;
+          for (const Landmark& landmark : panorama) {
+            const float recognition = network.landmarks.recognition(
+                local_view_similarity(landmark.view, network.landmarks.prototype(stored.prototype)));
+            best = std::max(best, recognition * tuning.response(stored.azimuth_neuron,
+                                                                azimuth_neuron(landmark.azimuth_rad)));
+          }
+          sum += best;
+        }
+        const float expected = sum / static_cast<float>(network.place_cells.cell(i).size());
+        CHECK(raw[i] == expected);
+        partial += raw[i] > 0.0F && raw[i] < 0.9F ? 1 : 0;
+      }
+    }
+  }
+  CHECK(partial > 4);  // recognitions between the floor and 1, not only all or nothing
+}
