@@ -22,10 +22,15 @@ namespace {
 using namespace leash;
 using Clock = std::chrono::steady_clock;
 
-void report(const char* what, std::vector<double>& samples_us, double goal_us) {
+/// Which statistic a goal bounds: the typical step, or the worst one but 1 in 100 (what a control period must hold).
+enum class GoalOn { median, p99 };
+
+void report(const char* what, std::vector<double>& samples_us, double goal_us, GoalOn on) {
   const leash::test::Percentiles s = leash::test::percentiles(samples_us);
-  std::printf("%-46s n=%6zu  median %9.2f us  p99 %9.2f us  max %9.2f us  goal %7.0f us  median/goal %.3f\n", what,
-              samples_us.size(), s.median, s.p99, s.max, goal_us, s.median / goal_us);
+  const bool p99 = on == GoalOn::p99;
+  std::printf("%-46s n=%6zu  median %9.2f us  p99 %9.2f us  max %9.2f us  goal %s <= %.0f us  ratio %.3f\n", what,
+              samples_us.size(), s.median, s.p99, s.max, p99 ? "p99" : "median", goal_us,
+              (p99 ? s.p99 : s.median) / goal_us);
 }
 
 template <typename F>
@@ -87,8 +92,10 @@ int main(int argc, char** argv) {
       step_us.push_back(time_us([&] { navigator->step(input, nullptr); }));
     }
   }
-  report("control step, full capacity, no panorama", step_us, 50.0);
-  report("control step with a place-cell update", panorama_us, 5000.0);
+  report("control step, full capacity, no panorama", step_us, 50.0, GoalOn::median);
+  // The worst step but 1 in 100 within 2 ms on this machine: an onboard computer 3-5 times slower then still keeps
+  // to the 50 ms period.
+  report("control step with a place-cell update", panorama_us, 2000.0, GoalOn::p99);
   std::printf("  (place cells grew to %zu, contexts to %zu during the run)\n", network.place_cells.size(),
               network.contexts.size());
 
@@ -113,7 +120,7 @@ int main(int argc, char** argv) {
       }
     }));
   }
-  report("vision of one 6-image panorama", vision_us, 5000.0);
+  report("vision of one 6-image panorama", vision_us, 5000.0, GoalOn::median);
   std::printf("  (%zu landmarks in the panorama)\n", builder.landmarks().size());
   return 0;
 }
