@@ -38,8 +38,8 @@ struct PublisherParameters {
   double stats_period_s = 1.0;
   /// How often the publisher thread looks into the rings, s (at most this much latency is added).
   double poll_period_s = 0.002;
-  /// Remote teaching's counters for the stats (RemoteJoystick::counters, thread-safe; called on the publisher
-  /// thread); empty while remote teaching is off: zeros.
+  /// Remote teaching's counters for the stats (RemoteJoystick::counters): called on the publisher thread, and once
+  /// on the caller's by wait_for_subscribers(), so it must be thread-safe; empty while remote teaching is off: zeros.
   std::function<RemoteJoystickCounters()> remote_teaching_counters;
 };
 
