@@ -17,6 +17,7 @@
 using namespace leash::telemetry;
 using leash::test::ChildProcess;
 using leash::test::read_subscriber;
+using leash::test::read_until_ready;
 using leash::test::SubscriberOutput;
 
 namespace {
@@ -87,9 +88,7 @@ TEST_CASE("A subscriber in another process receives every stream and event with 
   SubscriberOutput output;
   {
     TelemetryPublisher publisher(parameters(kDomain));
-    std::string line;
-    REQUIRE(subscriber.read_line(line, kDiscoveryTimeout_s));
-    REQUIRE(line == "{\"ready\":true}");
+    REQUIRE(read_until_ready(subscriber, kDiscoveryTimeout_s, output));
     REQUIRE(publisher.wait_for_subscribers(kDiscoveryTimeout_s));
 
     REQUIRE(publisher.publish(event(EventKind::correction_started, 1)));
@@ -107,7 +106,7 @@ TEST_CASE("A subscriber in another process receives every stream and event with 
   }  // the publisher writes its final stats
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   subscriber.close_stdin();
-  output = read_subscriber(subscriber, 10.0);
+  read_subscriber(subscriber, 10.0, output);
   CHECK(subscriber.wait(10.0) == 0);
 
   const auto& models = output.of("rt/leash/model_state");

@@ -27,12 +27,14 @@
 #include "host/telemetry/telemetry_publisher.hpp"
 #include "tests/dds/loopback_capture.hpp"
 #include "tests/dds/remote_teaching_support.hpp"
+#include "tests/dds/subscriber_output.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/percentiles.hpp"
 
 using namespace leash;
 using namespace leash::telemetry;
 using leash::test::ChildProcess;
+using leash::test::read_until_ready;
 using leash::test::LoopbackCapture;
 using leash::test::kHandshakeTimeout_s;
 using leash::test::kProcessTimeout_s;
@@ -308,8 +310,7 @@ TEST_CASE("Telemetry and remote teaching run in one process on two domains and n
                      "--timeout", "30", "--until-stdin-closes"});
   ChildProcess teacher(sender(kTeachingDomain, credentials, kHandshakeTimeout_s, {"0.5,0,0,0@0*40"}));
   std::string line;
-  REQUIRE(echo.read_line(line, kHandshakeTimeout_s));
-  CHECK(line == "{\"ready\":true}");
+  REQUIRE(read_until_ready(echo, kHandshakeTimeout_s));
   CHECK(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return reads(s, 0.5F); }) >= 0.0);
   // The plain telemetry carries the counts of the secure joystick.
   std::uint64_t accepted_in_stats = 0;
@@ -364,8 +365,7 @@ TEST_CASE("The teaching commands are encrypted on the wire while plain telemetry
                        std::to_string(kTelemetryDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--ready",
                        "--timeout", "30", "--until-stdin-closes"});
     std::string line;
-    REQUIRE(echo.read_line(line, kHandshakeTimeout_s));
-    REQUIRE(line == "{\"ready\":true}");
+    REQUIRE(read_until_ready(echo, kHandshakeTimeout_s));
     StreamSample sample;
     sample.joystick_axes = {kMarker, 0.0F, 0.0F, 0.0F};
     REQUIRE(publisher.publish(sample));

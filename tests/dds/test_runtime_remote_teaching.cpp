@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/dds/remote_teaching_support.hpp"
+#include "tests/dds/subscriber_output.hpp"
 #include "tests/support/child_process.hpp"
 
 using namespace leash::test;
@@ -89,8 +90,7 @@ TEST_CASE("leash_runtime takes its teaching joystick from remote teaching and ac
   ChildProcess stats({LEASH_TELEMETRY_TOOL, "echo", "--topics", "rt/leash/telemetry_stats", "--domain-id",
                       std::to_string(kTelemetryDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--ready",
                       "--timeout", "60", "--until-stdin-closes"});
-  REQUIRE(stats.read_line(line, kHandshakeTimeout_s));
-  REQUIRE(line == "{\"ready\":true}");
+  REQUIRE(read_until_ready(stats, kHandshakeTimeout_s));
 
   // 1 s of commands from a participant without credentials: it never matches, nothing reaches the runtime.
   ChildProcess plain(sender(kTeachingDomain, "", 0.0, {"0.8,0,0,0@0*20"}));
