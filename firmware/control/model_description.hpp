@@ -20,7 +20,7 @@ struct ModelSwitch {
   void (*restore_paper)(ControllerParameters&);  ///< sets the paper's value
 };
 
-inline constexpr std::array<ModelSwitch, 16> kModelSwitches{{
+inline constexpr std::array<ModelSwitch, 19> kModelSwitches{{
     {"gripper_contexts", "Eq. 9 alone: only the specific contexts inhibit (no w^G)",
      [](ControllerParameters& p) { p.navigator.network.inhibition.gripper_contexts = false; }},
     {"width_specific_couples", "a new couple is free at every gripper width",
@@ -53,6 +53,12 @@ inline constexpr std::array<ModelSwitch, 16> kModelSwitches{{
      [](ControllerParameters& p) { p.navigator.panorama_weight = 1.0F; }},
     {"gripper_read_at_rest", "GS is the class of the width measured now, jaws moving or not",
      [](ControllerParameters& p) { p.gripper.settle_s = 0.0F; }},
+    {"obstacle_memory", "US is the range read now",
+     [](ControllerParameters& p) { p.navigator.obstacle_memory_s = 0.0F; }},
+    {"contexts_match_near_places", "Eq. 4's place code is the raw winner alone",
+     [](ControllerParameters& p) { p.navigator.network.contexts.place_tolerance = 0.0F; }},
+    {"obstacle_corrections_stay_specific", "a gripper context keeps every wrong couple, an obstacle ahead or not",
+     [](ControllerParameters& p) { p.navigator.network.inhibition.gripper_contexts_ignore_obstacles = false; }},
 }};
 
 /// Which switches are on (ours).

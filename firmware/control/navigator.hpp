@@ -51,6 +51,10 @@ struct NavigatorParameters {
   float panorama_weight = 0.5F;
   /// US: an echo closer than this is a frontal obstacle.
   float obstacle_range_m = 0.5F;
+  /// US stays on this long after the last echo inside the obstacle range. A robot that turns away from a block
+  /// has not left it: without the memory, what it learns while the teacher leads it around the block is learned
+  /// with the obstacle neuron off, and acts where there is no block.
+  float obstacle_memory_s = 2.0F;
 
   // Where the navigator departs from the paper's Sec. II, each on by default; off restores the paper's text
   // (docs/model.md; the whole set is firmware/control/model_description.hpp).
@@ -99,6 +103,11 @@ struct NavigatorState {
   int raw_winner = kNone;              ///< argmax PC^R
   float raw_winner_activity = 0.0F;
   Competition competition;             ///< i_M, PC^I_{i_M}, theta_d
+  /// The context whose inhibitions (and home-context ties) the competition used: the one active last step.
+  int competing_context = kNone;
+  /// The couple that would have won without that context: neither its w^I nor its ties. Differs from
+  /// competition.winner when the specific context decided the winner.
+  int context_free_winner = kNone;
   bool interaction = false;
   bool obstacle_ahead = false;         ///< US: the range is below the obstacle range
   GripperWidthClass gripper = GripperWidthClass::open;  ///< GS
@@ -140,20 +149,29 @@ class Navigator {
     }
     update_raw_winner();
 
-    const int tie_context = parameters_.home_context_ties ? state_.evaluation.context.active : kNone;
+    state_.competing_context = state_.evaluation.context.active;
+    const int tie_context = parameters_.home_context_ties ? state_.competing_context : kNone;
     state_.competition = network_.couples.compete(raw_, network_.inhibition.inhibition(), network_.place_cells.size(),
                                                   tie_context, biased_);
+    state_.context_free_winner =
+        state_.competing_context == kNone
+            ? state_.competition.winner
+            : network_.couples.compete(raw_, network_.inhibition.general_inhibition(), network_.place_cells.size(),
+                                       kNone, context_free_biased_).winner;
 
     EvaluationInput input;
     input.dt_s = dt_s;
     input.heading_rad = heading_rad;
     input.previous_heading_rad = previous_heading_rad;
     input.interaction = teacher.interaction;
-    state_.obstacle_ahead = in.range_m < parameters_.obstacle_range_m;
+    if (in.range_m < parameters_.obstacle_range_m) last_obstacle_s_ = time_s;
+    state_.obstacle_ahead = time_s - last_obstacle_s_ <= parameters_.obstacle_memory_s;
     state_.gripper = in.gripper;
     input.obstacle_ahead = state_.obstacle_ahead;
     input.gripper = in.gripper;
     input.raw_winner = state_.raw_winner;
+    input.place_activities = raw_.data();
+    input.place_count = network_.place_cells.size();
     input.competition = state_.competition;
     state_.evaluation = evaluation_.step(network_, input);
     count(state_.evaluation);
@@ -183,6 +201,7 @@ class Navigator {
     has_recognition_ = false;
     has_stepped_ = false;
     state_.interaction = false;
+    last_obstacle_s_ = kNoObstacleYet_s;
   }
 
   const NavigatorState& state() const { return state_; }
@@ -317,6 +336,9 @@ class Navigator {
   Layer recognition_{};           ///< the place cells' recognition of the last panorama alone
   Layer raw_{};
   Layer biased_{};
+  Layer context_free_biased_{};  ///< PC^I of the competition without the active context
+  static constexpr double kNoObstacleYet_s = -1.0e9;
+  double last_obstacle_s_ = kNoObstacleYet_s;  ///< when the sonar last read an obstacle
 };
 
 }  // namespace leash

@@ -38,6 +38,8 @@ struct EvaluationInput {
   bool obstacle_ahead = false;        ///< US
   GripperWidthClass gripper = GripperWidthClass::open;  ///< GS
   int raw_winner = kNone;             ///< argmax PC^R, the place code of X
+  const float* place_activities = nullptr;  ///< PC^R, place_count values (contexts may match near places)
+  std::size_t place_count = 0;
   Competition competition;            ///< i_M, PC^I_{i_M}, theta_d
 };
 
@@ -75,7 +77,11 @@ class ActionEvaluation {
 
     typename ContextLayer<Capacity>::Input x;
     ContextLayer<Capacity>::encode(input.raw_winner, input.obstacle_ahead, input.gripper, x);
-    result.context = network.contexts.update(x, result.any_wrong);
+    typename ContextLayer<Capacity>::Input matched = x;
+    if (input.place_activities != nullptr) {
+      network.contexts.widen_places(input.place_activities, input.place_count, input.raw_winner, matched);
+    }
+    result.context = network.contexts.update(x, matched, result.any_wrong);
     const int compared = parameters_.context_change_ignores_recruitment ? result.context.recognised
                                                                         : result.context.active;
     result.context_changed = compared != previous_active_context_;
@@ -85,7 +91,8 @@ class ActionEvaluation {
     result.new_correction = memory.new_correction;
     result.memory_active = memory.memory_active;
 
-    network.inhibition.update(memory_.wrong(), result.context.active, result.new_correction, input.gripper);
+    network.inhibition.update(memory_.wrong(), result.context.active, result.new_correction, input.gripper,
+                              input.obstacle_ahead);
 
     network.vigilance.learn(result.context.active, result.new_correction, competition.winner_activity);
     result.vigilance = network.vigilance.vigilance(result.context.active);

@@ -7,7 +7,9 @@
 // (Eq. 4), so a context's activity, the dot product of its weights with X, is 1 for the very pattern it encoded
 // and 2/3 when one of the three codes differs. Recruitment follows ART (Eq. 5): with lambda^C = 0.99 while the
 // wrong-action layer W is active and 0 otherwise, a context is recruited only during a detected wrong action and
-// only when no context already encodes the situation.
+// only when no context already encodes the situation. Contexts are matched against X with the place code widened
+// over the place cells nearly as active as the raw winner (place_tolerance), so a context follows its place across
+// the flips of the raw winner at a border; a new context still learns the one-hot winner alone.
 
 #include <array>
 #include <cmath>
@@ -27,6 +29,10 @@ struct ContextParameters {
   /// t_C (Eq. 6): the winning context is active only above this. Above 2/3, only an exact match of the three
   /// codes activates a context.
   float activation_threshold = 0.9F;
+  /// A context recruited on place cell c also recognises the places whose PC^R is within this of the raw
+  /// winner's: near the border of two place cells the winner flips with small moves, and a context bound to one
+  /// of them would miss the robot half the time. 0: the raw winner alone (the paper's one-hot place code).
+  float place_tolerance = 0.05F;
 };
 
 /// The three gripper neurons of GS: one per opening width.
@@ -66,10 +72,23 @@ class ContextLayer {
     for (float& x : normalized) x *= inverse_norm;
   }
 
-  /// Eq. 5-6 for one step. `wrong_active` is "a neuron of W is active", which sets lambda^C.
-  ContextUpdate update(const Input& normalized, bool wrong_active) {
+  /// The pattern contexts are matched against: `normalized` (from encode) with every place cell whose activity
+  /// is within place_tolerance of the raw winner's coded like the winner. A context recruited on one of them then
+  /// matches the place code as it matches the winner.
+  void widen_places(const float* place_activities, std::size_t place_count, int raw_winner, Input& normalized) const {
+    if (raw_winner == kNone || parameters_.place_tolerance <= 0.0F) return;
+    const float winner_code = normalized[static_cast<std::size_t>(raw_winner)];
+    const float floor = place_activities[raw_winner] - parameters_.place_tolerance;
+    for (std::size_t i = 0; i < place_count; ++i) {
+      if (place_activities[i] >= floor) normalized[i] = winner_code;
+    }
+  }
+
+  /// Eq. 5-6 for one step. `wrong_active` is "a neuron of W is active", which sets lambda^C. A recruited context
+  /// learns `normalized`; contexts are matched against `matched` (normalized widened over near places).
+  ContextUpdate update(const Input& normalized, const Input& matched, bool wrong_active) {
     ContextUpdate result;
-    compute_activities(normalized);
+    compute_activities(matched);
     for (std::size_t j = 0; j < count_; ++j) {
       if (result.best == kNone || activity_[j] > result.best_activity) {
         result.best = static_cast<int>(j);
@@ -96,6 +115,9 @@ class ContextLayer {
     if (winner != kNone && above_threshold(winner_activity)) result.active = winner;
     return result;
   }
+
+  /// The same, matched against `normalized` itself: the raw winner alone.
+  ContextUpdate update(const Input& normalized, bool wrong_active) { return update(normalized, normalized, wrong_active); }
 
   std::size_t size() const { return count_; }
   bool full() const { return count_ == kCapacity; }

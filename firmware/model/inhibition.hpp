@@ -4,7 +4,7 @@
 //
 //   I_i = [W_i + sum_j w^I_ij C^a_j + sum_g w^G_ig GS_g]+
 //   Delta w^I_ij = W_i (C^a_j I_i - w^I_ij) - (NC + V^PC) C^a_j w^I_ij
-//   Delta w^G_ig = W_i GS_g (1 - w^G_ig)
+//   Delta w^G_ig = W_i GS_g (1 - US) (1 - w^G_ig)      (the (1 - US) with gripper_contexts_ignore_obstacles)
 //
 // The V^PC term is not applied by default: a couple recruited in a context wins there by its home context
 // (couples.hpp), and the inhibitions it would erase let that context's old wrong couples back (docs/model.md,
@@ -48,6 +48,10 @@ struct InhibitionParameters {
   /// contexts of the other widths inhibit it from its recruitment on (recruited(), below). Off: a new couple is
   /// free at every width until it is detected wrong there.
   bool width_specific_couples = true;
+  /// A couple wrong while an obstacle is ahead (US) is not kept by the gripper context: the obstacle is part of
+  /// why it was wrong, and the same couple may be right at that width where no obstacle stands. That situation is
+  /// left to the specific contexts, whose X codes US. Off: the gripper context keeps every wrong couple.
+  bool gripper_contexts_ignore_obstacles = true;
   /// Eq. 9's Hebbian term only for the active context: C^a_j W_i (I_i - w^I_ij). Off, as written:
   /// W_i (C^a_j I_i - w^I_ij), which for every inactive context j drives w^I_ij to 0 while couple i is wrong.
   bool learning_gated_by_context = true;
@@ -71,15 +75,17 @@ class InhibitionLayer {
   explicit InhibitionLayer(const InhibitionParameters& parameters = {}) : parameters_(parameters) {}
 
   /// One step of Eq. 9 and of the gripper contexts. `active_context` is the one neuron of C^a, or kNone; `gripper`
-  /// is GS. Returns I.
-  const Layer& update(const Layer& wrong, int active_context, bool new_correction, GripperWidthClass gripper) {
+  /// is GS and `obstacle_ahead` US. Returns I.
+  const Layer& update(const Layer& wrong, int active_context, bool new_correction, GripperWidthClass gripper,
+                      bool obstacle_ahead = false) {
     const auto g = static_cast<std::size_t>(gripper);
-    if (parameters_.gripper_contexts) {
+    if (parameters_.gripper_contexts && !(obstacle_ahead && parameters_.gripper_contexts_ignore_obstacles)) {
       for (std::size_t i = 0; i < kPlaceCells; ++i) gripper_weight(i, g) += wrong[i] * (1.0F - gripper_weight(i, g));
     }
     if (!parameters_.learning_gated_by_context) forget_wrong_elsewhere(wrong, active_context);
+    for (std::size_t i = 0; i < kPlaceCells; ++i) general_inhibition_[i] = clamp_unit(wrong[i] + gripper_weight(i, g));
     if (active_context == kNone) {
-      for (std::size_t i = 0; i < kPlaceCells; ++i) inhibition_[i] = clamp_unit(wrong[i] + gripper_weight(i, g));
+      inhibition_ = general_inhibition_;
       return inhibition_;
     }
     const auto j = static_cast<std::size_t>(active_context);
@@ -133,11 +139,15 @@ class InhibitionLayer {
     gripper_weight(i, static_cast<std::size_t>(gripper)) = 0.0F;
   }
   const Layer& inhibition() const { return inhibition_; }
+  /// I without the active context's w^I: what the couples would compete with if no specific context were active.
+  /// Comparing the two competitions tells whether a specific context decided the winner.
+  const Layer& general_inhibition() const { return general_inhibition_; }
 
   void clear() {
     weights_.fill(0.0F);
     gripper_weights_.fill(0.0F);
     inhibition_.fill(0.0F);
+    general_inhibition_.fill(0.0F);
   }
 
  private:
@@ -160,6 +170,7 @@ class InhibitionLayer {
   std::array<float, kPlaceCells * kContexts> weights_{};
   std::array<float, kPlaceCells * kGripperWidths> gripper_weights_{};
   Layer inhibition_{};
+  Layer general_inhibition_{};
 };
 
 }  // namespace leash

@@ -5,11 +5,27 @@
 #include <memory>
 #include <stdexcept>
 
+#include "firmware/common/angles.hpp"
+
 namespace leash::sim {
 
 namespace {
 /// Mixed into the run's seed for the occasional blocks' draws, so that they are a stream of their own.
 constexpr std::uint64_t kPresenceStream = 0x6F63636173696F6EULL;
+/// A context decides the winner only if the couple it makes win points elsewhere than the one that would win
+/// without it: choosing between couples of one direction changes nothing the robot does.
+constexpr float kOtherDirection_rad = 0.2F;
+
+/// The specific context whose inhibitions or ties made a couple of another direction win this step, or kNone.
+int deciding_context(const NavigatorState& state, const Couples<DefaultCapacity>& couples) {
+  const int winner = state.competition.winner;
+  const int context_free = state.context_free_winner;
+  if (state.competing_context == kNone || winner == context_free) return kNone;
+  if (winner == kNone || context_free == kNone) return state.competing_context;
+  const float apart_rad = circular_distance(couples.orientation_rad(static_cast<std::size_t>(winner)),
+                                            couples.orientation_rad(static_cast<std::size_t>(context_free)));
+  return apart_rad > kOtherDirection_rad ? state.competing_context : kNone;
+}
 }  // namespace
 
 const char* to_string(ScenarioKind kind) {
@@ -97,10 +113,9 @@ void SilScenario::record() {
   if (state.evaluation.context.recruited) {
     contexts_.push_back({{pose.x_m, pose.y_m}, state.raw_winner, 0});
   }
-  const int active = state.evaluation.context.active;
-  if (reproducing_ && active != kNone && !state.interaction && state.competition.winner != state.raw_winner &&
-      static_cast<std::size_t>(active) < contexts_.size()) {
-    ++contexts_[static_cast<std::size_t>(active)].changed_winner_steps;
+  const int deciding = deciding_context(state, simulation_.controller().navigator().network().couples);
+  if (reproducing_ && deciding != kNone && !state.interaction && static_cast<std::size_t>(deciding) < contexts_.size()) {
+    ++contexts_[static_cast<std::size_t>(deciding)].changed_winner_steps;
   }
 }
 

@@ -68,7 +68,9 @@ struct CorrectionRecord {
 struct ContextRecord {
   FloorPoint recruited_at;
   int place_cell = kNone;                  ///< the raw winner it encodes
-  std::uint64_t changed_winner_steps = 0;  ///< reproduction steps where its inhibition changed the winner
+  /// Reproduction steps where its inhibitions or home-context ties made a couple of another direction win than
+  /// would have won without it (NavigatorState::context_free_winner).
+  std::uint64_t changed_winner_steps = 0;
   bool loaded = false;                     ///< from a loaded memory (load_memory): where is not known
 };
 

@@ -6,7 +6,8 @@ StepTrace::StepTrace(std::ostream& out) : out_(out) {
   out_ << "time_s,round,safety_stop,x_m,y_m,heading_rad,teacher_heading_rad,turn_axis,interaction,obstacle_ahead,gripper,"
           "raw_winner,raw_activity,winner,winner_activity,desired_orientation_rad,context_best,"
           "context_best_activity,context_recognised,context_active,context_recruited,inhibited_in_active,"
-          "wrong_winner,new_correction,vigilance,recruit_couple,recruited_place_cell\n";
+          "wrong_winner,new_correction,vigilance,recruit_couple,recruited_place_cell,competing_context,"
+          "context_free_winner\n";
 }
 
 void StepTrace::write(const Pose2D& pose, const TraceTeacher& teacher, const ControllerCommand& command,
@@ -20,7 +21,8 @@ void StepTrace::write(const Pose2D& pose, const TraceTeacher& teacher, const Con
        << ',' << state.competition.desired_orientation_rad << ',' << context.best << ',' << context.best_activity
        << ',' << context.recognised << ',' << context.active << ',' << context.recruited << ','
        << state.inhibited_in_active << ',' << evaluation.wrong_winner << ',' << evaluation.new_correction << ','
-       << evaluation.vigilance << ',' << evaluation.recruit_couple << ',' << state.recruited_place_cell << '\n';
+       << evaluation.vigilance << ',' << evaluation.recruit_couple << ',' << state.recruited_place_cell << ','
+       << state.competing_context << ',' << state.context_free_winner << '\n';
 }
 
 }  // namespace leash::sim

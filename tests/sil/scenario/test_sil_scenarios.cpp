@@ -138,13 +138,18 @@ TEST_CASE("pick-and-place is learned, then 20 consecutive rounds are reproduced 
   CHECK(reached > 0);
 }
 
-// Our model with the paper's inhibition (Eq. 9 alone, the specific contexts) on the same task: not learned to that
-// standard, but learning, through contexts. Over 40 rounds, seeds 1-40 needed 0-24 % (median 4 %) as many corrections in rounds
-// 31-40 as in rounds 1-10, 39 of them at most a fifth (seed 1: 3 against 34).
+// Our model with the paper's inhibition (Eq. 9 alone, the specific contexts on the one-hot raw winner) on the same
+// task: not learned to that standard, but learning, through contexts. Over 40 rounds, seeds 1-40 needed 0-24 %
+// (median 4 %) as many corrections in rounds 31-40 as in rounds 1-10, 39 of them at most a fifth (seed 1: 3 against
+// 34). The wider place code of ours is off here: with the specific contexts alone it spreads each context's
+// inhibitions to places that need other couples (seeds 1-6: 74 reproduction corrections in 20 rounds with it, 35
+// without, 28 before the changes of 2026-12-23; seed 1 with it: 55 in rounds 31-40 against 29 in rounds 1-10;
+// docs/experiment-log.md).
 // (No colon in the name: Catch2 2.13 indents a wrapped name at its colon, and loops forever on a long enough tail.)
 TEST_CASE("with the paper's inhibition alone, pick-and-place is learned through contexts, rounds 31-40 needing at "
           "most a fifth of the corrections of rounds 1-10") {
-  auto run = scenario(ScenarioKind::pick_and_place, 1, "leash-gripper_contexts-width_specific_couples");
+  auto run = scenario(ScenarioKind::pick_and_place, 1,
+                      "leash-gripper_contexts-width_specific_couples-contexts_match_near_places");
   std::uint32_t first_ten = 0;
   std::uint32_t fourth_ten = 0;
   for (int round = 1; round <= 40; ++round) {
@@ -173,11 +178,11 @@ TEST_CASE("the paper's model as written runs pick-and-place and recruits context
 }
 
 // The detour world: the obstacle O stands on the way from P to B in about half the rounds. Seed 2 (measured
-// 2026-12-23): taught in 18 rounds, O there in 10 of them; in reproduction, two contexts recruited with the obstacle
-// ahead change the winner there, and those recruited just after (the obstacle out of the sonar's cone) change it
-// more. The run is not learned: 8 corrections in its 20 reproduction rounds (docs/results-model.md has sixty
-// seeds).
-TEST_CASE("in the detour world the obstacle comes and goes, and a context on the obstacle changes the winner") {
+// 2026-12-23, with US remembered, the place code widened and obstacle corrections left to the specific contexts):
+// taught in 14 rounds, then 20 reproduction rounds without a correction, in which a context recruited with the
+// obstacle ahead decides the winner in 409 steps. Before those three changes no context of the detour world decided
+// anything and seed 2 needed 10 corrections in its 20 reproduction rounds.
+TEST_CASE("in the detour world the obstacle comes and goes, seed 2 learns it, and a context on the obstacle decides the winner") {
   SimulationParameters simulation;
   simulation.devices.seed = 2;
   auto run = std::make_unique<SilScenario>(world_named("detour.yaml"), simulation, SilScenarioParameters{});
@@ -189,10 +194,17 @@ TEST_CASE("in the detour world the obstacle comes and goes, and a context on the
     rounds_with_obstacle += teaching.back().occasional_blocks_present;
   }
   CAPTURE(teaching.size(), rounds_with_obstacle);
+  CHECK(teaching_complete(teaching, 2));
   CHECK(rounds_with_obstacle > teaching.size() / 4);
   CHECK(rounds_with_obstacle < teaching.size() * 3 / 4);
   run->start_reproduction();
-  for (int round = 0; round < 10; ++round) CHECK(run->run_round().completed);
+  std::uint32_t reproduction_corrections = 0;
+  for (int round = 0; round < 20; ++round) {
+    const RoundReport report = run->run_round();
+    CHECK(report.completed);
+    reproduction_corrections += report.corrections;
+  }
+  CHECK(reproduction_corrections == 0);
   const auto& contexts = run->simulation().controller().navigator().network().contexts;
   std::size_t on_obstacle = 0;
   for (std::size_t j = 0; j < run->contexts().size(); ++j) {

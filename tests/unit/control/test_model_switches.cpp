@@ -2,8 +2,11 @@
 // equation it departs from, on a navigator driven with synthetic panoramas; and the description's own grammar.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "host/config/model_description_text.hpp"
 #include "firmware/control/navigator.hpp"
@@ -223,6 +226,54 @@ TEST_CASE("panorama integration: ours averages the panoramas into PC^R, while th
   CHECK(paper[2] == paper[1]);
 }
 
+TEST_CASE("obstacle memory: ours keeps US on for obstacle_memory_s after the echo, while the paper's US is the range now") {
+  auto us_over_time = [](float memory_s) {
+    NavigatorParameters parameters = with_ours();
+    parameters.obstacle_memory_s = memory_s;
+    auto navigator = std::make_unique<TestNavigator>(parameters);
+    std::vector<bool> seen;
+    const std::array<std::pair<double, float>, 4> steps{{{0.0, 0.3F}, {1.0, 2.0F}, {1.9, 2.0F}, {2.1, 2.0F}}};
+    for (const auto& [time_s, range_m] : steps) {
+      NavigatorInput input;
+      input.time_s = time_s;
+      input.range_m = range_m;
+      navigator->step(input, nullptr);
+      seen.push_back(navigator->state().obstacle_ahead);
+    }
+    navigator->reset_short_term();
+    NavigatorInput after_reset;
+    after_reset.time_s = 2.2;
+    after_reset.range_m = 2.0F;
+    navigator->step(after_reset, nullptr);
+    seen.push_back(navigator->state().obstacle_ahead);
+    return seen;
+  };
+  CHECK(us_over_time(2.0F) == std::vector<bool>{true, true, true, false, false});
+  CHECK(us_over_time(0.0F) == std::vector<bool>{true, false, false, false, false});
+}
+
+TEST_CASE("the context-free winner is the couple that would win without the active context's inhibitions and ties") {
+  // The context inhibits place 0's couple; a copy of place 0 recruited in it, heading elsewhere, wins instead.
+  Rig rig(with_ours(), true, 0.0F, true);
+  auto network = std::make_unique<Network<SmallCapacity>>(rig.navigator->network());
+  int copy = kNone;
+  REQUIRE(network->place_cells.recruit_copy(0, copy) == PlaceRecruitment::recruited);
+  network->couples.add(static_cast<std::size_t>(copy), kHeading_rad + 1.0F, 0, false);
+  rig.navigator->load_network(*network);
+  rig.step(false);  // the context becomes active
+  const NavigatorState& state = rig.step(false);
+  CHECK(state.competing_context == 0);
+  CHECK(state.competition.winner == 1);
+  CHECK(state.context_free_winner == 0);
+
+  Rig no_context(with_ours(), false);
+  no_context.step(false);
+  const NavigatorState& alone = no_context.step(false);
+  CHECK(alone.competing_context == kNone);
+  CHECK(alone.context_free_winner == alone.competition.winner);
+  CHECK(alone.competition.winner == 0);
+}
+
 TEST_CASE("a model description parses its base and changes, and prints back the same") {
   std::string error;
   const auto leash = parse_model_description("leash", error);
@@ -275,4 +326,7 @@ TEST_CASE("the paper's model description sets every switch's paper value, and le
   CHECK_FALSE(n.recruit_only_during_interaction);
   CHECK(n.panorama_weight == 1.0F);
   CHECK(paper.gripper.settle_s == 0.0F);
+  CHECK(n.obstacle_memory_s == 0.0F);
+  CHECK(n.network.contexts.place_tolerance == 0.0F);
+  CHECK_FALSE(n.network.inhibition.gripper_contexts_ignore_obstacles);
 }

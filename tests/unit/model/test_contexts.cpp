@@ -1,6 +1,7 @@
 // Eq. 4-6 with hand-computed values.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 
 #include "firmware/model/contexts.hpp"
@@ -80,4 +81,32 @@ TEST_CASE("context capacity exhaustion is reported and leaves the layer unchange
   CHECK_FALSE(refused.recruited);
   CHECK(refused.active == kNone);
   CHECK(layer.size() == SmallCapacity::contexts);
+}
+
+TEST_CASE("a context recognises the places within place_tolerance of the raw winner, and learns the winner alone") {
+  auto recognised_at = [](float tolerance, std::array<float, 3> activities) {
+    Layer layer(ContextParameters{.place_tolerance = tolerance});
+    Layer::Input x;
+    Layer::encode(1, true, GripperWidthClass::big_object, x);
+    REQUIRE(layer.update(x, true).recruited);  // on place cell 1
+    Layer::encode(2, true, GripperWidthClass::big_object, x);  // the raw winner is now place cell 2
+    Layer::Input matched = x;
+    layer.widen_places(activities.data(), activities.size(), 2, matched);
+    const ContextUpdate update = layer.update(x, matched, false);
+    return update.active;
+  };
+  CHECK(recognised_at(0.1F, {0.5F, 0.75F, 0.8F}) == 0);     // cell 1 is 0.05 below the winner: the same place
+  CHECK(recognised_at(0.1F, {0.5F, 0.6F, 0.8F}) == kNone);  // 0.2 below: another place (C = 2/3)
+  CHECK(recognised_at(0.0F, {0.5F, 0.75F, 0.8F}) == kNone);  // the paper: the raw winner alone
+
+  // A context recruited while near places are matched encodes the raw winner only.
+  Layer layer(ContextParameters{.place_tolerance = 0.1F});
+  Layer::Input x;
+  Layer::encode(2, false, GripperWidthClass::open, x);
+  Layer::Input matched = x;
+  const std::array<float, 3> activities{0.75F, 0.1F, 0.8F};
+  layer.widen_places(activities.data(), activities.size(), 2, matched);
+  REQUIRE(layer.update(x, matched, true).recruited);
+  CHECK(layer.weight(0, 0) == 0.0F);
+  CHECK(layer.weight(2, 0) == x[2]);
 }

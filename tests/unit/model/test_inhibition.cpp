@@ -1,6 +1,8 @@
 // Eq. 9, and the gripper contexts.
 #include <catch2/catch.hpp>
 
+#include <array>
+
 #include "firmware/model/inhibition.hpp"
 #include "tests/support/small_capacity.hpp"
 
@@ -176,4 +178,29 @@ TEST_CASE("Eq. 9's V^PC term: a recruitment in a context resets its inhibitions 
   paper.recruited_in_context(1);
   CHECK(paper.weight(2, 1) == 0.0F);
   CHECK(paper.weight(3, 0) == 1.0F);
+}
+
+TEST_CASE("a couple wrong with an obstacle ahead is left to the specific context, not kept by the gripper context") {
+  Inhibition layer;
+  const Inhibition::Layer& during = layer.update(wrong_layer({2}), 1, true, kBig, true);
+  CHECK(during[2] == 1.0F);              // W inhibits it now...
+  CHECK(layer.weight(2, 1) == 1.0F);     // ...and the active context learns it...
+  CHECK(layer.gripper_weight(2, 2) == 0.0F);  // ...but the big object's gripper context does not
+  CHECK(layer.update(wrong_layer({}), kNone, false, kBig)[2] == 0.0F);
+  CHECK(layer.update(wrong_layer({}), 1, false, kBig)[2] == 1.0F);
+
+  Inhibition keeps_all(InhibitionParameters{.gripper_contexts_ignore_obstacles = false});
+  keeps_all.update(wrong_layer({2}), 1, true, kBig, true);
+  CHECK(keeps_all.gripper_weight(2, 2) == 1.0F);
+}
+
+TEST_CASE("the general inhibition is I without the active context's w^I") {
+  Inhibition layer;
+  layer.update(wrong_layer({2}), 1, true, kOpen, true);  // context 1 learns couple 2, the gripper context does not
+  layer.update(wrong_layer({3}), kNone, true, kOpen);   // the open gripper context keeps couple 3
+  const Inhibition::Layer& in_context = layer.update(wrong_layer({}), 1, false, kOpen);
+  CHECK(in_context[2] == 1.0F);
+  CHECK(in_context[3] == 1.0F);
+  CHECK(layer.general_inhibition()[2] == 0.0F);
+  CHECK(layer.general_inhibition()[3] == 1.0F);
 }
