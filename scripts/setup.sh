@@ -19,6 +19,9 @@ packages=(
   # The runtime's log (host/runtime/log/): sd-journal's structured logging with a priority per line, so
   # `journalctl -p` filters the service's log by level (docs/runtime.md#logging).
   libsystemd-dev
+  # The teaching gamepad (hal/linux/evdev_gamepad.hpp): libevdev reads the device and resynchronises after the
+  # kernel drops events (SYN_DROPPED).
+  libevdev-dev
   # Telemetry (host/telemetry, docs/telemetry.md): Cyclone DDS's C library and its IDL compiler idlc.
   cyclonedds-dev cyclonedds-tools
   # Remote teaching over DDS Security: libddsc0debian holds Cyclone's authentication, access-control and crypto

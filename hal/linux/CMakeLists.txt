@@ -1,11 +1,14 @@
 # Linux drivers of hal/ devices that are not on CAN. The bridge's camera frame file (shared_frame*): its writer is
 # the CAN bridge (sim/bridge), its reader a hal::Camera of the controller side; no Bullet, so the runtime links it.
 # And the loader of the V4L2 camera module (below), and a host gamepad (evdev: EvdevDecoder, EvdevGamepad), the
-# runtime's local teaching joystick and leash_telemetry teach's pad.
+# runtime's local teaching joystick and leash_telemetry teach's pad; a device is read through Debian's libevdev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEVDEV REQUIRED IMPORTED_TARGET GLOBAL libevdev)
 add_library(leash_hal_linux STATIC shared_frame.cpp shared_frame_camera.cpp v4l2_camera_module.cpp evdev_decoder.cpp
   evdev_gamepad.cpp)
 target_include_directories(leash_hal_linux PUBLIC ${LEASH_SOURCE_ROOT})
-target_link_libraries(leash_hal_linux PUBLIC leash_hal leash_firmware ${CMAKE_DL_LIBS} PRIVATE leash_warnings)
+target_link_libraries(leash_hal_linux PUBLIC leash_hal leash_firmware ${CMAKE_DL_LIBS}
+  PRIVATE PkgConfig::LIBEVDEV leash_warnings)
 
 # The webcam through OpenCV's V4L2 capture, and the picture-to-GrayImage conversion it uses. Debian's split
 # libopencv-{core,imgproc,videoio}-dev carry no CMake package (only libopencv-dev, with some 90 more packages,

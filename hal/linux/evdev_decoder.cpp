@@ -20,7 +20,6 @@ bool EvdevDecoder::apply(const input_event& event) {
   if (event.type == EV_SYN) {
     if (event.code == SYN_DROPPED) {
       discarding_ = true;
-      needs_resync_ = true;
       ++drops_;
       pending_ = state_;
       return false;
@@ -55,17 +54,6 @@ void EvdevDecoder::reset() {
   state_ = {};
   pending_ = {};
   discarding_ = false;
-  needs_resync_ = false;
-}
-
-void EvdevDecoder::resync(const std::array<std::int32_t, JoystickState::kAxisCount>& axis_values,
-                          std::uint32_t buttons) {
-  for (std::size_t i = 0; i < axis_values.size(); ++i) {
-    state_.axes[i] = scale_axis(axis_values[i], ranges_[i], mapping_.axes[i].inverted);
-  }
-  state_.buttons = buttons;
-  if (!discarding_) pending_ = state_;
-  needs_resync_ = false;
 }
 
 }  // namespace leash::hal

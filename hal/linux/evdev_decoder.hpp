@@ -1,11 +1,12 @@
 #pragma once
-// Linux evdev events (struct input_event, <linux/input.h>) to a JoystickState: absolute axes scaled to [-1, 1]
-// from the device's absinfo range, buttons to bits. Pure: no file, no ioctl, so it is tested on event structs
-// and shared by every reader of an evdev stream (EvdevGamepad, a recording, a pipe).
+// A stream of Linux evdev events (struct input_event, <linux/input.h>) that is not a device, to a JoystickState:
+// a pipe, a FIFO or a recording (EvdevGamepad with accept_streams: tests, leash_telemetry teach on a FIFO).
+// A device is read through libevdev, which cannot read a stream (it asks the device for its description); both
+// share the mapping and scale_axis. Pure: no file, no ioctl, so it is tested on event structs.
 //
 // Events between two SYN_REPORTs form one report and take effect together at the SYN_REPORT, as the kernel means
-// them. After SYN_DROPPED the kernel lost events: everything up to the next SYN_REPORT is discarded and the
-// caller resynchronises from the device (EvdevGamepad does, with EVIOCGABS and EVIOCGKEY).
+// them. After SYN_DROPPED events were lost: everything up to the next SYN_REPORT is discarded, and the state stays
+// as of the last whole report until reports change it (a stream has no device to resynchronise from).
 
 #include <linux/input.h>
 
@@ -52,13 +53,8 @@ class EvdevDecoder {
   const AbsRange& range(int axis) const { return ranges_[static_cast<std::size_t>(axis)]; }
 
   /// Takes one event; true when it was a SYN_REPORT that completed a report (state() changed or not).
-  /// Returns false after SYN_DROPPED until the report it spoiled has ended: resync() then.
+  /// Returns false after SYN_DROPPED until the report it spoiled has ended.
   bool apply(const input_event& event);
-
-  /// True from a SYN_DROPPED until resync(): the state may miss changes.
-  bool needs_resync() const { return needs_resync_; }
-  /// Sets the state from the device's current axis values and keys (what EVIOCGABS and EVIOCGKEY report).
-  void resync(const std::array<std::int32_t, JoystickState::kAxisCount>& axis_values, std::uint32_t buttons);
 
   /// Forgets the state and any report in progress (a new stream starts: the device was opened again); keeps the
   /// mapping, the ranges and the counters.
@@ -75,7 +71,6 @@ class EvdevDecoder {
   JoystickState state_{};
   JoystickState pending_{};
   bool discarding_ = false;
-  bool needs_resync_ = false;
   std::uint64_t reports_ = 0;
   std::uint64_t drops_ = 0;
 };

@@ -37,9 +37,10 @@ read -ra emulator <<< "$(sed -n 's/^emulator //p' "$expected")"
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
 has_runtime=$(awk '$1 == "has_runtime" {print $2}' "$expected")
-# dpkg-shlibdeps' share (every program links libc6 and libstdc++6, leash_telemetry Cyclone DDS) and the hand-written
-# one; the runtime adds yaml-cpp, OpenCV's video capture and sd-journal (its log).
-wanted_depends=(libc6 libstdc++6 libgcc-s1 libddsc0debian iproute2 systemd)
+# dpkg-shlibdeps' share (every program links libc6 and libstdc++6, leash_telemetry Cyclone DDS and, for teach's
+# gamepad, libevdev) and the hand-written one; the runtime adds yaml-cpp, OpenCV's video capture and sd-journal (its
+# log).
+wanted_depends=(libc6 libstdc++6 libgcc-s1 libddsc0debian libevdev2 iproute2 systemd)
 [ "$has_runtime" = ON ] && wanted_depends+=(libyaml-cpp0.7 libopencv-videoio406 libsystemd0)
 for package in "${wanted_depends[@]}"; do
   echo "$depends" | tr ',' '\n' | sed 's/^ *//; s/ .*//' | grep -qxF "$package" && pass "Depends on $package" ||

@@ -5,6 +5,8 @@ target_include_directories(leash_vcan_socket PUBLIC ${LEASH_SOURCE_ROOT})
 
 leash_add_vcan_test(test_vcan_socket SOURCES test_vcan_socket.cpp LIBRARIES leash_vcan_socket)
 leash_add_vcan_test(can_utils_sanity SCRIPT can_utils_sanity.sh)
+# Not CAN, but a kernel this machine's lacks as well: the teaching gamepad on a uinput device (evdev, uinput).
+leash_add_vcan_test(test_evdev_uinput SOURCES test_evdev_uinput.cpp LIBRARIES leash_hal_linux PkgConfig::LIBEVDEV)
 
 # The harness's host-side parts (modinfo, module order, ldd output, the initramfs archive, the console protocol).
 add_test(NAME test_vcan_harness COMMAND /usr/bin/python3 -m unittest -v test_vcan_harness

@@ -142,7 +142,7 @@ TEST_CASE("Events take effect at SYN_REPORT and buttons become bits") {
   CHECK(decoder.state().buttons == 0b11U);
 }
 
-TEST_CASE("After SYN_DROPPED the spoiled report is discarded until a resync") {
+TEST_CASE("After SYN_DROPPED the spoiled report is discarded and the next one taken") {
   EvdevDecoder decoder;
   decoder.set_range(0, {-100, 100, 0});
   decoder.apply(event(EV_ABS, ABS_X, 100));
@@ -151,12 +151,12 @@ TEST_CASE("After SYN_DROPPED the spoiled report is discarded until a resync") {
   decoder.apply(event(EV_ABS, ABS_X, 0));
   CHECK_FALSE(decoder.apply(report()));
   CHECK(decoder.state().axes[0] == -1.0F);
-  CHECK(decoder.needs_resync());
   CHECK(decoder.drops() == 1);
-  decoder.resync({50, 0, 0, 0}, 0b100U);
+  decoder.apply(event(EV_ABS, ABS_X, 50));
+  decoder.apply(event(EV_KEY, BTN_NORTH, 1));
+  CHECK(decoder.apply(report()));
   CHECK(decoder.state().axes[0] == -0.5F);
   CHECK(decoder.state().buttons == 0b100U);
-  CHECK_FALSE(decoder.needs_resync());
 }
 
 TEST_CASE("A reset forgets the state and the spoiled report but keeps the ranges and counters") {
@@ -166,7 +166,6 @@ TEST_CASE("A reset forgets the state and the spoiled report but keeps the ranges
   decoder.apply(event(EV_SYN, SYN_DROPPED, 0));
   decoder.reset();
   CHECK(decoder.state().axes[0] == 0.0F);
-  CHECK_FALSE(decoder.needs_resync());
   CHECK(decoder.reports() == 1);
   CHECK(decoder.drops() == 1);
   apply_reported(decoder, event(EV_ABS, ABS_X, 50));  // taken at once: no longer discarding

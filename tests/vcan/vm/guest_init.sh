@@ -1,5 +1,5 @@
 #!/bin/busybox sh
-# PID 1 of the vcan VM: loads the CAN modules, creates vcan0 and vcan1, runs every test in /leash/tests.list
+# PID 1 of the vcan VM: loads the modules (CAN, and evdev and uinput), creates vcan0 and vcan1, runs every test in /leash/tests.list
 # in turn and powers off. The host reads the "leash-vcan:" lines on the serial console (run_vcan_vm.py):
 #   leash-vcan: ready uptime_s=U          modules loaded, buses up, tests about to start
 #   leash-vcan: begin NAME                a test starts; its output follows

@@ -32,7 +32,8 @@ from console_protocol import ConsoleState  # noqa: E402
 from guest_image import GuestTest, ImageError, build_image  # noqa: E402
 from kernel_package import KernelError, prepare_kernel  # noqa: E402
 
-CAN_MODULES = ["can", "can-raw", "can-dev", "vcan"]
+# SocketCAN and vcan; evdev and uinput for the teaching gamepad's test on a uinput device.
+GUEST_MODULES = ["can", "can-raw", "can-dev", "vcan", "evdev", "uinput"]
 # Catch2 on the serial console (a tty) would colour its output; a binary that matched no test must fail.
 CATCH2_ARGUMENTS = ("--use-colour", "no", "--warn", "NoTests")
 QEMU_KILL_GRACE_S = 5
@@ -183,7 +184,7 @@ def main() -> int:
     arguments.work_dir.mkdir(parents=True, exist_ok=True)
     try:
         kernel_start = time.monotonic()
-        kernel = prepare_kernel(arguments.cache_dir, CAN_MODULES)
+        kernel = prepare_kernel(arguments.cache_dir, GUEST_MODULES)
         kernel_s = time.monotonic() - kernel_start
         image_start = time.monotonic()
         initramfs = arguments.work_dir / "initramfs.cpio.gz"
