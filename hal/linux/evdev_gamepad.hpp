@@ -16,7 +16,8 @@
 //
 // Status: ok while the device is open (connected = true). Unplugged (ENODEV), or never opened, it reads ok with
 // connected = false and neutral axes, as hal/joystick.hpp says; another read error is a fault keeping the last
-// value and stamp. Either way read() opens it again every reopen_after_s (hot-plug), without allocating.
+// value and stamp. Either way read() opens it again every reopen_after_s (hot-plug). A try that finds no device
+// allocates nothing; a device found allocates libevdev's copy of its description, once per plug-in.
 
 #include <cstdint>
 #include <string>
