@@ -76,7 +76,7 @@ class Controller {
     input.teacher = joystick_usable
                         ? teacher_turn(snapshot.joystick.value.axes[JoystickState::kTurnAxis], parameters_.teaching)
                         : TeacherTurn{};
-    command.wheels = wheel_command(navigator_.step(input, panorama), parameters_.drive);
+    command.wheels = wheel_command(navigator_.step(input, panorama, &panorama_builder_.slots()), parameters_.drive);
     return command;
   }
 
@@ -85,7 +85,8 @@ class Controller {
   const ControllerParameters& parameters() const { return parameters_; }
 
  private:
-  /// Runs the vision on the frame the sweep waits for; returns the panorama when that frame completed one. The
+  /// Runs the vision on the frame the sweep waits for, and the place cells' recognition of the landmarks it kept,
+  /// so that a panorama's cost is spread over its images; returns the panorama when that frame completed one. The
   /// panorama stays in the builder until the next frame starts a new one, so nothing is copied.
   const Panorama<Capacity>* take_camera_frame(const SensorSnapshot& snapshot, float heading_rad) {
     const CameraFrame& frame = snapshot.camera.value;
@@ -94,7 +95,10 @@ class Controller {
     }
     if (panorama_complete_) panorama_builder_.begin();
     extractor_.extract(*frame.image, heading_rad, frame.pan_angle_rad, image_landmarks_);
-    for (const Landmark& landmark : image_landmarks_) panorama_builder_.add(landmark);
+    for (const Landmark& landmark : image_landmarks_) {
+      const int slot = panorama_builder_.add(landmark);
+      if (slot != kNone) navigator_.recognise_landmark(static_cast<std::size_t>(slot), landmark);
+    }
     panorama_complete_ = sweep_.advance();
     return panorama_complete_ ? &panorama_builder_.landmarks() : nullptr;
   }

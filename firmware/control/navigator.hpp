@@ -127,8 +127,18 @@ class Navigator {
   explicit Navigator(const NavigatorParameters& parameters = {})
       : parameters_(parameters), network_(parameters.network), evaluation_(parameters.evaluation) {}
 
-  /// One control step. `panorama` is a newly completed panorama, or nullptr.
-  Motion step(const NavigatorInput& in, const Panorama<Capacity>* panorama) {
+  /// Recognises one landmark of the sweep in progress, kept in `slot` (PanoramaBuilder::add), ahead of the step
+  /// that completes its panorama: the place cells' recognition, most of a panorama's cost, is spread over the
+  /// sweep's images instead of falling on one control step.
+  void recognise_landmark(std::size_t slot, const Landmark& landmark) {
+    network_.place_cells.recognise(slot, landmark.view, network_.landmarks);
+  }
+
+  /// One control step. `panorama` is a newly completed panorama, or nullptr. `slots`, when given, says where
+  /// recognise_landmark() kept the recognition of each of its landmarks (PanoramaBuilder::slots()); without it the
+  /// whole panorama is recognised in this step.
+  Motion step(const NavigatorInput& in, const Panorama<Capacity>* panorama,
+              const PanoramaSlots<Capacity>* slots = nullptr) {
     const double time_s = in.time_s;
     const float heading_rad = in.heading_rad;
     const TeacherTurn& teacher = in.teacher;
@@ -145,7 +155,7 @@ class Navigator {
     if (panorama != nullptr) {
       panorama_ = *panorama;
       has_panorama_ = true;
-      integrate_recognition();
+      integrate_recognition(slots);
     }
     update_raw_winner();
 
@@ -211,6 +221,7 @@ class Navigator {
   /// place cells.
   void load_network(const Network<Capacity>& network) {
     network_ = network;
+    network_.place_cells.forget_recognition();
     reset_short_term();
     recognition_.fill(0.0F);
     raw_.fill(0.0F);
@@ -226,8 +237,12 @@ class Navigator {
  private:
   /// PC^R from the new panorama, leaky over panoramas (`panorama_weight`). Copies of a place cell receive the
   /// same recognition and the same history, so they stay bit-identical to their source.
-  void integrate_recognition() {
-    network_.place_cells.compute(panorama_, network_.landmarks, recognition_);
+  void integrate_recognition(const PanoramaSlots<Capacity>* slots) {
+    if (slots != nullptr) {
+      network_.place_cells.compute(panorama_, *slots, network_.landmarks, recognition_);
+    } else {
+      network_.place_cells.compute(panorama_, network_.landmarks, recognition_);
+    }
     const float weight = has_recognition_ ? parameters_.panorama_weight : 1.0F;
     for (std::size_t i = 0; i < network_.place_cells.size(); ++i) {
       raw_[i] = weight * recognition_[i] + (1.0F - weight) * raw_[i];
@@ -278,7 +293,8 @@ class Navigator {
     const auto source = static_cast<std::size_t>(state_.raw_winner);
     const PlaceRecruitment recruitment = on_known_place
                                              ? network_.place_cells.recruit_copy(source, index)
-                                             : network_.place_cells.recruit(panorama_, network_.landmarks, index);
+                                             : network_.place_cells.recruit_on_computed(panorama_, network_.landmarks,
+                                                                                        index);
     switch (recruitment) {
       case PlaceRecruitment::place_cells_full:
         ++state_.counters.place_cells_full;

@@ -116,9 +116,6 @@ class ContextLayer {
     return result;
   }
 
-  /// The same, matched against `normalized` itself: the raw winner alone.
-  ContextUpdate update(const Input& normalized, bool wrong_active) { return update(normalized, normalized, wrong_active); }
-
   std::size_t size() const { return count_; }
   bool full() const { return count_ == kCapacity; }
   /// What context j encodes: its obstacle neuron (US: an obstacle ahead) and its gripper neuron (GS).

@@ -51,11 +51,23 @@ class LandmarkMemory {
 
   /// The prototype that stands for `view`: the best match when it passes the recruitment vigilance, else a new
   /// prototype copied from the view. kNone when a new prototype is needed and the memory is full.
-  int learn(const LocalView& view) {
-    const Match best = best_match(view);
-    if (best.prototype != kNone && best.similarity >= parameters_.recruitment_vigilance) return best.prototype;
-    if (!prototypes_.push_back(view)) return kNone;
-    return static_cast<int>(prototypes_.size() - 1);
+  int learn(const LocalView& view) { return learn_from(view, best_match(view)); }
+
+  /// The same, when the prototypes below `first_unscreened` that recognise `view` at all (similarity above the
+  /// recognition floor) are known: `recognising`, `count` of them in increasing order. Only those and the
+  /// prototypes from `first_unscreened` on can pass the recruitment vigilance, which is above the floor, so the
+  /// result is learn()'s without comparing the view with every prototype.
+  int learn_screened(const LocalView& view, const std::uint16_t* recognising, std::size_t count,
+                     std::size_t first_unscreened) {
+    if (!screening_exact()) return learn(view);
+    Match best;
+    const auto consider = [&](std::size_t p) {
+      const float similarity = local_view_similarity(view, prototypes_[p]);
+      if (best.prototype == kNone || similarity > best.similarity) best = {static_cast<int>(p), similarity};
+    };
+    for (std::size_t c = 0; c < count; ++c) consider(recognising[c]);
+    for (std::size_t p = first_unscreened; p < prototypes_.size(); ++p) consider(p);
+    return learn_from(view, best);
   }
 
   /// Soft recognition of one prototype from its similarity to the current view, in [0, 1].
@@ -69,6 +81,15 @@ class LandmarkMemory {
   LocalView& mutable_prototype(std::size_t index) { return prototypes_[index]; }
 
  private:
+  /// learn_screened() equals learn() only when a view the vigilance accepts is one the floor lets through.
+  bool screening_exact() const { return parameters_.recruitment_vigilance > parameters_.recognition_floor; }
+
+  int learn_from(const LocalView& view, const Match& best) {
+    if (best.prototype != kNone && best.similarity >= parameters_.recruitment_vigilance) return best.prototype;
+    if (!prototypes_.push_back(view)) return kNone;
+    return static_cast<int>(prototypes_.size() - 1);
+  }
+
   LandmarkMemoryParameters parameters_;
   BoundedVector<LocalView, kCapacity> prototypes_;
 };

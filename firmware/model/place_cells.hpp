@@ -30,6 +30,9 @@ struct PlaceCellParameters {
 
 template <class Capacity>
 using Panorama = BoundedVector<Landmark, Capacity::landmarks_per_panorama>;
+/// slots[rank]: where the recognition of a panorama's landmark of that rank is kept (PanoramaBuilder::Slots).
+template <class Capacity>
+using PanoramaSlots = std::array<std::uint16_t, Capacity::landmarks_per_panorama>;
 
 enum class PlaceRecruitment : std::uint8_t {
   recruited,
@@ -62,19 +65,19 @@ class PlaceCells {
   /// learning a prototype for each. Landmarks that find no room in a full prototype memory are left out of the
   /// cell. On success `index` is the new cell.
   PlaceRecruitment recruit(const Panorama<Capacity>& panorama, LandmarkMemory<Capacity>& landmarks, int& index) {
-    index = kNone;
-    if (cells_.full()) return PlaceRecruitment::place_cells_full;
-    Cell cell;
-    for (const Landmark& landmark : panorama) {
-      if (cell.full()) break;
-      const int prototype = landmarks.learn(landmark.view);
-      if (prototype == kNone) continue;
-      cell.push_back({static_cast<std::uint16_t>(prototype), azimuth_neuron(landmark.azimuth_rad)});
-    }
-    if (cell.size() < parameters_.min_landmarks_per_place) return PlaceRecruitment::too_few_landmarks;
-    cells_.push_back(cell);
-    index = static_cast<int>(cells_.size() - 1);
-    return PlaceRecruitment::recruited;
+    return recruit_with(panorama, index, [&](std::size_t, const LocalView& view) { return landmarks.learn(view); });
+  }
+
+  /// The same on the panorama of the last compute(), with the same result: each landmark is compared only with
+  /// the prototypes that recognised it there and those learned since (LandmarkMemory::learn_screened), so a
+  /// recruitment costs little even when the prototype memory is full.
+  PlaceRecruitment recruit_on_computed(const Panorama<Capacity>& panorama, LandmarkMemory<Capacity>& landmarks,
+                                       int& index) {
+    return recruit_with(panorama, index, [&](std::size_t rank, const LocalView& view) {
+      const std::size_t slot = computed_slots_[rank];
+      return landmarks.learn_screened(view, &recognising_[recognising_begin_[slot]],
+                                      recognising_begin_[slot + 1] - recognising_begin_[slot], computed_prototypes_);
+    });
   }
 
   /// Recruits a place cell that stores the very (prototype, azimuth) pairs of cell `source` (< size()): a second
@@ -95,54 +98,92 @@ class PlaceCells {
     return std::equal(cells_[a].begin(), cells_[a].end(), cells_[b].begin(), cells_[b].end());
   }
 
-  /// PC^R for every cell on `panorama`; cells beyond size() get 0.
-  void compute(const Panorama<Capacity>& panorama, const LandmarkMemory<Capacity>& landmarks, Activities& raw) {
-    recognise(panorama, landmarks);
+  /// Recognises one landmark of the sweep in progress by every prototype and keeps the result in `slot` (<
+  /// Capacity::landmarks_per_panorama; the slot PanoramaBuilder gave it). This is most of a panorama's cost, so the
+  /// Controller calls it image by image as the landmarks arrive, and compute() is left with the prototypes learned
+  /// since and the place cells. A later call on the same slot replaces what it held.
+  void recognise(std::size_t slot, const LocalView& view, const LandmarkMemory<Capacity>& landmarks) {
+    recognise_prototypes(slot, view, 0, landmarks);
+  }
+
+  /// PC^R for every cell on `panorama`, whose landmark of rank m was given to recognise() in slot slots[m] during
+  /// this sweep. Cells beyond size() get 0.
+  void compute(const Panorama<Capacity>& panorama, const PanoramaSlots<Capacity>& slots,
+               const LandmarkMemory<Capacity>& landmarks, Activities& raw) {
+    for (std::size_t m = 0; m < panorama.size(); ++m) {
+      const std::size_t slot = slots[m];
+      if (recognised_prototypes_[slot] < landmarks.size()) {
+        recognise_prototypes(slot, panorama[m].view, recognised_prototypes_[slot], landmarks);
+      }
+      slot_neurons_[slot] = azimuth_neuron(panorama[m].azimuth_rad);
+    }
+    index_recognised(panorama.size(), slots, landmarks.size());
     raw.fill(0.0F);
-    for (std::size_t i = 0; i < cells_.size(); ++i) raw[i] = activity(cells_[i], panorama);
+    for (std::size_t i = 0; i < cells_.size(); ++i) raw[i] = activity(cells_[i]);
   }
 
-  /// PC^R of one cell, reusing the recognition of the last compute() (used right after a recruitment).
+  /// The same for a panorama that was not recognised as it was built: all of it is recognised now, rank m in slot m.
+  void compute(const Panorama<Capacity>& panorama, const LandmarkMemory<Capacity>& landmarks, Activities& raw) {
+    for (std::size_t m = 0; m < panorama.size(); ++m) recognise(m, panorama[m].view, landmarks);
+    compute(panorama, kRankSlots, landmarks, raw);
+  }
+
+  /// PC^R of one cell on `panorama`, recognised now for that cell's prototypes alone (used right after a
+  /// recruitment, when the slots may already hold the next sweep's landmarks). Equal, bit for bit, to what
+  /// compute() gives the cell on that panorama.
   float activity_of(std::size_t index, const Panorama<Capacity>& panorama, const LandmarkMemory<Capacity>& landmarks) {
-    recognise(panorama, landmarks);
-    return activity(cells_[index], panorama);
+    const Cell& cell = cells_[index];
+    if (cell.empty()) return 0.0F;
+    know_prototype_sums(landmarks);
+    std::array<RingSums, Capacity::landmarks_per_panorama> view_sums;
+    for (std::size_t m = 0; m < panorama.size(); ++m) view_sums[m] = ring_sums(panorama[m].view);
+    float sum = 0.0F;
+    for (const StoredLandmark& stored : cell) {
+      float best = 0.0F;
+      for (std::size_t m = 0; m < panorama.size(); ++m) {
+        const float response =
+            recognition_of(stored.prototype, panorama[m].view, view_sums[m], landmarks) *
+            tuning_.response(stored.azimuth_neuron, azimuth_neuron(panorama[m].azimuth_rad));
+        if (response > best) best = response;
+      }
+      sum += best;
+    }
+    return sum / static_cast<float>(cell.size());
   }
 
-  void clear() { cells_.clear(); }
+  /// Forgets every stored recognition: the landmark memory was replaced (a loaded network), so what the slots and
+  /// the prototypes' ring sums hold is about prototypes that are gone.
+  void forget_recognition() {
+    recognised_prototypes_.fill(0);
+    prototype_sums_known_ = 0;
+    recognising_begin_.fill(0);
+    computed_prototypes_ = 0;
+  }
+
+  void clear() {
+    cells_.clear();
+    forget_recognition();
+  }
   /// For the memory codec.
-  void restore(std::size_t count) { cells_.resize(count); }
+  void restore(std::size_t count) {
+    cells_.resize(count);
+    forget_recognition();
+  }
   Cell& mutable_cell(std::size_t index) { return cells_[index]; }
 
  private:
-  void recognise(const Panorama<Capacity>& panorama, const LandmarkMemory<Capacity>& landmarks) {
-    for (std::size_t m = 0; m < panorama.size(); ++m) {
-      current_neurons_[m] = azimuth_neuron(panorama[m].azimuth_rad);
-      view_ring_sums_[m] = ring_sums(panorama[m].view);
-    }
-    // sum|x - w| >= sum over rings of |sum of x's ring - sum of w's ring| (the triangle inequality, ring by ring),
-    // so a pair whose ring sums already differ by more than (1 - floor) x 256 cannot pass the recognition floor:
-    // its recognition is 0 without the 256-value comparison. The margin covers the rounding of both sums (under
-    // 1e-3 for 256 values in [0, 1]), so the recognitions are the same bit for bit as comparing every pair.
-    const float floor = landmarks.parameters().recognition_floor;
-    const float silent_above = (1.0F - floor) * static_cast<float>(LocalView::kSize) + kRoundingMargin;
-    // Prototype by prototype: each (1 KB) stays in the first-level cache while the panorama's views are compared.
-    for (std::size_t p = 0; p < landmarks.size(); ++p) {
-      const LocalView& prototype = landmarks.prototype(p);
-      const RingSums prototype_sums = ring_sums(prototype);
-      for (std::size_t m = 0; m < panorama.size(); ++m) {
-        float lower_bound = 0.0F;
-        for (std::size_t r = 0; r < prototype_sums.size(); ++r) {
-          lower_bound += std::fabs(view_ring_sums_[m][r] - prototype_sums[r]);
-        }
-        recognition_[p][m] = lower_bound > silent_above
-                                 ? 0.0F
-                                 : landmarks.recognition(local_view_similarity(panorama[m].view, prototype));
-      }
-    }
-  }
-
   using RingSums = std::array<float, LocalView::kRings>;
   static constexpr float kRoundingMargin = 0.01F;
+  static constexpr std::size_t kSlots = Capacity::landmarks_per_panorama;
+  static_assert(kSlots <= 256, "a recognised slot is stored in 8 bits");
+  static_assert(Capacity::landmark_prototypes <= 0x10000, "a prototype is stored in 16 bits");
+
+  static constexpr PanoramaSlots<Capacity> rank_slots() {
+    PanoramaSlots<Capacity> slots{};
+    for (std::size_t m = 0; m < slots.size(); ++m) slots[m] = static_cast<std::uint16_t>(m);
+    return slots;
+  }
+  static constexpr PanoramaSlots<Capacity> kRankSlots = rank_slots();
 
   static RingSums ring_sums(const LocalView& view) {
     RingSums sums{};
@@ -152,14 +193,98 @@ class PlaceCells {
     return sums;
   }
 
-  float activity(const Cell& cell, const Panorama<Capacity>& panorama) const {
+  /// The ring sums of every prototype, computed once each: prototypes are only ever added, until the memory is
+  /// replaced (forget_recognition()).
+  void know_prototype_sums(const LandmarkMemory<Capacity>& landmarks) {
+    for (; prototype_sums_known_ < landmarks.size(); ++prototype_sums_known_) {
+      prototype_sums_[prototype_sums_known_] = ring_sums(landmarks.prototype(prototype_sums_known_));
+    }
+  }
+
+  /// Soft recognition of prototype p by a view whose ring sums are `view_sums`.
+  /// sum|x - w| >= sum over rings of |sum of x's ring - sum of w's ring| (the triangle inequality, ring by ring),
+  /// so a pair whose ring sums already differ by more than (1 - floor) x 256 cannot pass the recognition floor:
+  /// its recognition is 0 without the 256-value comparison. The margin covers the rounding of both sums (under
+  /// 1e-3 for 256 values in [0, 1]), so the recognitions are the same bit for bit as comparing every pair.
+  float recognition_of(std::size_t p, const LocalView& view, const RingSums& view_sums,
+                       const LandmarkMemory<Capacity>& landmarks) const {
+    const float floor = landmarks.parameters().recognition_floor;
+    const float silent_above = (1.0F - floor) * static_cast<float>(LocalView::kSize) + kRoundingMargin;
+    float lower_bound = 0.0F;
+    for (std::size_t r = 0; r < view_sums.size(); ++r) lower_bound += std::fabs(view_sums[r] - prototype_sums_[p][r]);
+    return lower_bound > silent_above ? 0.0F
+                                      : landmarks.recognition(local_view_similarity(view, landmarks.prototype(p)));
+  }
+
+  /// Fills recognition_[p][slot] for the prototypes from `first_prototype` on.
+  void recognise_prototypes(std::size_t slot, const LocalView& view, std::size_t first_prototype,
+                            const LandmarkMemory<Capacity>& landmarks) {
+    know_prototype_sums(landmarks);
+    const RingSums view_sums = ring_sums(view);
+    for (std::size_t p = first_prototype; p < landmarks.size(); ++p) {
+      recognition_[p][slot] = recognition_of(p, view, view_sums, landmarks);
+    }
+    recognised_prototypes_[slot] = static_cast<std::uint16_t>(landmarks.size());
+  }
+
+  /// A recruitment: the panorama's landmarks, strongest first, each stored as the prototype `learn(rank, view)`
+  /// returns (kNone: left out), until the cell is full.
+  template <typename Learn>
+  PlaceRecruitment recruit_with(const Panorama<Capacity>& panorama, int& index, Learn&& learn) {
+    index = kNone;
+    if (cells_.full()) return PlaceRecruitment::place_cells_full;
+    Cell cell;
+    for (std::size_t m = 0; m < panorama.size() && !cell.full(); ++m) {
+      const int prototype = learn(m, panorama[m].view);
+      if (prototype == kNone) continue;
+      cell.push_back({static_cast<std::uint16_t>(prototype), azimuth_neuron(panorama[m].azimuth_rad)});
+    }
+    if (cell.size() < parameters_.min_landmarks_per_place) return PlaceRecruitment::too_few_landmarks;
+    cells_.push_back(cell);
+    index = static_cast<int>(cells_.size() - 1);
+    return PlaceRecruitment::recruited;
+  }
+
+  /// Indexes which landmarks recognise which prototypes at all, both ways: most recognitions are 0, and a zero
+  /// never makes a cell's best response (activity() visits, for each prototype, its recognising slots only), nor
+  /// a prototype a landmark is learned as (recruit_on_computed() visits, for each slot, its recognised prototypes).
+  /// The second index outlives the slots' next sweep, so it stays true of this panorama until the next compute().
+  void index_recognised(std::size_t landmark_count, const PanoramaSlots<Capacity>& slots, std::size_t prototypes) {
+    std::array<std::uint32_t, kSlots + 1> per_slot{};
+    std::size_t hit = 0;
+    for (std::size_t p = 0; p < prototypes; ++p) {
+      hit_begin_[p] = static_cast<std::uint32_t>(hit);
+      for (std::size_t m = 0; m < landmark_count; ++m) {
+        const std::size_t slot = slots[m];
+        if (recognition_[p][slot] > 0.0F) {
+          hits_[hit++] = static_cast<std::uint8_t>(slot);
+          ++per_slot[slot + 1];
+        }
+      }
+    }
+    hit_begin_[prototypes] = static_cast<std::uint32_t>(hit);
+    for (std::size_t slot = 0; slot < kSlots; ++slot) per_slot[slot + 1] += per_slot[slot];
+    recognising_begin_ = per_slot;
+    // Prototype by prototype, so each slot's list comes out in increasing prototype order.
+    for (std::size_t p = 0; p < prototypes; ++p) {
+      for (std::uint32_t h = hit_begin_[p]; h < hit_begin_[p + 1]; ++h) {
+        recognising_[per_slot[hits_[h]]++] = static_cast<std::uint16_t>(p);
+      }
+    }
+    computed_slots_ = slots;
+    computed_prototypes_ = prototypes;
+  }
+
+  /// PC^R as the header defines it, over the slots index_recognised() listed.
+  float activity(const Cell& cell) const {
     if (cell.empty()) return 0.0F;
     float sum = 0.0F;
     for (const StoredLandmark& stored : cell) {
       float best = 0.0F;
-      for (std::size_t m = 0; m < panorama.size(); ++m) {
+      for (std::uint32_t h = hit_begin_[stored.prototype]; h < hit_begin_[stored.prototype + 1U]; ++h) {
+        const std::size_t slot = hits_[h];
         const float response =
-            recognition_[stored.prototype][m] * tuning_.response(stored.azimuth_neuron, current_neurons_[m]);
+            recognition_[stored.prototype][slot] * tuning_.response(stored.azimuth_neuron, slot_neurons_[slot]);
         if (response > best) best = response;
       }
       sum += best;
@@ -170,10 +295,22 @@ class PlaceCells {
   PlaceCellParameters parameters_;
   AzimuthTuning tuning_;
   BoundedVector<Cell, kCapacity> cells_;
-  /// recognition_[p][m]: soft recognition of prototype p by the current panorama's landmark m.
-  std::array<std::array<float, Capacity::landmarks_per_panorama>, Capacity::landmark_prototypes> recognition_{};
-  std::array<std::uint8_t, Capacity::landmarks_per_panorama> current_neurons_{};
-  std::array<RingSums, Capacity::landmarks_per_panorama> view_ring_sums_{};  ///< of the current panorama's views
+  /// recognition_[p][slot]: soft recognition of prototype p by the sweep's landmark in that slot.
+  std::array<std::array<float, kSlots>, Capacity::landmark_prototypes> recognition_{};
+  /// How many prototypes (from the first) each slot's recognition covers.
+  std::array<std::uint16_t, kSlots> recognised_prototypes_{};
+  std::array<std::uint8_t, kSlots> slot_neurons_{};  ///< the azimuth neuron of each slot's landmark
+  std::array<RingSums, Capacity::landmark_prototypes> prototype_sums_{};
+  std::size_t prototype_sums_known_ = 0;
+  /// hits_[hit_begin_[p] .. hit_begin_[p + 1]): the slots whose recognition of prototype p is above 0.
+  std::array<std::uint8_t, Capacity::landmark_prototypes * kSlots> hits_{};
+  std::array<std::uint32_t, Capacity::landmark_prototypes + 1> hit_begin_{};
+  /// recognising_[recognising_begin_[slot] .. recognising_begin_[slot + 1]): the prototypes, in increasing order,
+  /// that the last compute()'s landmark in that slot recognises above 0; computed_slots_ is that compute's slots.
+  std::array<std::uint16_t, Capacity::landmark_prototypes * kSlots> recognising_{};
+  std::array<std::uint32_t, kSlots + 1> recognising_begin_{};
+  PanoramaSlots<Capacity> computed_slots_{};
+  std::size_t computed_prototypes_ = 0;  ///< prototypes the last compute() screened; those after it were not
 };
 
 }  // namespace leash

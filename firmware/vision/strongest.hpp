@@ -8,23 +8,28 @@
 
 namespace leash {
 
+/// What insert_keeping_strongest returns for a candidate it did not keep.
+inline constexpr std::size_t kNotKept = static_cast<std::size_t>(-1);
+
 /// Inserts `candidate` into `kept`, which holds at most min(limit, N) items sorted by `saliency`, strongest first.
 /// When full, the candidate replaces the weakest item only if it is strictly stronger; among equals the earlier
-/// arrival ranks first. Returns whether the candidate was kept. O(size) per call, no allocation.
+/// arrival ranks first. Returns the rank the candidate was put at (the items from there on moved down one, and
+/// when `kept` was full its weakest fell off), or kNotKept. O(size) per call, no allocation.
 template <typename T, std::size_t N>
-bool insert_keeping_strongest(BoundedVector<T, N>& kept, const T& candidate, std::size_t limit) {
+std::size_t insert_keeping_strongest(BoundedVector<T, N>& kept, const T& candidate, std::size_t limit) {
   const std::size_t capacity = limit < N ? limit : N;
-  if (capacity == 0) return false;
+  if (capacity == 0) return kNotKept;
   const bool full = kept.size() >= capacity;
-  if (full && !(candidate.saliency > kept[capacity - 1].saliency)) return false;
-  if (!full) kept.resize(kept.size() + 1);
-  std::size_t slot = kept.size() - 1;
-  while (slot > 0 && candidate.saliency > kept[slot - 1].saliency) {
-    kept[slot] = kept[slot - 1];
-    --slot;
+  if (full && !(candidate.saliency > kept[capacity - 1].saliency)) return kNotKept;
+  const std::size_t size = full ? capacity : kept.size() + 1;  // <= capacity <= N
+  kept.resize(size);
+  std::size_t rank = size - 1;
+  while (rank > 0 && candidate.saliency > kept[rank - 1].saliency) {
+    kept[rank] = kept[rank - 1];
+    --rank;
   }
-  kept[slot] = candidate;
-  return true;
+  kept[rank] = candidate;
+  return rank;
 }
 
 }  // namespace leash

@@ -1,6 +1,8 @@
-// Benchmark (prints numbers; asserts nothing about time): the control step at full capacity without vision,
-// the place-cell update of one panorama at full capacity, and the vision of one K-image panorama.
-// Goals on the development machine (docs/benchmarks.md): step < 50 us, one panorama's vision < 5 ms.
+// Benchmark (prints numbers; asserts nothing about time): the control step at full capacity without an image, with
+// an image (its vision and the place cells' recognition of its landmarks), and with the image that completes a
+// panorama (the place-cell update too); the same update done whole in one step, as before it was spread over the
+// sweep; and the vision of one K-image panorama. Goals on the development machine (docs/benchmarks.md): a step
+// without an image < 50 us median, the worst step < 2 ms p99, one panorama's vision < 5 ms median.
 //
 //   bench_controller [--iterations N]
 
@@ -40,6 +42,77 @@ double time_us(F&& work) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
 }
 
+/// The measured step times, by kind of step.
+struct StepTimes {
+  std::vector<double> plain_us;       ///< no camera image
+  std::vector<double> image_us;       ///< an image: its vision and the recognition of its landmarks
+  std::vector<double> completing_us;  ///< the image that completes the panorama, and the place-cell update
+  std::vector<double> whole_us;       ///< the whole panorama's place-cell update in one step (no spreading)
+};
+
+/// The teacher corrects 2 s out of every 10 s, so detection, contexts, inhibition and vigilance all work.
+void set_input(NavigatorInput& input, int i) {
+  input.time_s = 0.05 * (i + 1);
+  const bool teaching = (i % 200) < 40;
+  input.teacher = teaching ? TeacherTurn{true, 0.8F} : TeacherTurn{};
+  input.heading_rad = wrap_to_two_pi(input.heading_rad + (teaching ? 0.04F : -0.01F));
+  input.gripper = static_cast<GripperWidthClass>((i / 500) % 3);
+}
+
+constexpr int kStepsPerSweep = 20;  // 1 s sweeps at the 50 ms period
+
+/// The Controller's way: one of the K images arrives every 3 steps; its landmarks are extracted and recognised in
+/// that step, and the step of the last image also updates the place cells. The landmarks recognised are the
+/// synthetic panorama's (the network was learned on those), split in K parts; the vision runs on a real image, as
+/// the robot's would, so that each image step costs what it costs on the robot at full capacity.
+void run_spread(Navigator<DefaultCapacity>& navigator, const Panorama<DefaultCapacity>& panorama,
+                const std::vector<std::unique_ptr<GrayImage>>& images, int iterations, StepTimes& times) {
+  LandmarkExtractor extractor;
+  const PanSweepParameters sweep;
+  const std::size_t image_count = sweep.angle_count;
+  const std::size_t per_image = (panorama.size() + image_count - 1) / image_count;
+  PanoramaBuilder<DefaultCapacity::landmarks_per_panorama> builder;
+  BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks;
+  NavigatorInput input;
+  input.range_m = 1.0F;
+  for (int i = 0; i < iterations; ++i) {
+    set_input(input, i);
+    const int phase = i % kStepsPerSweep;
+    const bool image_step = phase % 3 == 1 && static_cast<std::size_t>(phase / 3) < image_count;
+    if (!image_step) {
+      times.plain_us.push_back(time_us([&] { navigator.step(input, nullptr); }));
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(phase / 3);
+    const bool completes = k + 1 == image_count;
+    const double step_us = time_us([&] {
+      if (k == 0) builder.begin();
+      extractor.extract(*images[k], input.heading_rad, sweep.azimuths_rad[k] - input.heading_rad, image_landmarks);
+      for (std::size_t m = k * per_image; m < std::min(panorama.size(), (k + 1) * per_image); ++m) {
+        const int slot = builder.add(panorama[m]);
+        if (slot != kNone) navigator.recognise_landmark(static_cast<std::size_t>(slot), panorama[m]);
+      }
+      navigator.step(input, completes ? &builder.landmarks() : nullptr, &builder.slots());
+    });
+    (completes ? times.completing_us : times.image_us).push_back(step_us);
+  }
+}
+
+/// As before the spreading: the whole panorama recognised in the step that receives it, once per sweep.
+void run_whole(Navigator<DefaultCapacity>& navigator, const Panorama<DefaultCapacity>& panorama, int iterations,
+               StepTimes& times) {
+  NavigatorInput input;
+  input.range_m = 1.0F;
+  for (int i = 0; i < iterations; ++i) {
+    set_input(input, i);
+    if (i % kStepsPerSweep == kStepsPerSweep - 1) {
+      times.whole_us.push_back(time_us([&] { navigator.step(input, &panorama); }));
+    } else {
+      navigator.step(input, nullptr);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,66 +122,79 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   using Full = DefaultCapacity;
-  auto navigator = std::make_unique<Navigator<Full>>();
   leash::test::NetworkRecipe recipe;
   recipe.place_cells = Full::place_cells;
   recipe.distinct_views = Full::landmark_prototypes;
   recipe.contexts = Full::contexts;
-  {
-    auto learned = std::make_unique<Network<Full>>();
-    if (!leash::test::learn_synthetic(*learned, recipe)) {
-      std::fprintf(stderr, "could not fill the network to capacity\n");
-      return 1;
-    }
-    navigator->load_network(*learned);
+  auto learned = std::make_unique<Network<Full>>();
+  if (!leash::test::learn_synthetic(*learned, recipe)) {
+    std::fprintf(stderr, "could not fill the network to capacity\n");
+    return 1;
   }
-  const auto& network = navigator->network();
   std::printf("network at capacity: %zu place cells, %zu prototypes, %zu contexts (N_L = %zu per place, %zu per "
               "panorama)\n",
-              network.place_cells.size(), network.landmarks.size(), network.contexts.size(), Full::landmarks_per_place,
-              Full::landmarks_per_panorama);
+              learned->place_cells.size(), learned->landmarks.size(), learned->contexts.size(),
+              Full::landmarks_per_place, Full::landmarks_per_panorama);
   std::printf("footprint: Controller<DefaultCapacity> %zu bytes, of which Network %zu bytes\n",
               sizeof(Controller<Full>), sizeof(Network<Full>));
 
   // A full panorama the network recognises, so place cells, contexts and inhibition all carry real activity.
   const Panorama<Full> panorama = leash::test::synthetic_panorama<Full>(3, recipe, Full::landmarks_per_panorama);
-  NavigatorInput input;
-  input.range_m = 1.0F;
-  navigator->step(input, &panorama);
-
-  std::vector<double> step_us;
-  std::vector<double> panorama_us;
-  step_us.reserve(static_cast<std::size_t>(iterations));
-  for (int i = 0; i < iterations; ++i) {
-    input.time_s = 0.05 * (i + 1);
-    // The teacher corrects 2 s out of every 10 s, so detection, contexts, inhibition and vigilance all work.
-    const bool teaching = (i % 200) < 40;
-    input.teacher = teaching ? TeacherTurn{true, 0.8F} : TeacherTurn{};
-    input.heading_rad = wrap_to_two_pi(input.heading_rad + (teaching ? 0.04F : -0.01F));
-    input.gripper = static_cast<GripperWidthClass>((i / 500) % 3);
-    if (i % 20 == 19) {
-      panorama_us.push_back(time_us([&] { navigator->step(input, &panorama); }));
-    } else {
-      step_us.push_back(time_us([&] { navigator->step(input, nullptr); }));
-    }
+  const PanSweepParameters sweep;
+  std::vector<std::unique_ptr<GrayImage>> images;
+  for (std::size_t k = 0; k < sweep.angle_count; ++k) {
+    images.push_back(leash::test::random_rectangles_image(static_cast<std::uint32_t>(11 + k), 14));
   }
-  report("control step, full capacity, no panorama", step_us, 50.0, GoalOn::median);
+
+  StepTimes times;
+  {
+    auto navigator = std::make_unique<Navigator<Full>>();
+    navigator->load_network(*learned);
+    navigator->step(NavigatorInput{}, &panorama);
+    run_whole(*navigator, panorama, iterations, times);
+  }
+  auto navigator = std::make_unique<Navigator<Full>>();
+  navigator->load_network(*learned);
+  navigator->step(NavigatorInput{}, &panorama);
+  run_spread(*navigator, panorama, images, iterations, times);
+
+  report("control step, full capacity, no image", times.plain_us, 50.0, GoalOn::median);
   // The worst step but 1 in 100 within 2 ms on this machine: an onboard computer 3-5 times slower then still keeps
   // to the 50 ms period.
-  report("control step with a place-cell update", panorama_us, 2000.0, GoalOn::p99);
-  std::printf("  (place cells grew to %zu, contexts to %zu during the run)\n", network.place_cells.size(),
-              network.contexts.size());
+  report("control step with an image (vision + recognition)", times.image_us, 2000.0, GoalOn::p99);
+  report("control step completing a panorama", times.completing_us, 2000.0, GoalOn::p99);
+  report("before: a whole panorama's update in one step", times.whole_us, 2000.0, GoalOn::p99);
+  const double worst_p99_us = std::max(leash::test::percentiles(times.image_us).p99,
+                                       leash::test::percentiles(times.completing_us).p99);
+  const double before_p99_us = leash::test::percentiles(times.whole_us).p99;
+  std::printf("worst control step p99 %.2f us (goal <= 2000 us, ratio %.3f); before the spreading %.2f us "
+              "without vision (worst now / before %.3f)\n",
+              worst_p99_us, worst_p99_us / 2000.0, before_p99_us, worst_p99_us / before_p99_us);
+  std::printf("  (place cells grew to %zu, contexts to %zu during the run)\n", navigator->network().place_cells.size(),
+              navigator->network().contexts.size());
+
+  // A place cell recruited on a new panorama when the prototype memory is full, as it is on the robot long before
+  // the place cells are (a place stores up to N_L new prototypes): each landmark is compared with every prototype.
+  {
+    std::vector<double> recruit_us;
+    auto network = std::make_unique<Network<Full>>();
+    const leash::test::NetworkRecipe novel{.place_cells = 1, .distinct_views = Full::landmarks_per_panorama,
+                                           .contexts = 0, .seed = 977};
+    const Panorama<Full> unseen = leash::test::synthetic_panorama<Full>(0, novel, Full::landmarks_per_panorama);
+    for (int run = 0; run < std::max(50, iterations / 100); ++run) {
+      *network = *learned;
+      network->place_cells.restore(network->place_cells.size() - 1);
+      int index = kNone;
+      recruit_us.push_back(time_us([&] { network->place_cells.recruit(unseen, network->landmarks, index); }));
+    }
+    report("recruiting a place cell, prototypes full", recruit_us, 2000.0, GoalOn::p99);
+  }
 
   // Vision: K = 6 textured images, the whole extraction of one panorama.
   LandmarkExtractor extractor;
   PanoramaBuilder<Full::landmarks_per_panorama> builder;
   BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks;
-  std::vector<std::unique_ptr<GrayImage>> images;
-  const PanSweepParameters sweep;
   const float heading_rad = 0.3F;
-  for (std::size_t k = 0; k < sweep.angle_count; ++k) {
-    images.push_back(leash::test::random_rectangles_image(static_cast<std::uint32_t>(11 + k), 14));
-  }
   std::vector<double> vision_us;
   const int vision_runs = std::max(50, iterations / 100);
   for (int run = 0; run < vision_runs; ++run) {

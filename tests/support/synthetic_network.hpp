@@ -66,7 +66,7 @@ bool learn_synthetic(Network<Capacity>& network, const NetworkRecipe& recipe) {
     const std::size_t situation = j + recipe.seed;
     Contexts::encode(static_cast<int>(situation % recipe.place_cells), (situation / recipe.place_cells) % 2 == 1,
                      static_cast<GripperWidthClass>((situation / (2 * recipe.place_cells)) % 3), input);
-    if (!network.contexts.update(input, true).recruited) return false;
+    if (!network.contexts.update(input, input, true).recruited) return false;
 
     typename InhibitionLayer<Capacity>::Layer wrong{};
     wrong[j % recipe.place_cells] = 1.0F;

@@ -43,7 +43,7 @@ struct Rig {
     if (context) {
       ContextLayer<SmallCapacity>::Input x;
       ContextLayer<SmallCapacity>::encode(0, false, GripperWidthClass::open, x);
-      REQUIRE(network.contexts.update(x, true).recruited);
+      REQUIRE(network.contexts.update(x, x, true).recruited);
       network.vigilance.weight(0) = vigilance;
       network.inhibition.weight(0, 0) = inhibits ? 1.0F : 0.0F;
     }

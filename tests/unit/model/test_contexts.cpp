@@ -32,7 +32,7 @@ TEST_CASE("Eq. 5: no context is recruited without a wrong action (lambda^C = 0)"
   Layer layer;
   Layer::Input x;
   Layer::encode(1, false, GripperWidthClass::open, x);
-  const ContextUpdate update = layer.update(x, false);
+  const ContextUpdate update = layer.update(x, x, false);
   CHECK_FALSE(update.recruited);
   CHECK(update.active == kNone);
   CHECK(layer.size() == 0);
@@ -42,14 +42,14 @@ TEST_CASE("Eq. 5-6: a wrong action recruits a context that copies X, and the sam
   Layer layer;
   Layer::Input x;
   Layer::encode(1, false, GripperWidthClass::open, x);
-  const ContextUpdate first = layer.update(x, true);
+  const ContextUpdate first = layer.update(x, x, true);
   CHECK(first.recruited);
   CHECK(first.recognised == kNone);
   CHECK(first.active == 0);
   CHECK(layer.size() == 1);
 
   // The same situation is recognised (C = 1 >= 0.99): no second context.
-  const ContextUpdate again = layer.update(x, true);
+  const ContextUpdate again = layer.update(x, x, true);
   CHECK_FALSE(again.recruited);
   CHECK(again.recognised == 0);
   CHECK_THAT(again.best_activity, WithinAbs(1.0, 1e-5));
@@ -58,10 +58,10 @@ TEST_CASE("Eq. 5-6: a wrong action recruits a context that copies X, and the sam
   {
     Layer::Input other;
     Layer::encode(1, false, GripperWidthClass::small_object, other);
-    const ContextUpdate passive = layer.update(other, false);
+    const ContextUpdate passive = layer.update(other, other, false);
     CHECK_THAT(passive.best_activity, WithinAbs(2.0 / 3.0, 1e-5));
     CHECK(passive.active == kNone);
-    const ContextUpdate recruited = layer.update(other, true);
+    const ContextUpdate recruited = layer.update(other, other, true);
     CHECK(recruited.recruited);
     CHECK(recruited.active == 1);
   }
@@ -72,11 +72,11 @@ TEST_CASE("context capacity exhaustion is reported and leaves the layer unchange
   Layer::Input x;
   for (int place = 0; place < static_cast<int>(SmallCapacity::contexts); ++place) {
     Layer::encode(place, false, GripperWidthClass::open, x);
-    REQUIRE(layer.update(x, true).recruited);
+    REQUIRE(layer.update(x, x, true).recruited);
   }
   CHECK(layer.full());
   Layer::encode(7, true, GripperWidthClass::open, x);
-  const ContextUpdate refused = layer.update(x, true);
+  const ContextUpdate refused = layer.update(x, x, true);
   CHECK(refused.exhausted);
   CHECK_FALSE(refused.recruited);
   CHECK(refused.active == kNone);
@@ -88,7 +88,7 @@ TEST_CASE("a context recognises the places within place_tolerance of the raw win
     Layer layer(ContextParameters{.place_tolerance = tolerance});
     Layer::Input x;
     Layer::encode(1, true, GripperWidthClass::big_object, x);
-    REQUIRE(layer.update(x, true).recruited);  // on place cell 1
+    REQUIRE(layer.update(x, x, true).recruited);  // on place cell 1
     Layer::encode(2, true, GripperWidthClass::big_object, x);  // the raw winner is now place cell 2
     Layer::Input matched = x;
     layer.widen_places(activities.data(), activities.size(), 2, matched);

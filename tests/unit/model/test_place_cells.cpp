@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "firmware/model/network.hpp"
+#include "firmware/vision/panorama.hpp"
 #include "tests/support/small_capacity.hpp"
 #include "tests/support/synthetic_network.hpp"
 
@@ -105,47 +106,139 @@ TEST_CASE("a full place-cell memory refuses a copy and is left unchanged") {
   CHECK(network->place_cells.size() == recruited);
 }
 
+namespace {
+/// PC^R of cell i as the header defines it, comparing every landmark with every stored prototype.
+float brute_force_activity(const Network<Capacity>& network, const Panorama<Capacity>& panorama, std::size_t i) {
+  const AzimuthTuning tuning(PlaceCellParameters{}.azimuth_sigma_neurons);
+  float sum = 0.0F;
+  for (const auto& stored : network.place_cells.cell(i)) {
+    float best = 0.0F;
+    for (const Landmark& landmark : panorama) {
+      const float recognition = network.landmarks.recognition(
+          local_view_similarity(landmark.view, network.landmarks.prototype(stored.prototype)));
+      best = std::max(best, recognition * tuning.response(stored.azimuth_neuron, azimuth_neuron(landmark.azimuth_rad)));
+    }
+    sum += best;
+  }
+  return sum / static_cast<float>(network.place_cells.cell(i).size());
+}
+
+/// Place c's synthetic panorama with every view blended toward an unrelated one: a blend of 0 is the learned
+/// view, and (mean |x - y| about 1/3) it is recognised above the floor up to a blend of about 0.6, not beyond.
+Panorama<Capacity> blended_panorama(std::size_t c, const test::NetworkRecipe& recipe, float blend) {
+  Panorama<Capacity> panorama = test::synthetic_panorama<Capacity>(c, recipe);
+  for (std::size_t m = 0; m < panorama.size(); ++m) {
+    const LocalView unrelated = test::synthetic_view(static_cast<std::uint32_t>(7919U + 131U * c + m));
+    for (std::size_t k = 0; k < LocalView::kSize; ++k) {
+      panorama[m].view.values[k] = (1.0F - blend) * panorama[m].view.values[k] + blend * unrelated.values[k];
+    }
+  }
+  return panorama;
+}
+
+const test::NetworkRecipe kManyViews{.place_cells = kCells, .distinct_views = 64, .contexts = 0, .seed = 11};
+
+std::unique_ptr<Network<Capacity>> network_of_many_views(std::size_t cells) {
+  auto network = std::make_unique<Network<Capacity>>();
+  for (std::size_t c = 0; c < cells; ++c) {
+    int index = kNone;
+    REQUIRE(network->place_cells.recruit(test::synthetic_panorama<Capacity>(c, kManyViews), network->landmarks,
+                                         index) == PlaceRecruitment::recruited);
+  }
+  return network;
+}
+}  // namespace
+
 TEST_CASE("PC^R equals the brute-force comparison of every landmark with every prototype, bit for bit") {
   // The place-cell update skips the 256-value comparison of a pair whose ring sums already rule out the
-  // recognition floor; the result must be what comparing every pair gives. Each learned view blended with an
-  // unrelated one (mean |x - y| about 1/3) is recognised above the floor up to a blend of about 0.6, and not beyond.
-  const test::NetworkRecipe recipe{.place_cells = kCells, .distinct_views = 64, .contexts = 0, .seed = 11};
-  Network<Capacity> network;
-  for (std::size_t c = 0; c < kCells; ++c) {
-    int index = kNone;
-    REQUIRE(network.place_cells.recruit(test::synthetic_panorama<Capacity>(c, recipe), network.landmarks, index) ==
-            PlaceRecruitment::recruited);
-  }
-  const AzimuthTuning tuning(PlaceCellParameters{}.azimuth_sigma_neurons);
+  // recognition floor, and visits only the landmarks that recognise a prototype at all; the result must be what
+  // comparing every pair gives.
+  auto network = network_of_many_views(kCells);
   Layer raw{};
   int partial = 0;
   for (std::size_t c = 0; c < kCells; ++c) {
     for (const float blend : {0.0F, 0.2F, 0.4F, 0.55F, 0.7F, 0.9F}) {
-      Panorama<Capacity> panorama = test::synthetic_panorama<Capacity>(c, recipe);
-      for (std::size_t m = 0; m < panorama.size(); ++m) {
-        const LocalView unrelated = test::synthetic_view(static_cast<std::uint32_t>(7919U + 131U * c + m));
-        for (std::size_t k = 0; k < LocalView::kSize; ++k) {
-          panorama[m].view.values[k] = (1.0F - blend) * panorama[m].view.values[k] + blend * unrelated.values[k];
-        }
-      }
-      network.place_cells.compute(panorama, network.landmarks, raw);
+      const Panorama<Capacity> panorama = blended_panorama(c, kManyViews, blend);
+      network->place_cells.compute(panorama, network->landmarks, raw);
       for (std::size_t i = 0; i < kCells; ++i) {
-        float sum = 0.0F;
-        for (const auto& stored : network.place_cells.cell(i)) {
-          float best = 0.0F;
-          for (const Landmark& landmark : panorama) {
-            const float recognition = network.landmarks.recognition(
-                local_view_similarity(landmark.view, network.landmarks.prototype(stored.prototype)));
-            best = std::max(best, recognition * tuning.response(stored.azimuth_neuron,
-                                                                azimuth_neuron(landmark.azimuth_rad)));
-          }
-          sum += best;
-        }
-        const float expected = sum / static_cast<float>(network.place_cells.cell(i).size());
-        CHECK(raw[i] == expected);
+        CHECK(raw[i] == brute_force_activity(*network, panorama, i));
+        CHECK(network->place_cells.activity_of(i, panorama, network->landmarks) == raw[i]);
         partial += raw[i] > 0.0F && raw[i] < 0.9F ? 1 : 0;
       }
     }
   }
   CHECK(partial > 4);  // recognitions between the floor and 1, not only all or nothing
+}
+
+TEST_CASE("recognising a sweep's landmarks as they arrive gives the PC^R of recognising the whole panorama") {
+  // The Controller recognises each landmark when its image arrives, in the slot PanoramaBuilder gives it, and a
+  // place cell can be recruited (new prototypes) before the sweep completes: the slots must then be topped up.
+  auto network = network_of_many_views(kCells - 1);
+  Layer spread{};
+  Layer whole{};
+  for (const float blend : {0.0F, 0.3F, 0.55F}) {
+    const Panorama<Capacity> panorama = blended_panorama(1, kManyViews, blend);
+    PanoramaBuilder<Capacity::landmarks_per_panorama> builder;
+    builder.begin();
+    // The panorama's landmarks arrive weakest first, so every arrival moves the ranks of those already kept.
+    for (std::size_t m = panorama.size(); m-- > 0;) {
+      const int slot = builder.add(panorama[m]);
+      REQUIRE(slot != kNone);
+      network->place_cells.recognise(static_cast<std::size_t>(slot), panorama[m].view, network->landmarks);
+      if (blend == 0.0F && m == panorama.size() / 2) {
+        // Mid-sweep, a new place is learned on another panorama: new prototypes the early slots have not seen.
+        int index = kNone;
+        REQUIRE(network->place_cells.recruit(test::synthetic_panorama<Capacity>(kCells - 1, kManyViews),
+                                             network->landmarks, index) == PlaceRecruitment::recruited);
+      }
+    }
+    REQUIRE(builder.landmarks().size() == panorama.size());
+    network->place_cells.compute(builder.landmarks(), builder.slots(), network->landmarks, spread);
+    network->place_cells.compute(panorama, network->landmarks, whole);
+    REQUIRE(network->place_cells.size() == kCells);
+    for (std::size_t i = 0; i < kCells; ++i) {
+      CHECK(spread[i] == whole[i]);
+      CHECK(spread[i] == brute_force_activity(*network, panorama, i));
+    }
+    CHECK(spread[1] > 0.0F);
+  }
+}
+
+TEST_CASE("a recruitment screened by the last compute learns what comparing with every prototype learns") {
+  // Two networks take the same panoramas, one recognising each first and recruiting on its screening, the other
+  // recruiting as on a panorama never seen. Near views reuse prototypes, far ones add some, the memory (16) fills,
+  // and the second recruitment on one computed panorama also meets the prototypes the first just learned.
+  auto screened = network_of_many_views(2);
+  auto plain = network_of_many_views(2);
+  Layer raw{};
+  std::size_t reused = 0;
+  for (const float blend : {0.8F, 0.04F, 0.3F}) {
+    for (std::size_t c = 0; c < kCells; ++c) {
+      const Panorama<Capacity> panorama = blended_panorama(c, kManyViews, blend);
+      screened->place_cells.compute(panorama, screened->landmarks, raw);
+      for (int again = 0; again < 2; ++again) {
+        const std::size_t before = plain->landmarks.size();
+        int screened_index = kNone;
+        int plain_index = kNone;
+        const PlaceRecruitment from_screening =
+            screened->place_cells.recruit_on_computed(panorama, screened->landmarks, screened_index);
+        REQUIRE(from_screening == plain->place_cells.recruit(panorama, plain->landmarks, plain_index));
+        REQUIRE(screened_index == plain_index);
+        REQUIRE(screened->landmarks.size() == plain->landmarks.size());
+        if (from_screening == PlaceRecruitment::recruited) {
+          const auto index = static_cast<std::size_t>(plain_index);
+          const auto& expected = plain->place_cells.cell(index);
+          const auto& got = screened->place_cells.cell(index);
+          CHECK(std::equal(got.begin(), got.end(), expected.begin(), expected.end()));
+          reused += plain->landmarks.size() - before < plain->place_cells.cell(index).size() ? 1 : 0;
+        }
+      }
+    }
+  }
+  INFO("prototypes " << plain->landmarks.size() << ", place cells " << plain->place_cells.size());
+  CHECK(plain->landmarks.full());
+  CHECK(reused > 0);
+  for (std::size_t p = 0; p < plain->landmarks.size(); ++p) {
+    CHECK(screened->landmarks.prototype(p).values == plain->landmarks.prototype(p).values);
+  }
 }

@@ -15,7 +15,8 @@ Landmark landmark_with(float saliency, float azimuth_rad) {
   return landmark;
 }
 
-std::vector<float> saliencies(const PanoramaBuilder<4>& builder) {
+template <std::size_t N>
+std::vector<float> saliencies_of(const PanoramaBuilder<N>& builder) {
   std::vector<float> values;
   for (const Landmark& landmark : builder.landmarks()) values.push_back(landmark.saliency);
   return values;
@@ -24,17 +25,17 @@ std::vector<float> saliencies(const PanoramaBuilder<4>& builder) {
 TEST_CASE("PanoramaBuilder keeps the N most salient landmarks strongest first") {
   PanoramaBuilder<4> builder;
   builder.begin();
-  CHECK(builder.add(landmark_with(0.3F, 0.0F)));
-  CHECK(builder.add(landmark_with(0.1F, 1.0F)));
-  CHECK(builder.add(landmark_with(0.5F, 2.0F)));
-  CHECK(builder.add(landmark_with(0.2F, 3.0F)));
-  CHECK(saliencies(builder) == std::vector<float>{0.5F, 0.3F, 0.2F, 0.1F});
+  CHECK(builder.add(landmark_with(0.3F, 0.0F)) != kNone);
+  CHECK(builder.add(landmark_with(0.1F, 1.0F)) != kNone);
+  CHECK(builder.add(landmark_with(0.5F, 2.0F)) != kNone);
+  CHECK(builder.add(landmark_with(0.2F, 3.0F)) != kNone);
+  CHECK(saliencies_of(builder) == std::vector<float>{0.5F, 0.3F, 0.2F, 0.1F});
 
-  CHECK(builder.add(landmark_with(0.4F, 4.0F)));    // replaces 0.1
-  CHECK_FALSE(builder.add(landmark_with(0.05F, 5.0F)));
-  CHECK_FALSE(builder.add(landmark_with(0.2F, 6.0F)));  // equal to the weakest: not stronger
-  CHECK(builder.add(landmark_with(0.6F, 7.0F)));    // replaces 0.2
-  CHECK(saliencies(builder) == std::vector<float>{0.6F, 0.5F, 0.4F, 0.3F});
+  CHECK(builder.add(landmark_with(0.4F, 4.0F)) != kNone);    // replaces 0.1
+  CHECK(builder.add(landmark_with(0.05F, 5.0F)) == kNone);
+  CHECK(builder.add(landmark_with(0.2F, 6.0F)) == kNone);  // equal to the weakest: not stronger
+  CHECK(builder.add(landmark_with(0.6F, 7.0F)) != kNone);    // replaces 0.2
+  CHECK(saliencies_of(builder) == std::vector<float>{0.6F, 0.5F, 0.4F, 0.3F});
 
   // Each landmark keeps its own azimuth and view through the reordering.
   const auto& kept = builder.landmarks();
@@ -52,8 +53,8 @@ TEST_CASE("PanoramaBuilder::begin starts an empty panorama") {
   CHECK(builder.landmarks().size() == 4);
   builder.begin();
   CHECK(builder.landmarks().empty());
-  CHECK(builder.add(landmark_with(0.01F, 0.0F)));
-  CHECK(saliencies(builder) == std::vector<float>{0.01F});
+  CHECK(builder.add(landmark_with(0.01F, 0.0F)) != kNone);
+  CHECK(saliencies_of(builder) == std::vector<float>{0.01F});
 }
 
 TEST_CASE("PanoramaBuilder ranks equal saliencies by arrival and keeps the first of equals when full") {
@@ -76,6 +77,30 @@ TEST_CASE("PanoramaBuilder ranks equal saliencies by arrival and keeps the first
   CHECK(roomy.landmarks()[0].azimuth_rad == 1.0F);
   CHECK(roomy.landmarks()[1].azimuth_rad == 2.0F);
   CHECK(roomy.landmarks()[2].azimuth_rad == 3.0F);
+}
+
+TEST_CASE("PanoramaBuilder gives each kept landmark a slot that follows it as its rank moves") {
+  PanoramaBuilder<3> builder;
+  builder.begin();
+  CHECK(builder.add(landmark_with(0.3F, 0.0F)) == 0);
+  CHECK(builder.add(landmark_with(0.1F, 1.0F)) == 1);
+  CHECK(builder.add(landmark_with(0.5F, 2.0F)) == 2);
+  // Ranks 0.5, 0.3, 0.1 hold the slots they were given on arrival.
+  CHECK(builder.slots()[0] == 2);
+  CHECK(builder.slots()[1] == 0);
+  CHECK(builder.slots()[2] == 1);
+
+  // Full: 0.4 pushes out 0.1 and takes its slot; 0.05 is refused and no slot changes.
+  CHECK(builder.add(landmark_with(0.4F, 3.0F)) == 1);
+  CHECK(builder.add(landmark_with(0.05F, 4.0F)) == kNone);
+  CHECK(saliencies_of(builder) == std::vector<float>{0.5F, 0.4F, 0.3F});
+  CHECK(builder.slots()[0] == 2);
+  CHECK(builder.slots()[1] == 1);
+  CHECK(builder.slots()[2] == 0);
+
+  // A new sweep hands out the slots from the first again.
+  builder.begin();
+  CHECK(builder.add(landmark_with(0.2F, 0.0F)) == 0);
 }
 
 }  // namespace
