@@ -4,7 +4,7 @@
 //   safety check -> gripper buttons -> pan sweep + vision (a panorama about once per sweep) -> navigator
 //   (place cells, couples, action evaluation, teaching) -> wheel speeds
 //
-// Construct it once (it holds about 3 MB with DefaultCapacity: allocate it at start-up, not on a stack);
+// Construct it once (it holds about 4 MB with DefaultCapacity: allocate it at start-up, not on a stack);
 // after that step() allocates nothing and reads nothing but its argument.
 
 #include <cmath>

@@ -175,19 +175,29 @@ int main(int argc, char** argv) {
 
   // A place cell recruited on a new panorama when the prototype memory is full, as it is on the robot long before
   // the place cells are (a place stores up to N_L new prototypes): each landmark is compared with every prototype.
+  // The navigator recruits on the panorama it last recognised, screened by that recognition (not timed here: it
+  // is the completing step's); before, every landmark was compared with every prototype.
   {
-    std::vector<double> recruit_us;
+    std::vector<double> screened_us;
+    std::vector<double> plain_us;
     auto network = std::make_unique<Network<Full>>();
     const leash::test::NetworkRecipe novel{.place_cells = 1, .distinct_views = Full::landmarks_per_panorama,
                                            .contexts = 0, .seed = 977};
     const Panorama<Full> unseen = leash::test::synthetic_panorama<Full>(0, novel, Full::landmarks_per_panorama);
+    PlaceCells<Full>::Activities raw{};
     for (int run = 0; run < std::max(50, iterations / 100); ++run) {
+      int index = kNone;
       *network = *learned;
       network->place_cells.restore(network->place_cells.size() - 1);
-      int index = kNone;
-      recruit_us.push_back(time_us([&] { network->place_cells.recruit(unseen, network->landmarks, index); }));
+      network->place_cells.compute(unseen, network->landmarks, raw);
+      screened_us.push_back(
+          time_us([&] { network->place_cells.recruit_on_computed(unseen, network->landmarks, index); }));
+      *network = *learned;
+      network->place_cells.restore(network->place_cells.size() - 1);
+      plain_us.push_back(time_us([&] { network->place_cells.recruit(unseen, network->landmarks, index); }));
     }
-    report("recruiting a place cell, prototypes full", recruit_us, 2000.0, GoalOn::p99);
+    report("recruiting a place cell, prototypes full", screened_us, 2000.0, GoalOn::p99);
+    report("before: the same comparing every prototype", plain_us, 2000.0, GoalOn::p99);
   }
 
   // Vision: K = 6 textured images, the whole extraction of one panorama.
