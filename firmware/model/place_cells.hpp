@@ -205,15 +205,18 @@ class PlaceCells {
   /// sum|x - w| >= sum over rings of |sum of x's ring - sum of w's ring| (the triangle inequality, ring by ring),
   /// so a pair whose ring sums already differ by more than (1 - floor) x 256 cannot pass the recognition floor:
   /// its recognition is 0 without the 256-value comparison. The margin covers the rounding of both sums (under
-  /// 1e-3 for 256 values in [0, 1]), so the recognitions are the same bit for bit as comparing every pair.
+  /// 1e-3 for 256 values in [0, 1]), so the recognitions are the same bit for bit as comparing every pair. Of the
+  /// pairs left, those far apart are found so by summing their differences until the sum passes the same bound.
   float recognition_of(std::size_t p, const LocalView& view, const RingSums& view_sums,
                        const LandmarkMemory<Capacity>& landmarks) const {
     const float floor = landmarks.parameters().recognition_floor;
     const float silent_above = (1.0F - floor) * static_cast<float>(LocalView::kSize) + kRoundingMargin;
     float lower_bound = 0.0F;
     for (std::size_t r = 0; r < view_sums.size(); ++r) lower_bound += std::fabs(view_sums[r] - prototype_sums_[p][r]);
-    return lower_bound > silent_above ? 0.0F
-                                      : landmarks.recognition(local_view_similarity(view, landmarks.prototype(p)));
+    if (lower_bound > silent_above) return 0.0F;
+    const LocalView& prototype = landmarks.prototype(p);
+    if (local_views_differ_by_more_than(view, prototype, silent_above)) return 0.0F;
+    return landmarks.recognition(local_view_similarity(view, prototype));
   }
 
   /// Fills recognition_[p][slot] for the prototypes from `first_prototype` on.
