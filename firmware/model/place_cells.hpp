@@ -73,6 +73,7 @@ class PlaceCells {
   /// recruitment costs little even when the prototype memory is full.
   PlaceRecruitment recruit_on_computed(const Panorama<Capacity>& panorama, LandmarkMemory<Capacity>& landmarks,
                                        int& index) {
+    index_recognising();
     return recruit_with(panorama, index, [&](std::size_t rank, const LocalView& view) {
       const std::size_t slot = computed_slots_[rank];
       return landmarks.learn_screened(view, &recognising_[recognising_begin_[slot]],
@@ -132,23 +133,19 @@ class PlaceCells {
   /// recruitment, when the slots may already hold the next sweep's landmarks). Equal, bit for bit, to what
   /// compute() gives the cell on that panorama.
   float activity_of(std::size_t index, const Panorama<Capacity>& panorama, const LandmarkMemory<Capacity>& landmarks) {
-    const Cell& cell = cells_[index];
-    if (cell.empty()) return 0.0F;
     know_prototype_sums(landmarks);
     std::array<RingSums, Capacity::landmarks_per_panorama> view_sums;
     for (std::size_t m = 0; m < panorama.size(); ++m) view_sums[m] = ring_sums(panorama[m].view);
-    float sum = 0.0F;
-    for (const StoredLandmark& stored : cell) {
+    return mean_best_response(cells_[index], [&](const StoredLandmark& stored) {
       float best = 0.0F;
       for (std::size_t m = 0; m < panorama.size(); ++m) {
         const float response =
             recognition_of(stored.prototype, panorama[m].view, view_sums[m], landmarks) *
             tuning_.response(stored.azimuth_neuron, azimuth_neuron(panorama[m].azimuth_rad));
-        if (response > best) best = response;
+        best = std::max(best, response);
       }
-      sum += best;
-    }
-    return sum / static_cast<float>(cell.size());
+      return best;
+    });
   }
 
   /// Forgets every stored recognition: the landmark memory was replaced (a loaded network), so what the slots and
@@ -156,7 +153,6 @@ class PlaceCells {
   void forget_recognition() {
     recognised_prototypes_.fill(0);
     prototype_sums_known_ = 0;
-    recognising_begin_.fill(0);
     computed_prototypes_ = 0;
   }
 
@@ -248,51 +244,62 @@ class PlaceCells {
     return PlaceRecruitment::recruited;
   }
 
-  /// Indexes which landmarks recognise which prototypes at all, both ways: most recognitions are 0, and a zero
-  /// never makes a cell's best response (activity() visits, for each prototype, its recognising slots only), nor
-  /// a prototype a landmark is learned as (recruit_on_computed() visits, for each slot, its recognised prototypes).
-  /// The second index outlives the slots' next sweep, so it stays true of this panorama until the next compute().
+  /// Indexes, for each prototype, the landmarks that recognise it at all: most recognitions are 0, and a zero never
+  /// makes a cell's best response, so activity() visits a prototype's recognising slots only. The index stays true
+  /// of this panorama until the next compute(), even once the slots hold the next sweep's landmarks.
   void index_recognised(std::size_t landmark_count, const PanoramaSlots<Capacity>& slots, std::size_t prototypes) {
-    std::array<std::uint32_t, kSlots + 1> per_slot{};
     std::size_t hit = 0;
     for (std::size_t p = 0; p < prototypes; ++p) {
       hit_begin_[p] = static_cast<std::uint32_t>(hit);
       for (std::size_t m = 0; m < landmark_count; ++m) {
         const std::size_t slot = slots[m];
-        if (recognition_[p][slot] > 0.0F) {
-          hits_[hit++] = static_cast<std::uint8_t>(slot);
-          ++per_slot[slot + 1];
-        }
+        if (recognition_[p][slot] > 0.0F) hits_[hit++] = static_cast<std::uint8_t>(slot);
       }
     }
     hit_begin_[prototypes] = static_cast<std::uint32_t>(hit);
-    for (std::size_t slot = 0; slot < kSlots; ++slot) per_slot[slot + 1] += per_slot[slot];
-    recognising_begin_ = per_slot;
-    // Prototype by prototype, so each slot's list comes out in increasing prototype order.
-    for (std::size_t p = 0; p < prototypes; ++p) {
-      for (std::uint32_t h = hit_begin_[p]; h < hit_begin_[p + 1]; ++h) {
-        recognising_[per_slot[hits_[h]]++] = static_cast<std::uint16_t>(p);
-      }
-    }
     computed_slots_ = slots;
     computed_prototypes_ = prototypes;
   }
 
-  /// PC^R as the header defines it, over the slots index_recognised() listed.
-  float activity(const Cell& cell) const {
+  /// The same index the other way, for each slot the prototypes its landmark recognises, in increasing order: a
+  /// landmark is never learned as a prototype that does not recognise it (recruit_on_computed()). Built from the
+  /// last compute()'s index only when a recruitment needs it, which is rare next to the panoramas.
+  void index_recognising() {
+    std::array<std::uint32_t, kSlots + 1> per_slot{};
+    const std::uint32_t hits = hit_begin_[computed_prototypes_];
+    for (std::uint32_t h = 0; h < hits; ++h) ++per_slot[hits_[h] + 1U];
+    for (std::size_t slot = 0; slot < kSlots; ++slot) per_slot[slot + 1] += per_slot[slot];
+    recognising_begin_ = per_slot;
+    // Prototype by prototype, so each slot's list comes out in increasing prototype order.
+    for (std::size_t p = 0; p < computed_prototypes_; ++p) {
+      for (std::uint32_t h = hit_begin_[p]; h < hit_begin_[p + 1]; ++h) {
+        recognising_[per_slot[hits_[h]]++] = static_cast<std::uint16_t>(p);
+      }
+    }
+  }
+
+  /// PC^R as the header defines it: the mean over the cell's stored pairs of `best_response(pair)`, 0 for an empty
+  /// cell.
+  template <typename BestResponse>
+  static float mean_best_response(const Cell& cell, BestResponse&& best_response) {
     if (cell.empty()) return 0.0F;
     float sum = 0.0F;
-    for (const StoredLandmark& stored : cell) {
+    for (const StoredLandmark& stored : cell) sum += best_response(stored);
+    return sum / static_cast<float>(cell.size());
+  }
+
+  /// PC^R over the slots index_recognised() listed.
+  float activity(const Cell& cell) const {
+    return mean_best_response(cell, [&](const StoredLandmark& stored) {
       float best = 0.0F;
       for (std::uint32_t h = hit_begin_[stored.prototype]; h < hit_begin_[stored.prototype + 1U]; ++h) {
         const std::size_t slot = hits_[h];
         const float response =
             recognition_[stored.prototype][slot] * tuning_.response(stored.azimuth_neuron, slot_neurons_[slot]);
-        if (response > best) best = response;
+        best = std::max(best, response);
       }
-      sum += best;
-    }
-    return sum / static_cast<float>(cell.size());
+      return best;
+    });
   }
 
   PlaceCellParameters parameters_;
@@ -309,7 +316,8 @@ class PlaceCells {
   std::array<std::uint8_t, Capacity::landmark_prototypes * kSlots> hits_{};
   std::array<std::uint32_t, Capacity::landmark_prototypes + 1> hit_begin_{};
   /// recognising_[recognising_begin_[slot] .. recognising_begin_[slot + 1]): the prototypes, in increasing order,
-  /// that the last compute()'s landmark in that slot recognises above 0; computed_slots_ is that compute's slots.
+  /// that the last compute()'s landmark in that slot recognises above 0 (index_recognising()); computed_slots_ is
+  /// that compute's slots.
   std::array<std::uint16_t, Capacity::landmark_prototypes * kSlots> recognising_{};
   std::array<std::uint32_t, kSlots + 1> recognising_begin_{};
   PanoramaSlots<Capacity> computed_slots_{};
