@@ -95,10 +95,12 @@ class Controller {
     }
     if (panorama_complete_) panorama_builder_.begin();
     extractor_.extract(*frame.image, heading_rad, frame.pan_angle_rad, image_landmarks_);
+    image_views_.clear();
     for (const Landmark& landmark : image_landmarks_) {
       const int slot = panorama_builder_.add(landmark);
-      if (slot != kNone) navigator_.recognise_landmark(static_cast<std::size_t>(slot), landmark);
+      if (slot != kNone) image_views_.put(static_cast<std::size_t>(slot), landmark.view);
     }
+    navigator_.recognise_landmarks(image_views_);
     panorama_complete_ = sweep_.advance();
     return panorama_complete_ ? &panorama_builder_.landmarks() : nullptr;
   }
@@ -111,6 +113,7 @@ class Controller {
   GripperButtons buttons_;
   GripperClass gripper_class_;
   BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks_;
+  SlotViews<kMaxLandmarksPerImage> image_views_;  ///< the landmarks of image_landmarks_ the panorama kept
   PanoramaBuilder<Capacity::landmarks_per_panorama> panorama_builder_;
   bool panorama_complete_ = false;
 };

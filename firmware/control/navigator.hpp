@@ -127,15 +127,16 @@ class Navigator {
   explicit Navigator(const NavigatorParameters& parameters = {})
       : parameters_(parameters), network_(parameters.network), evaluation_(parameters.evaluation) {}
 
-  /// Recognises one landmark of the sweep in progress, kept in `slot` (PanoramaBuilder::add), ahead of the step
-  /// that completes its panorama: the place cells' recognition, most of a panorama's cost, is spread over the
-  /// sweep's images instead of falling on one control step.
-  void recognise_landmark(std::size_t slot, const Landmark& landmark) {
-    network_.place_cells.recognise(slot, landmark.view, network_.landmarks);
+  /// Recognises landmarks of the sweep in progress, each in the slot PanoramaBuilder::add gave it, ahead of the
+  /// step that completes their panorama: the place cells' recognition, most of a panorama's cost, is spread over
+  /// the sweep's images instead of falling on one control step.
+  template <std::size_t MaxViews>
+  void recognise_landmarks(const SlotViews<MaxViews>& views) {
+    network_.place_cells.recognise(views, network_.landmarks);
   }
 
   /// One control step. `panorama` is a newly completed panorama, or nullptr. `slots`, when given, says where
-  /// recognise_landmark() kept the recognition of each of its landmarks (PanoramaBuilder::slots()); without it the
+  /// recognise_landmarks() kept the recognition of each of its landmarks (PanoramaBuilder::slots()); without it the
   /// whole panorama is recognised in this step.
   Motion step(const NavigatorInput& in, const Panorama<Capacity>* panorama,
               const PanoramaSlots<Capacity>* slots = nullptr) {

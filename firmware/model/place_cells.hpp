@@ -18,6 +18,7 @@
 #include "firmware/model/azimuth_code.hpp"
 #include "firmware/model/landmark_memory.hpp"
 #include "firmware/vision/landmark.hpp"
+#include "firmware/vision/quantised_local_view.hpp"
 
 namespace leash {
 
@@ -33,6 +34,35 @@ using Panorama = BoundedVector<Landmark, Capacity::landmarks_per_panorama>;
 /// slots[rank]: where the recognition of a panorama's landmark of that rank is kept (PanoramaBuilder::Slots).
 template <class Capacity>
 using PanoramaSlots = std::array<std::uint16_t, Capacity::landmarks_per_panorama>;
+
+/// Landmarks to recognise together (PlaceCells::recognise), each with the slot PanoramaBuilder gave it. A slot put
+/// twice keeps the later view: the later landmark took the earlier one's place in the panorama. The views are
+/// referred to, not copied, so they must outlive the recognition.
+template <std::size_t MaxViews>
+class SlotViews {
+ public:
+  void clear() { entries_.clear(); }
+  /// False when the batch is full and `slot` is not in it: the view is then left out.
+  bool put(std::size_t slot, const LocalView& view) {
+    for (Entry& entry : entries_) {
+      if (entry.slot == slot) {
+        entry.view = &view;
+        return true;
+      }
+    }
+    return entries_.push_back({static_cast<std::uint16_t>(slot), &view});
+  }
+  std::size_t size() const { return entries_.size(); }
+  std::size_t slot(std::size_t index) const { return entries_[index].slot; }
+  const LocalView& view(std::size_t index) const { return *entries_[index].view; }
+
+ private:
+  struct Entry {
+    std::uint16_t slot = 0;
+    const LocalView* view = nullptr;
+  };
+  BoundedVector<Entry, MaxViews> entries_;
+};
 
 enum class PlaceRecruitment : std::uint8_t {
   recruited,
@@ -99,25 +129,33 @@ class PlaceCells {
     return std::equal(cells_[a].begin(), cells_[a].end(), cells_[b].begin(), cells_[b].end());
   }
 
-  /// Recognises one landmark of the sweep in progress by every prototype and keeps the result in `slot` (<
+  /// Recognises landmarks of the sweep in progress by every prototype and keeps each result in its slot (<
   /// Capacity::landmarks_per_panorama; the slot PanoramaBuilder gave it). This is most of a panorama's cost, so the
-  /// Controller calls it image by image as the landmarks arrive, and compute() is left with the prototypes learned
-  /// since and the place cells. A later call on the same slot replaces what it held.
-  void recognise(std::size_t slot, const LocalView& view, const LandmarkMemory<Capacity>& landmarks) {
-    recognise_prototypes(slot, view, 0, landmarks);
+  /// Controller calls it image by image with the landmarks each image added, and compute() is left with the
+  /// prototypes learned since and the place cells. A later call on a slot replaces what it held.
+  template <std::size_t MaxViews>
+  void recognise(const SlotViews<MaxViews>& views, const LandmarkMemory<Capacity>& landmarks) {
+    recognise_prototypes(views, 0, landmarks);
   }
 
   /// PC^R for every cell on `panorama`, whose landmark of rank m was given to recognise() in slot slots[m] during
   /// this sweep. Cells beyond size() get 0.
   void compute(const Panorama<Capacity>& panorama, const PanoramaSlots<Capacity>& slots,
                const LandmarkMemory<Capacity>& landmarks, Activities& raw) {
+    // Slots recognised before a recruitment in the middle of the sweep lack its prototypes. They all lack the same
+    // ones in the usual case (one recruitment); otherwise those from the first missing one are recognised again,
+    // which gives the values they already hold.
+    SlotViews<kSlots> behind;
+    std::size_t first_missing = landmarks.size();
     for (std::size_t m = 0; m < panorama.size(); ++m) {
       const std::size_t slot = slots[m];
       if (recognised_prototypes_[slot] < landmarks.size()) {
-        recognise_prototypes(slot, panorama[m].view, recognised_prototypes_[slot], landmarks);
+        behind.put(slot, panorama[m].view);
+        first_missing = std::min<std::size_t>(first_missing, recognised_prototypes_[slot]);
       }
       slot_neurons_[slot] = azimuth_neuron(panorama[m].azimuth_rad);
     }
+    recognise_prototypes(behind, first_missing, landmarks);
     index_recognised(panorama.size(), slots, landmarks.size());
     raw.fill(0.0F);
     for (std::size_t i = 0; i < cells_.size(); ++i) raw[i] = activity(cells_[i]);
@@ -125,7 +163,9 @@ class PlaceCells {
 
   /// The same for a panorama that was not recognised as it was built: all of it is recognised now, rank m in slot m.
   void compute(const Panorama<Capacity>& panorama, const LandmarkMemory<Capacity>& landmarks, Activities& raw) {
-    for (std::size_t m = 0; m < panorama.size(); ++m) recognise(m, panorama[m].view, landmarks);
+    SlotViews<kSlots> all;
+    for (std::size_t m = 0; m < panorama.size(); ++m) all.put(m, panorama[m].view);
+    recognise(all, landmarks);
     compute(panorama, kRankSlots, landmarks, raw);
   }
 
@@ -133,14 +173,14 @@ class PlaceCells {
   /// recruitment, when the slots may already hold the next sweep's landmarks). Equal, bit for bit, to what
   /// compute() gives the cell on that panorama.
   float activity_of(std::size_t index, const Panorama<Capacity>& panorama, const LandmarkMemory<Capacity>& landmarks) {
-    know_prototype_sums(landmarks);
-    std::array<RingSums, Capacity::landmarks_per_panorama> view_sums;
-    for (std::size_t m = 0; m < panorama.size(); ++m) view_sums[m] = ring_sums(panorama[m].view);
+    quantise_prototypes(landmarks);
+    std::array<QuantisedLocalView, Capacity::landmarks_per_panorama> quantised_views;
+    for (std::size_t m = 0; m < panorama.size(); ++m) quantised_views[m] = quantised(panorama[m].view);
     return mean_best_response(cells_[index], [&](const StoredLandmark& stored) {
       float best = 0.0F;
       for (std::size_t m = 0; m < panorama.size(); ++m) {
         const float response =
-            recognition_of(stored.prototype, panorama[m].view, view_sums[m], landmarks) *
+            recognition_of(stored.prototype, panorama[m].view, quantised_views[m], landmarks) *
             tuning_.response(stored.azimuth_neuron, azimuth_neuron(panorama[m].azimuth_rad));
         best = std::max(best, response);
       }
@@ -149,10 +189,10 @@ class PlaceCells {
   }
 
   /// Forgets every stored recognition: the landmark memory was replaced (a loaded network), so what the slots and
-  /// the prototypes' ring sums hold is about prototypes that are gone.
+  /// the prototypes' quantised copies hold is about prototypes that are gone.
   void forget_recognition() {
     recognised_prototypes_.fill(0);
-    prototype_sums_known_ = 0;
+    prototypes_quantised_ = 0;
     computed_prototypes_ = 0;
   }
 
@@ -168,7 +208,6 @@ class PlaceCells {
   Cell& mutable_cell(std::size_t index) { return cells_[index]; }
 
  private:
-  using RingSums = std::array<float, LocalView::kRings>;
   static constexpr float kRoundingMargin = 0.01F;
   static constexpr std::size_t kSlots = Capacity::landmarks_per_panorama;
   static_assert(kSlots <= 256, "a recognised slot is stored in 8 bits");
@@ -181,49 +220,45 @@ class PlaceCells {
   }
   static constexpr PanoramaSlots<Capacity> kRankSlots = rank_slots();
 
-  static RingSums ring_sums(const LocalView& view) {
-    RingSums sums{};
-    for (std::size_t r = 0; r < sums.size(); ++r) {
-      for (std::size_t k = 0; k < LocalView::kSectors; ++k) sums[r] += view.values[r * LocalView::kSectors + k];
-    }
-    return sums;
-  }
-
-  /// The ring sums of every prototype, computed once each: prototypes are only ever added, until the memory is
+  /// The quantised copy of every prototype, made once each: prototypes are only ever added, until the memory is
   /// replaced (forget_recognition()).
-  void know_prototype_sums(const LandmarkMemory<Capacity>& landmarks) {
-    for (; prototype_sums_known_ < landmarks.size(); ++prototype_sums_known_) {
-      prototype_sums_[prototype_sums_known_] = ring_sums(landmarks.prototype(prototype_sums_known_));
+  void quantise_prototypes(const LandmarkMemory<Capacity>& landmarks) {
+    for (; prototypes_quantised_ < landmarks.size(); ++prototypes_quantised_) {
+      quantised_prototypes_[prototypes_quantised_] = quantised(landmarks.prototype(prototypes_quantised_));
     }
   }
 
-  /// Soft recognition of prototype p by a view whose ring sums are `view_sums`.
-  /// sum|x - w| >= sum over rings of |sum of x's ring - sum of w's ring| (the triangle inequality, ring by ring),
-  /// so a pair whose ring sums already differ by more than (1 - floor) x 256 cannot pass the recognition floor:
-  /// its recognition is 0 without the 256-value comparison. The margin covers the rounding of both sums (under
-  /// 1e-3 for 256 values in [0, 1]), so the recognitions are the same bit for bit as comparing every pair. Of the
-  /// pairs left, those far apart are found so by summing their differences until the sum passes the same bound.
-  float recognition_of(std::size_t p, const LocalView& view, const RingSums& view_sums,
+  /// Soft recognition of prototype p by `view`, whose quantised form is `quantised_view`.
+  /// A pair whose quantised forms already bound sum |x - w| above (1 - floor) x 256 cannot pass the recognition
+  /// floor: its recognition is 0 without comparing the floats. The margin covers the rounding of the float sum
+  /// (under 1e-3 for 256 values in [0, 1]) and of the bound, so the recognitions are the same bit for bit as
+  /// comparing every pair. The bound is within about 2 of the sum, so the pairs compared are those near the floor
+  /// or above it: few, as most landmarks recognise no prototype at all.
+  float recognition_of(std::size_t p, const LocalView& view, const QuantisedLocalView& quantised_view,
                        const LandmarkMemory<Capacity>& landmarks) const {
     const float floor = landmarks.parameters().recognition_floor;
     const float silent_above = (1.0F - floor) * static_cast<float>(LocalView::kSize) + kRoundingMargin;
-    float lower_bound = 0.0F;
-    for (std::size_t r = 0; r < view_sums.size(); ++r) lower_bound += std::fabs(view_sums[r] - prototype_sums_[p][r]);
-    if (lower_bound > silent_above) return 0.0F;
-    const LocalView& prototype = landmarks.prototype(p);
-    if (local_views_differ_by_more_than(view, prototype, silent_above)) return 0.0F;
-    return landmarks.recognition(local_view_similarity(view, prototype));
+    if (sum_abs_difference_lower_bound(quantised_view, quantised_prototypes_[p]) > silent_above) return 0.0F;
+    return landmarks.recognition(local_view_similarity(view, landmarks.prototype(p)));
   }
 
-  /// Fills recognition_[p][slot] for the prototypes from `first_prototype` on.
-  void recognise_prototypes(std::size_t slot, const LocalView& view, std::size_t first_prototype,
+  /// Fills recognition_[p][slot] of each of `views` for the prototypes from `first_prototype` on. Prototype by
+  /// prototype, each compared with all the views while it is in the cache: the prototypes (256 bytes quantised,
+  /// 256 KB at full capacity, about a core's cache) are read once per call instead of once per view.
+  template <std::size_t MaxViews>
+  void recognise_prototypes(const SlotViews<MaxViews>& views, std::size_t first_prototype,
                             const LandmarkMemory<Capacity>& landmarks) {
-    know_prototype_sums(landmarks);
-    const RingSums view_sums = ring_sums(view);
+    quantise_prototypes(landmarks);
+    std::array<QuantisedLocalView, MaxViews> quantised_views;
+    for (std::size_t v = 0; v < views.size(); ++v) quantised_views[v] = quantised(views.view(v));
     for (std::size_t p = first_prototype; p < landmarks.size(); ++p) {
-      recognition_[p][slot] = recognition_of(p, view, view_sums, landmarks);
+      for (std::size_t v = 0; v < views.size(); ++v) {
+        recognition_[p][views.slot(v)] = recognition_of(p, views.view(v), quantised_views[v], landmarks);
+      }
     }
-    recognised_prototypes_[slot] = static_cast<std::uint16_t>(landmarks.size());
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      recognised_prototypes_[views.slot(v)] = static_cast<std::uint16_t>(landmarks.size());
+    }
   }
 
   /// A recruitment: the panorama's landmarks, strongest first, each stored as the prototype `learn(rank, view)`
@@ -310,8 +345,8 @@ class PlaceCells {
   /// How many prototypes (from the first) each slot's recognition covers.
   std::array<std::uint16_t, kSlots> recognised_prototypes_{};
   std::array<std::uint8_t, kSlots> slot_neurons_{};  ///< the azimuth neuron of each slot's landmark
-  std::array<RingSums, Capacity::landmark_prototypes> prototype_sums_{};
-  std::size_t prototype_sums_known_ = 0;
+  std::array<QuantisedLocalView, Capacity::landmark_prototypes> quantised_prototypes_{};
+  std::size_t prototypes_quantised_ = 0;  ///< quantised_prototypes_ holds the prototypes before this one
   /// hits_[hit_begin_[p] .. hit_begin_[p + 1]): the slots whose recognition of prototype p is above 0.
   std::array<std::uint8_t, Capacity::landmark_prototypes * kSlots> hits_{};
   std::array<std::uint32_t, Capacity::landmark_prototypes + 1> hit_begin_{};

@@ -33,16 +33,4 @@ float local_view_similarity(const LocalView& x, const LocalView& w) {
   return 1.0F - sum_abs_difference / static_cast<float>(LocalView::kSize);
 }
 
-bool local_views_differ_by_more_than(const LocalView& x, const LocalView& w, float sum_abs_difference) {
-  constexpr int kChunk = 32;  // small enough to stop early, large enough to vectorise
-  static_assert(LocalView::kSize % kChunk == 0);
-  using Chunk = Eigen::Map<const Eigen::Array<float, kChunk, 1>>;
-  float summed = 0.0F;
-  for (int start = 0; start < LocalView::kSize; start += kChunk) {
-    summed += (Chunk(x.values.data() + start) - Chunk(w.values.data() + start)).abs().sum();
-    if (summed > sum_abs_difference) return true;
-  }
-  return false;
-}
-
 }  // namespace leash

@@ -24,9 +24,4 @@ LocalView normalised_local_view(const std::array<float, LocalView::kSize>& raw_s
 /// opposite ones (every value 0 in one view and 1 in the other).
 float local_view_similarity(const LocalView& x, const LocalView& w);
 
-/// Whether sum |x - w| over the 256 values exceeds `sum_abs_difference`, found from the first values on and
-/// stopping as soon as the part already summed exceeds it: cheaper than local_view_similarity for the views that
-/// are far apart. The partial sums round differently from local_view_similarity's reduction, by under 1e-4.
-bool local_views_differ_by_more_than(const LocalView& x, const LocalView& w, float sum_abs_difference);
-
 }  // namespace leash

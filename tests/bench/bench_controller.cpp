@@ -73,6 +73,7 @@ void run_spread(Navigator<DefaultCapacity>& navigator, const Panorama<DefaultCap
   const std::size_t per_image = (panorama.size() + image_count - 1) / image_count;
   PanoramaBuilder<DefaultCapacity::landmarks_per_panorama> builder;
   BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks;
+  SlotViews<DefaultCapacity::landmarks_per_panorama> views;
   NavigatorInput input;
   input.range_m = 1.0F;
   for (int i = 0; i < iterations; ++i) {
@@ -88,10 +89,12 @@ void run_spread(Navigator<DefaultCapacity>& navigator, const Panorama<DefaultCap
     const double step_us = time_us([&] {
       if (k == 0) builder.begin();
       extractor.extract(*images[k], input.heading_rad, sweep.azimuths_rad[k] - input.heading_rad, image_landmarks);
+      views.clear();
       for (std::size_t m = k * per_image; m < std::min(panorama.size(), (k + 1) * per_image); ++m) {
         const int slot = builder.add(panorama[m]);
-        if (slot != kNone) navigator.recognise_landmark(static_cast<std::size_t>(slot), panorama[m]);
+        if (slot != kNone) views.put(static_cast<std::size_t>(slot), panorama[m].view);
       }
+      navigator.recognise_landmarks(views);
       navigator.step(input, completes ? &builder.landmarks() : nullptr, &builder.slots());
     });
     (completes ? times.completing_us : times.image_us).push_back(step_us);

@@ -180,11 +180,17 @@ TEST_CASE("recognising a sweep's landmarks as they arrive gives the PC^R of reco
     const Panorama<Capacity> panorama = blended_panorama(1, kManyViews, blend);
     PanoramaBuilder<Capacity::landmarks_per_panorama> builder;
     builder.begin();
-    // The panorama's landmarks arrive weakest first, so every arrival moves the ranks of those already kept.
+    // The panorama's landmarks arrive weakest first, so every arrival moves the ranks of those already kept; they
+    // are recognised in batches of one to four, as images bring them.
+    SlotViews<4> image;
     for (std::size_t m = panorama.size(); m-- > 0;) {
       const int slot = builder.add(panorama[m]);
       REQUIRE(slot != kNone);
-      network->place_cells.recognise(static_cast<std::size_t>(slot), panorama[m].view, network->landmarks);
+      REQUIRE(image.put(static_cast<std::size_t>(slot), panorama[m].view));
+      if (image.size() == 1 + m % 4 || m == 0) {
+        network->place_cells.recognise(image, network->landmarks);
+        image.clear();
+      }
       if (blend == 0.0F && m == panorama.size() / 2) {
         // Mid-sweep, a new place is learned on another panorama: new prototypes the early slots have not seen.
         int index = kNone;
@@ -202,6 +208,34 @@ TEST_CASE("recognising a sweep's landmarks as they arrive gives the PC^R of reco
     }
     CHECK(spread[1] > 0.0F);
   }
+}
+
+TEST_CASE("a slot put twice in one batch is recognised on its later view") {
+  // An image's later landmark can displace an earlier one of the same image from a full panorama, taking its slot.
+  auto network = network_of_many_views(kCells);
+  const Panorama<Capacity> panorama = blended_panorama(0, kManyViews, 0.0F);
+  const Panorama<Capacity> other = blended_panorama(1, kManyViews, 0.0F);
+  SlotViews<2> image;
+  REQUIRE(image.put(0, other[0].view));
+  REQUIRE(image.put(1, panorama[1].view));
+  REQUIRE(image.put(0, panorama[0].view));
+  CHECK(image.size() == 2);
+  CHECK(&image.view(0) == &panorama[0].view);
+  CHECK_FALSE(image.put(2, panorama[2].view));
+  Layer spread{};
+  Layer whole{};
+  for (std::size_t m = 2; m < panorama.size(); ++m) {
+    SlotViews<1> one;
+    REQUIRE(one.put(m, panorama[m].view));
+    network->place_cells.recognise(one, network->landmarks);
+  }
+  network->place_cells.recognise(image, network->landmarks);
+  PanoramaSlots<Capacity> slots{};
+  for (std::size_t m = 0; m < slots.size(); ++m) slots[m] = static_cast<std::uint16_t>(m);
+  network->place_cells.compute(panorama, slots, network->landmarks, spread);
+  network->place_cells.compute(panorama, network->landmarks, whole);
+  for (std::size_t i = 0; i < kCells; ++i) CHECK(spread[i] == whole[i]);
+  CHECK(spread[0] == 1.0F);
 }
 
 TEST_CASE("a recruitment screened by the last compute learns what comparing with every prototype learns") {

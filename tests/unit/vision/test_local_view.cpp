@@ -51,23 +51,5 @@ TEST_CASE("normalised_local_view makes a flat patch all 0.5") {
   for (const float value : view.values) CHECK(value == 0.5F);
 }
 
-TEST_CASE("local_views_differ_by_more_than compares sum |x - w| with the amount, wherever the difference lies") {
-  LocalView dark;
-  dark.values.fill(0.0F);
-  LocalView half;
-  half.values.fill(0.5F);
-  // Every value 0.5 apart: the sum is 128.
-  CHECK(local_views_differ_by_more_than(dark, half, 127.5F));
-  CHECK_FALSE(local_views_differ_by_more_than(dark, half, 128.5F));
-  CHECK_FALSE(local_views_differ_by_more_than(dark, dark, 0.0F));
-  // All the difference in the last value: the early chunks sum to 0 and must not end the search.
-  LocalView last = dark;
-  last.values[LocalView::kSize - 1] = 1.0F;
-  CHECK(local_views_differ_by_more_than(dark, last, 0.5F));
-  CHECK_FALSE(local_views_differ_by_more_than(dark, last, 1.5F));
-  // It agrees with the similarity: 1 - sum / 256.
-  CHECK(1.0F - local_view_similarity(dark, half) == Approx(0.5F));
-}
-
 }  // namespace
 }  // namespace leash
