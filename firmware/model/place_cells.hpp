@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -211,6 +212,7 @@ class PlaceCells {
   static constexpr float kRoundingMargin = 0.01F;
   static constexpr std::size_t kSlots = Capacity::landmarks_per_panorama;
   static_assert(kSlots <= 256, "a recognised slot is stored in 8 bits");
+  using SlotBits = std::array<std::uint64_t, (kSlots + 63) / 64>;  ///< one bit per slot
   static_assert(Capacity::landmark_prototypes <= 0x10000, "a prototype is stored in 16 bits");
 
   static constexpr PanoramaSlots<Capacity> rank_slots() {
@@ -253,7 +255,12 @@ class PlaceCells {
     for (std::size_t v = 0; v < views.size(); ++v) quantised_views[v] = quantised(views.view(v));
     for (std::size_t p = first_prototype; p < landmarks.size(); ++p) {
       for (std::size_t v = 0; v < views.size(); ++v) {
-        recognition_[p][views.slot(v)] = recognition_of(p, views.view(v), quantised_views[v], landmarks);
+        const std::size_t slot = views.slot(v);
+        const float recognition = recognition_of(p, views.view(v), quantised_views[v], landmarks);
+        recognition_[p][slot] = recognition;
+        const std::uint64_t bit = std::uint64_t{1} << (slot % 64);
+        std::uint64_t& word = recognising_slots_[p][slot / 64];
+        word = recognition > 0.0F ? word | bit : word & ~bit;
       }
     }
     for (std::size_t v = 0; v < views.size(); ++v) {
@@ -280,15 +287,20 @@ class PlaceCells {
   }
 
   /// Indexes, for each prototype, the landmarks that recognise it at all: most recognitions are 0, and a zero never
-  /// makes a cell's best response, so activity() visits a prototype's recognising slots only. The index stays true
-  /// of this panorama until the next compute(), even once the slots hold the next sweep's landmarks.
+  /// makes a cell's best response, so activity() visits a prototype's recognising slots only (in slot order: the
+  /// best response does not depend on the order). The index stays true of this panorama until the next compute(),
+  /// even once the slots hold the next sweep's landmarks.
   void index_recognised(std::size_t landmark_count, const PanoramaSlots<Capacity>& slots, std::size_t prototypes) {
+    // Slots outside this panorama may keep recognitions of an earlier sweep's landmarks.
+    SlotBits in_panorama{};
+    for (std::size_t m = 0; m < landmark_count; ++m) in_panorama[slots[m] / 64] |= std::uint64_t{1} << (slots[m] % 64);
     std::size_t hit = 0;
     for (std::size_t p = 0; p < prototypes; ++p) {
       hit_begin_[p] = static_cast<std::uint32_t>(hit);
-      for (std::size_t m = 0; m < landmark_count; ++m) {
-        const std::size_t slot = slots[m];
-        if (recognition_[p][slot] > 0.0F) hits_[hit++] = static_cast<std::uint8_t>(slot);
+      for (std::size_t w = 0; w < in_panorama.size(); ++w) {
+        for (std::uint64_t bits = recognising_slots_[p][w] & in_panorama[w]; bits != 0; bits &= bits - 1) {
+          hits_[hit++] = static_cast<std::uint8_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(bits)));
+        }
       }
     }
     hit_begin_[prototypes] = static_cast<std::uint32_t>(hit);
@@ -342,6 +354,8 @@ class PlaceCells {
   BoundedVector<Cell, kCapacity> cells_;
   /// recognition_[p][slot]: soft recognition of prototype p by the sweep's landmark in that slot.
   std::array<std::array<float, kSlots>, Capacity::landmark_prototypes> recognition_{};
+  /// recognising_slots_[p]: bit slot set when recognition_[p][slot] > 0.
+  std::array<SlotBits, Capacity::landmark_prototypes> recognising_slots_{};
   /// How many prototypes (from the first) each slot's recognition covers.
   std::array<std::uint16_t, kSlots> recognised_prototypes_{};
   std::array<std::uint8_t, kSlots> slot_neurons_{};  ///< the azimuth neuron of each slot's landmark

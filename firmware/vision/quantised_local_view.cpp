@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 namespace leash {
@@ -30,7 +29,8 @@ float sum_abs_difference_lower_bound(const QuantisedLocalView& x, const Quantise
   // Written as the compilers' sum-of-absolute-differences idiom, which they vectorise at -O2.
   std::uint32_t levels_apart = 0;
   for (std::size_t i = 0; i < x.levels.size(); ++i) {
-    levels_apart += static_cast<std::uint32_t>(std::abs(int{x.levels[i]} - int{w.levels[i]}));
+    const int difference = int{x.levels[i]} - int{w.levels[i]};
+    levels_apart += static_cast<std::uint32_t>(difference < 0 ? -difference : difference);
   }
   return static_cast<float>(levels_apart) / kLevels -
          static_cast<float>(LocalView::kSize) * (x.max_error + w.max_error);

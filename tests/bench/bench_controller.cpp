@@ -101,7 +101,7 @@ void run_spread(Navigator<DefaultCapacity>& navigator, const Panorama<DefaultCap
   }
 }
 
-/// As before the spreading: the whole panorama recognised in the step that receives it, once per sweep.
+/// Not spread: the whole panorama recognised in the step that receives it, once per sweep.
 void run_whole(Navigator<DefaultCapacity>& navigator, const Panorama<DefaultCapacity>& panorama, int iterations,
                StepTimes& times) {
   NavigatorInput input;
@@ -166,13 +166,13 @@ int main(int argc, char** argv) {
   // to the 50 ms period.
   report("control step with an image (vision + recognition)", times.image_us, 2000.0, GoalOn::p99);
   report("control step completing a panorama", times.completing_us, 2000.0, GoalOn::p99);
-  report("before: a whole panorama's update in one step", times.whole_us, 2000.0, GoalOn::p99);
+  report("not spread: a whole panorama's update in one step", times.whole_us, 2000.0, GoalOn::p99);
   const double worst_p99_us = std::max(leash::test::percentiles(times.image_us).p99,
                                        leash::test::percentiles(times.completing_us).p99);
-  const double before_p99_us = leash::test::percentiles(times.whole_us).p99;
-  std::printf("worst control step p99 %.2f us (goal <= 2000 us, ratio %.3f); before the spreading %.2f us "
-              "without vision (worst now / before %.3f)\n",
-              worst_p99_us, worst_p99_us / 2000.0, before_p99_us, worst_p99_us / before_p99_us);
+  const double whole_p99_us = leash::test::percentiles(times.whole_us).p99;
+  std::printf("worst control step p99 %.2f us (goal <= 2000 us, ratio %.3f); the whole update in one step %.2f us "
+              "without vision (worst / whole %.3f)\n",
+              worst_p99_us, worst_p99_us / 2000.0, whole_p99_us, worst_p99_us / whole_p99_us);
   std::printf("  (place cells grew to %zu, contexts to %zu during the run)\n", navigator->network().place_cells.size(),
               navigator->network().contexts.size());
 

@@ -210,6 +210,29 @@ TEST_CASE("recognising a sweep's landmarks as they arrive gives the PC^R of reco
   }
 }
 
+TEST_CASE("a sweep with fewer landmarks than the last ignores the slots it did not fill") {
+  // Slots past this sweep's landmarks still hold the recognitions of the last sweep's: they must not count.
+  auto network = network_of_many_views(kCells);
+  const Panorama<Capacity> full = blended_panorama(2, kManyViews, 0.0F);
+  Panorama<Capacity> half;
+  for (std::size_t m = 0; m < full.size() / 2; ++m) half.push_back(blended_panorama(0, kManyViews, 0.2F)[m]);
+  Layer spread{};
+  const Panorama<Capacity>* const sweeps[] = {&full, &half};
+  for (const Panorama<Capacity>* panorama : sweeps) {
+    PanoramaBuilder<Capacity::landmarks_per_panorama> builder;
+    builder.begin();
+    for (const Landmark& landmark : *panorama) {
+      SlotViews<1> one;
+      REQUIRE(one.put(static_cast<std::size_t>(builder.add(landmark)), landmark.view));
+      network->place_cells.recognise(one, network->landmarks);
+    }
+    network->place_cells.compute(builder.landmarks(), builder.slots(), network->landmarks, spread);
+    for (std::size_t i = 0; i < kCells; ++i) CHECK(spread[i] == brute_force_activity(*network, *panorama, i));
+  }
+  CHECK(spread[2] < 0.5F);  // cell 2's landmarks filled the other half of the slots in the first sweep
+  CHECK(spread[0] > 0.0F);
+}
+
 TEST_CASE("a slot put twice in one batch is recognised on its later view") {
   // An image's later landmark can displace an earlier one of the same image from a full panorama, taking its slot.
   auto network = network_of_many_views(kCells);

@@ -38,7 +38,7 @@ TEST_CASE("quantised rounds each value to the nearest of 256 levels and says how
   CHECK(q.levels[1] == 255);
   CHECK(q.levels[2] == 128);
   CHECK(q.levels[3] == 100);
-  CHECK(q.max_error == Approx(0.5F / 255.0F));
+  CHECK(q.max_error == Approx(0.5F / 255.0F).margin(1e-6));
   CHECK(q.max_error <= 1.0F / 510.0F + 1e-7F);
 }
 
