@@ -8,6 +8,7 @@
 
 #include "firmware/common/angles.hpp"
 #include "firmware/model/network.hpp"
+#include "tests/support/synthetic_view.hpp"
 
 namespace leash::test {
 
@@ -20,18 +21,6 @@ struct NetworkRecipe {
   std::size_t contexts = 0;
   std::uint32_t seed = 1;
 };
-
-/// Values uniform in [0, 1) from a linear congruential generator: two such views differ by ~1/3 on average, far
-/// below the recruitment vigilance, so each distinct view becomes its own prototype.
-inline LocalView synthetic_view(std::uint32_t seed) {
-  LocalView view;
-  std::uint32_t state = seed * 2654435761U + 1U;
-  for (float& value : view.values) {
-    state = state * 1664525U + 1013904223U;
-    value = static_cast<float>(state >> 8U) / 16777216.0F;
-  }
-  return view;
-}
 
 /// The panorama cell `cell` is recruited on: `landmarks` of them (as many as a place cell stores, by default).
 template <class Capacity>

@@ -6,20 +6,10 @@
 
 #include "firmware/vision/local_view.hpp"
 #include "firmware/vision/quantised_local_view.hpp"
+#include "tests/support/synthetic_view.hpp"
 
 namespace leash {
 namespace {
-
-/// Values from a linear congruential generator, uniform in [0, 1].
-LocalView random_view(std::uint32_t seed) {
-  LocalView view;
-  std::uint32_t state = seed * 2654435761U + 7U;
-  for (float& value : view.values) {
-    state = state * 1664525U + 1013904223U;
-    value = static_cast<float>(state >> 8U) / 16777215.0F;
-  }
-  return view;
-}
 
 float exact_sum_abs_difference(const LocalView& x, const LocalView& w) {
   double sum = 0.0;
@@ -45,11 +35,11 @@ TEST_CASE("quantised rounds each value to the nearest of 256 levels and says how
 TEST_CASE("the quantised bound never exceeds sum |x - w| and is within about 2 of it") {
   int checked = 0;
   for (std::uint32_t a = 0; a < 40; ++a) {
-    const LocalView x = random_view(a);
+    const LocalView x = test::synthetic_view(a);
     const QuantisedLocalView qx = quantised(x);
     for (std::uint32_t b = 0; b < 40; ++b) {
       // Views far apart, and views near each other (w = x nudged by under a level here and there).
-      LocalView w = random_view(1000 + b);
+      LocalView w = test::synthetic_view(1000 + b);
       if (b % 2 == 0) {
         w = x;
         for (std::size_t i = b; i < w.values.size(); i += 3) {
@@ -65,7 +55,7 @@ TEST_CASE("the quantised bound never exceeds sum |x - w| and is within about 2 o
   }
   CHECK(checked == 1600);
   // Identical views: the sum is 0, the bound at most 0.
-  const QuantisedLocalView q = quantised(random_view(3));
+  const QuantisedLocalView q = quantised(test::synthetic_view(3));
   CHECK(sum_abs_difference_lower_bound(q, q) <= 0.0F);
   // Opposite views: 256 levels apart by 255 each.
   LocalView dark;
