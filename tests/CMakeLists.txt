@@ -21,9 +21,9 @@ endfunction()
 # process. The presets' test filter names the same executables.
 add_custom_target(leash_sanitized_tests)
 
-# The PyPI packages of the tests (cantools; pinned in scripts/requirements-python.txt) live in the venv
-# scripts/setup.sh makes under build/.
-set(LEASH_CAN_PYTHON "${LEASH_SOURCE_ROOT}/build/venv/bin/python" CACHE FILEPATH "Python with cantools")
+# The PyPI packages of the tests (cantools, Eclipse's cyclonedds binding; pinned in scripts/requirements-python.txt)
+# live in the venv scripts/setup.sh makes under build/.
+set(LEASH_VENV_PYTHON "${LEASH_SOURCE_ROOT}/build/venv/bin/python" CACHE FILEPATH "The tests' Python venv")
 
 # leash_add_vcan_test(<name> SOURCES <files...> [LIBRARIES <targets...>])
 # leash_add_vcan_test(<name> SCRIPT <file>)

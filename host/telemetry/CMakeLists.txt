@@ -5,8 +5,12 @@ find_package(CycloneDDS 0.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 # ROS 2 types are plain (final) CDR structs.
+# NO_TYPE_INFO (idlc -t): no XTypes type information in the descriptors. Cyclone 0.10.2 then matches a peer's
+# reader by type name alone and never asks for its type objects; the handling of a type-lookup reply crashes
+# (NULL dereference on dq.builtins) when the peer's type holds a kind 0.10.2 cannot parse, such as the uint8 of
+# every ROS 2 message with a uint8 field declared by a newer stack (docs/telemetry.md, "Peers with newer DDS").
 idlc_generate(TARGET leash_telemetry_idl FILES idl/ros_types.idl idl/leash_types.idl
-  INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl DEFAULT_EXTENSIBILITY final)
+  INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl DEFAULT_EXTENSIBILITY final NO_TYPE_INFO)
 
 # The generated C, compiled once (idlc_generate's target is an INTERFACE library that would compile it into
 # every consumer); not our code, so without leash_warnings, and its headers come in as SYSTEM.

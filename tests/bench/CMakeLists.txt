@@ -19,7 +19,7 @@ target_include_directories(bench_can_codec PRIVATE ${LEASH_SOURCE_ROOT})
 add_test(NAME bench_can_codec COMMAND bench_can_codec --batches 300)
 set_tests_properties(bench_can_codec PROPERTIES LABELS bench)
 add_test(NAME bench_can_bus_load
-  COMMAND ${LEASH_CAN_PYTHON} ${LEASH_SOURCE_ROOT}/host/tools/can_bus_load.py ${LEASH_SOURCE_ROOT}/docs/can/leash.dbc)
+  COMMAND ${LEASH_VENV_PYTHON} ${LEASH_SOURCE_ROOT}/host/tools/can_bus_load.py ${LEASH_SOURCE_ROOT}/docs/can/leash.dbc)
 set_tests_properties(bench_can_bus_load PROPERTIES LABELS bench)
 
 # The whole pick-and-place run on the Bullet platform, camera included: simulated seconds per wall second.

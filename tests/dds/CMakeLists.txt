@@ -2,12 +2,18 @@
 # (leash_telemetry echo). Each test uses its own domain id (101-107) and host/telemetry/cyclonedds-loopback.xml.
 find_package(nlohmann_json 3 REQUIRED)
 
-# A Python unittest module of this folder (Debian's python3), run from here, with the telemetry tool and the
-# loopback config in its environment plus the NAME=value pairs given after the timeout.
+# leash_add_python_dds_test(<name> <timeout_s> [PYTHON <interpreter>] [NAME=value...])
+# A Python unittest module of this folder, run from here by Debian's python3 (or PYTHON), with the telemetry tool
+# and the loopback config in its environment plus the NAME=value pairs.
 function(leash_add_python_dds_test name timeout_s)
-  add_test(NAME ${name} COMMAND /usr/bin/python3 -m unittest -v ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  cmake_parse_arguments(ARG "" "PYTHON" "" ${ARGN})
+  if(NOT ARG_PYTHON)
+    set(ARG_PYTHON /usr/bin/python3)
+  endif()
+  add_test(NAME ${name} COMMAND ${ARG_PYTHON} -m unittest -v ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  list(JOIN ARG_UNPARSED_ARGUMENTS ";" extra_environment)
   set_tests_properties(${name} PROPERTIES LABELS dds TIMEOUT ${timeout_s} ENVIRONMENT
-    "LEASH_TELEMETRY_TOOL=$<TARGET_FILE:leash_telemetry_tool>;LEASH_DDS_LOOPBACK_CONFIG=${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml;${ARGN}")
+    "LEASH_TELEMETRY_TOOL=$<TARGET_FILE:leash_telemetry_tool>;LEASH_DDS_LOOPBACK_CONFIG=${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml;${extra_environment}")
 endfunction()
 leash_add_test(test_dds_telemetry LABEL dds SOURCES test_dds_telemetry.cpp
   LIBRARIES leash_telemetry nlohmann_json::nlohmann_json)
@@ -66,3 +72,9 @@ target_compile_definitions(test_runtime_remote_teaching PRIVATE
   LEASH_MAKE_CREDENTIALS="${LEASH_SOURCE_ROOT}/host/telemetry/security/make-credentials.sh"
   LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/remote-teaching"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+
+# An independent DDS stack (domain ids 160-161): Eclipse's Python binding from PyPI, in the venv, with its own newer
+# Cyclone, reads leash_sil's and leash_runtime's telemetry as a ROS 2 tool declares the types.
+leash_add_python_dds_test(test_independent_peer 240 PYTHON ${LEASH_VENV_PYTHON}
+  "LEASH_SIL=$<TARGET_FILE:leash_sil>" "LEASH_RUNTIME=$<TARGET_FILE:leash_runtime>"
+  "LEASH_WORLD=${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml")

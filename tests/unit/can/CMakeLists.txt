@@ -18,13 +18,13 @@ set(can_crosscheck_environment
   "LEASH_CAN_TOOL=$<TARGET_FILE:can_codec_frames>"
   "LEASH_CAN_DBC=${LEASH_SOURCE_ROOT}/docs/can/leash.dbc")
 add_test(NAME test_can_dbc_crosscheck
-  COMMAND ${LEASH_CAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_can_dbc_crosscheck.py -v)
+  COMMAND ${LEASH_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_can_dbc_crosscheck.py -v)
 set_tests_properties(test_can_dbc_crosscheck PROPERTIES LABELS unit ENVIRONMENT "${can_crosscheck_environment}")
 # ODrive's own DBC sits at ../shared/reference/odrive-cansimple.dbc beside the repository, when it is there;
 # without it the test is skipped (77).
 set(LEASH_ODRIVE_REFERENCE_DBC "${LEASH_SOURCE_ROOT}/../shared/reference/odrive-cansimple.dbc"
   CACHE FILEPATH "ODrive's odrive-cansimple.dbc, for the optional reference cross-check")
 add_test(NAME test_can_odrive_reference
-  COMMAND ${LEASH_CAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_can_odrive_reference.py -v)
+  COMMAND ${LEASH_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_can_odrive_reference.py -v)
 set_tests_properties(test_can_odrive_reference PROPERTIES LABELS unit SKIP_RETURN_CODE 77
   ENVIRONMENT "${can_crosscheck_environment};LEASH_ODRIVE_DBC=${LEASH_ODRIVE_REFERENCE_DBC}")
