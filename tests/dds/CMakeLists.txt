@@ -73,8 +73,10 @@ target_compile_definitions(test_runtime_remote_teaching PRIVATE
   LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/remote-teaching"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
 
-# An independent DDS stack (domain ids 160-161): Eclipse's Python binding from PyPI, in the venv, with its own newer
-# Cyclone, reads leash_sil's and leash_runtime's telemetry as a ROS 2 tool declares the types.
+# An independent DDS stack (domain ids 160-163): Eclipse's Python binding from PyPI, in the venv, with its own newer
+# Cyclone, reads leash_sil's and leash_runtime's telemetry as a ROS 2 tool declares the types, and is not heard on
+# remote teaching's secure domain without credentials.
 leash_add_python_dds_test(test_independent_peer 240 PYTHON ${LEASH_VENV_PYTHON}
   "LEASH_SIL=$<TARGET_FILE:leash_sil>" "LEASH_RUNTIME=$<TARGET_FILE:leash_runtime>"
-  "LEASH_WORLD=${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml")
+  "LEASH_WORLD=${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml"
+  "LEASH_MAKE_CREDENTIALS=${LEASH_SOURCE_ROOT}/host/telemetry/security/make-credentials.sh")
