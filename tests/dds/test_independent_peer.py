@@ -29,6 +29,7 @@ from cyclonedds.pub import DataWriter
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 
+from runtime_config import write_runtime_config
 from independent_types import (EVENT_TOPICS, MESSAGE_TYPES, RELIABLE, STATE_TOPICS, STREAM_TOPICS, TOPICS, Header_,
                                Joy_, Time_, as_recorded)
 
@@ -114,12 +115,25 @@ def stop_recorder(recorder: subprocess.Popen, out: Path) -> dict[str, list[dict]
     return recorded
 
 
-class SilWithAnIndependentPeer(unittest.TestCase):
+class WithAPeer(unittest.TestCase):
+    """A temporary folder for the run, and the loopback config for the peers (which read it from the environment)."""
+
     @classmethod
     def setUpClass(cls) -> None:
         os.environ["CYCLONEDDS_URI"] = Path(DDS_CONFIG).resolve().as_uri()
         cls._temp = tempfile.TemporaryDirectory()
-        root = Path(cls._temp.name)
+        cls.root = Path(cls._temp.name)
+
+    @classmethod
+    def tearDownClass(cls) -> None:
+        cls._temp.cleanup()
+
+
+class SilWithAnIndependentPeer(WithAPeer):
+    @classmethod
+    def setUpClass(cls) -> None:
+        super().setUpClass()
+        root = cls.root
         cls.peer = Peer(SIL_DOMAIN_ID)
         cls.late = None
         peers = [cls.peer]
@@ -146,10 +160,6 @@ class SilWithAnIndependentPeer(unittest.TestCase):
             cls.sil_code = sil.returncode
         finally:
             cls.recorded = stop_recorder(recorder, root / "recording.jsonl")
-
-    @classmethod
-    def tearDownClass(cls) -> None:
-        cls._temp.cleanup()
 
     def test_the_publisher_survives_the_peer(self) -> None:
         self.assertIn(self.sil_code, RAN_EXIT_CODES, self.sil_output)
@@ -207,26 +217,12 @@ class SilWithAnIndependentPeer(unittest.TestCase):
         self.assertTrue(any(command["angular"]["z"] != 0.0 for command in self.peer.samples["rt/leash/cmd_vel"]))
 
 
-class RuntimeWithAnIndependentPeer(unittest.TestCase):
+class RuntimeWithAnIndependentPeer(WithAPeer):
     @classmethod
     def setUpClass(cls) -> None:
-        os.environ["CYCLONEDDS_URI"] = Path(DDS_CONFIG).resolve().as_uri()
-        cls._temp = tempfile.TemporaryDirectory()
-        root = Path(cls._temp.name)
-        config = root / "robot.yaml"
-        config.write_text(f"""version: 1
-devices: in_memory
-camera:
-  source: synthetic
-control:
-  rate_hz: {RATE_HZ}
-memory:
-  file: {root / "memory.leash"}
-telemetry:
-  enabled: true
-  domain_id: {RUNTIME_DOMAIN_ID}
-  cyclone_config: {DDS_CONFIG}
-""")
+        super().setUpClass()
+        root = cls.root
+        config = write_runtime_config(root, RATE_HZ, RUNTIME_DOMAIN_ID, DDS_CONFIG)
         cls.peer = Peer(RUNTIME_DOMAIN_ID)
         runtime = subprocess.Popen([RUNTIME, "run", "--config", str(config), "--duration-s", str(RUNTIME_S)],
                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -235,10 +231,6 @@ telemetry:
             runtime.kill()
         cls.runtime_output = "".join(runtime.communicate())
         cls.runtime_code = runtime.returncode
-
-    @classmethod
-    def tearDownClass(cls) -> None:
-        cls._temp.cleanup()
 
     def test_the_runtime_survives_the_peer_and_the_peer_hears_it(self) -> None:
         self.assertEqual(self.runtime_code, 0, self.runtime_output)
@@ -261,57 +253,38 @@ def runtime_report(output: str) -> dict[str, str]:
     return dict(line.split("=", 1) for line in output.splitlines() if "=" in line and " " not in line)
 
 
-class UncredentialedRemoteTeacher(unittest.TestCase):
+class UncredentialedRemoteTeacher(WithAPeer):
     def test_a_publisher_without_credentials_is_not_heard(self) -> None:
-        os.environ["CYCLONEDDS_URI"] = Path(DDS_CONFIG).resolve().as_uri()
-        with tempfile.TemporaryDirectory() as folder:
-            root = Path(folder)
-            subprocess.run(["/bin/bash", MAKE_CREDENTIALS, str(root / "credentials")], check=True, timeout=60,
-                           capture_output=True)
-            config = root / "robot.yaml"
-            config.write_text(f"""version: 1
-devices: in_memory
-camera:
-  source: synthetic
-joystick:
-  source: remote
-  credentials: {root / "credentials"}
-  domain_id: {REMOTE_TEACHING_DOMAIN_ID}
-  cyclone_config: {DDS_CONFIG}
-control:
-  rate_hz: {RATE_HZ}
-memory:
-  file: {root / "memory.leash"}
-telemetry:
-  enabled: true
-  domain_id: {REMOTE_TELEMETRY_DOMAIN_ID}
-  cyclone_config: {DDS_CONFIG}
-""")
-            runtime = subprocess.Popen([RUNTIME, "run", "--config", str(config), "--duration-s", str(RUNTIME_S)],
-                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-            # A plain participant on the teaching domain, writing a hard turn at the control rate while the runtime
-            # runs: the secure participant neither matches it nor takes what it sends.
-            participant = DomainParticipant(REMOTE_TEACHING_DOMAIN_ID)
-            writer = DataWriter(participant, Topic(participant, "rt/leash/remote_joy", Joy_), qos=Qos(RELIABLE))
-            written = 0
-            deadline = time.monotonic() + 60
-            while runtime.poll() is None and time.monotonic() < deadline:
-                now_ns = time.time_ns()
-                writer.write(Joy_(header=Header_(stamp=Time_(sec=now_ns // 10**9, nanosec=now_ns % 10**9),
-                                                 frame_id="teacher"), axes=[0.8, 0.0, 0.0, 0.0], buttons=[0] * 16))
-                written += 1
-                time.sleep(1.0 / RATE_HZ)
-            if runtime.poll() is None:
-                runtime.kill()
-            output = "".join(runtime.communicate())
-            ever_matched = writer.get_publication_matched_status().total_count
-            self.assertEqual(runtime.returncode, 0, output)
-            self.assertGreater(written, (RUNTIME_S - 1) * RATE_HZ)
-            report = runtime_report(output)
-            self.assertEqual(report["remote_matched_writers"], "0", output)
-            self.assertEqual(report["remote_received"], "0", output)
-            self.assertEqual(report["taught_steps"], "0", output)
-            self.assertEqual(ever_matched, 0)  # not even the runtime's telemetry, which is on another domain
+        root = self.root
+        subprocess.run(["/bin/bash", MAKE_CREDENTIALS, str(root / "credentials")], check=True, timeout=60,
+                       capture_output=True)
+        config = write_runtime_config(root, RATE_HZ, REMOTE_TELEMETRY_DOMAIN_ID, DDS_CONFIG,
+                                      remote_teaching=(root / "credentials", REMOTE_TEACHING_DOMAIN_ID))
+        runtime = subprocess.Popen([RUNTIME, "run", "--config", str(config), "--duration-s", str(RUNTIME_S)],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        # A plain participant on the teaching domain, writing a hard turn at the control rate while the runtime
+        # runs: the secure participant neither matches it nor takes what it sends.
+        participant = DomainParticipant(REMOTE_TEACHING_DOMAIN_ID)
+        writer = DataWriter(participant, Topic(participant, "rt/leash/remote_joy", Joy_), qos=Qos(RELIABLE))
+        written = 0
+        deadline = time.monotonic() + 60
+        while runtime.poll() is None and time.monotonic() < deadline:
+            now_ns = time.time_ns()
+            writer.write(Joy_(header=Header_(stamp=Time_(sec=now_ns // 10**9, nanosec=now_ns % 10**9),
+                                             frame_id="teacher"), axes=[0.8, 0.0, 0.0, 0.0], buttons=[0] * 16))
+            written += 1
+            time.sleep(1.0 / RATE_HZ)
+        if runtime.poll() is None:
+            runtime.kill()
+        output = "".join(runtime.communicate())
+        ever_matched = writer.get_publication_matched_status().total_count
+        self.assertEqual(runtime.returncode, 0, output)
+        self.assertGreater(written, (RUNTIME_S - 1) * RATE_HZ)
+        report = runtime_report(output)
+        self.assertEqual(report["remote_matched_writers"], "0", output)
+        self.assertEqual(report["remote_received"], "0", output)
+        self.assertEqual(report["taught_steps"], "0", output)
+        self.assertEqual(ever_matched, 0)  # not even the runtime's telemetry, which is on another domain
 
 
 if __name__ == "__main__":

@@ -15,6 +15,8 @@ import tempfile
 import unittest
 from pathlib import Path
 
+from runtime_config import write_runtime_config
+
 RUNTIME = os.environ["LEASH_RUNTIME"]
 TELEMETRY_TOOL = os.environ["LEASH_TELEMETRY_TOOL"]
 DDS_CONFIG = os.environ["LEASH_DDS_LOOPBACK_CONFIG"]
@@ -28,20 +30,7 @@ class RuntimeTelemetry(unittest.TestCase):
     def setUpClass(cls) -> None:
         cls._temp = tempfile.TemporaryDirectory()
         root = Path(cls._temp.name)
-        config = root / "robot.yaml"
-        config.write_text(f"""version: 1
-devices: in_memory
-camera:
-  source: synthetic
-control:
-  rate_hz: {RATE_HZ}
-memory:
-  file: {root / "memory.leash"}
-telemetry:
-  enabled: true
-  domain_id: {DOMAIN_ID}
-  cyclone_config: {DDS_CONFIG}
-""")
+        config = write_runtime_config(root, RATE_HZ, DOMAIN_ID, DDS_CONFIG)
         echo = subprocess.Popen(
             [TELEMETRY_TOOL, "echo", "--domain-id", str(DOMAIN_ID), "--dds-config", DDS_CONFIG, "--until-stdin-closes",
              "--timeout", "60"], stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
