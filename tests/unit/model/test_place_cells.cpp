@@ -150,7 +150,7 @@ std::unique_ptr<Network<Capacity>> network_of_many_views(std::size_t cells) {
 }  // namespace
 
 TEST_CASE("PC^R equals the brute-force comparison of every landmark with every prototype, bit for bit") {
-  // The place-cell update skips the 256-value comparison of a pair whose ring sums already rule out the
+  // The place-cell update skips the float comparison of a pair whose 8-bit copies already rule out the
   // recognition floor, and visits only the landmarks that recognise a prototype at all; the result must be what
   // comparing every pair gives.
   auto network = network_of_many_views(kCells);
