@@ -15,7 +15,6 @@ taught remotely over DDS Security.
     ctest -R test_independent_peer   (ctest sets the paths below; needs the venv of scripts/setup.sh)
 """
 
-import json
 import os
 import subprocess
 import tempfile
@@ -29,9 +28,10 @@ from cyclonedds.pub import DataWriter
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 
-from runtime_config import write_runtime_config
 from independent_types import (EVENT_TOPICS, MESSAGE_TYPES, RELIABLE, STATE_TOPICS, STREAM_TOPICS, TOPICS, Header_,
                                Joy_, Time_, as_recorded)
+from runtime_support import runtime_report, write_runtime_config
+from telemetry_recorder import read_recording, start_recorder, stop_recorder
 
 SIL = os.environ["LEASH_SIL"]
 RUNTIME = os.environ["LEASH_RUNTIME"]
@@ -95,26 +95,6 @@ def paired_in_order(a: list, b: list, window: int = 50) -> int:
     return paired
 
 
-def start_recorder(domain_id: int, out: Path) -> subprocess.Popen:
-    return subprocess.Popen(
-        [TELEMETRY_TOOL, "record", "--domain-id", str(domain_id), "--dds-config", DDS_CONFIG, "--out", str(out),
-         "--until-stdin-closes", "--timeout", "120"],
-        stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-
-
-def stop_recorder(recorder: subprocess.Popen, out: Path) -> dict[str, list[dict]]:
-    try:
-        recorder.communicate(input="", timeout=30)
-    except subprocess.TimeoutExpired:
-        recorder.kill()
-        recorder.communicate()
-    recorded: dict[str, list[dict]] = {}
-    for line in out.read_text().splitlines():
-        message = json.loads(line)
-        recorded.setdefault(message["topic"], []).append(message["data"])
-    return recorded
-
-
 class WithAPeer(unittest.TestCase):
     """A temporary folder for the run, and the loopback config for the peers (which read it from the environment)."""
 
@@ -145,7 +125,7 @@ class SilWithAnIndependentPeer(WithAPeer):
                 cls.events_before_joining = len(cls.peer.samples["rt/leash/place_cell_recruited"])
                 peers.append(cls.late)
 
-        recorder = start_recorder(SIL_DOMAIN_ID, root / "recording.jsonl")
+        recorder = start_recorder(TELEMETRY_TOOL, SIL_DOMAIN_ID, DDS_CONFIG, root / "recording.jsonl")
         try:
             # The recorder subscribes to every topic, so the run starts once it and the peer are matched.
             sil = subprocess.Popen(
@@ -159,10 +139,12 @@ class SilWithAnIndependentPeer(WithAPeer):
             cls.sil_output = "".join(sil.communicate())
             cls.sil_code = sil.returncode
         finally:
-            cls.recorded = stop_recorder(recorder, root / "recording.jsonl")
+            cls.recorder_exit = stop_recorder(recorder)
+        cls.recorded = read_recording(root / "recording.jsonl")
 
     def test_the_publisher_survives_the_peer(self) -> None:
         self.assertIn(self.sil_code, RAN_EXIT_CODES, self.sil_output)
+        self.assertEqual(self.recorder_exit, 0)
         self.assertNotIn("invalid type object", self.sil_output)
 
     def test_the_streams_reach_the_peer_as_the_recorder_gets_them(self) -> None:
@@ -246,11 +228,6 @@ class RuntimeWithAnIndependentPeer(WithAPeer):
         self.assertGreater(len(stats), 0)
         self.assertEqual(stats[-1]["streams_dropped"], 0)
         self.assertEqual(self.peer.samples["rt/leash/learning_counts"][-1]["place_cells"], 0)
-
-
-def runtime_report(output: str) -> dict[str, str]:
-    """The runtime's exit report: its key=value lines."""
-    return dict(line.split("=", 1) for line in output.splitlines() if "=" in line and " " not in line)
 
 
 class UncredentialedRemoteTeacher(WithAPeer):

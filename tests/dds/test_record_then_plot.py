@@ -24,7 +24,8 @@ DDS_CONFIG = os.environ["LEASH_DDS_LOOPBACK_CONFIG"]
 DOMAIN_ID = "120"
 
 sys.path.insert(0, str(PLOT.parent))
-from recording import run_data_from_recording  # noqa: E402  (the tool's folder is only known at run time)
+from recording import run_data_from_recording  # noqa: E402
+from telemetry_recorder import start_recorder, stop_recorder  # noqa: E402  (the tool's folder is only known at run time)
 
 # leash_sil waits for the publisher rather than drop a sample, so every step is recorded and an event's pose is its
 # own step's, to float precision. A correction is the exception: the run records it on the step the teacher
@@ -50,10 +51,7 @@ class RecordThenPlot(unittest.TestCase):
         root = Path(cls._temp.name)
         cls.recording = root / "recording.jsonl"
         cls.sil_out = root / "sil"
-        recorder = subprocess.Popen(
-            [TELEMETRY_TOOL, "record", "--domain-id", DOMAIN_ID, "--dds-config", DDS_CONFIG, "--out",
-             str(cls.recording), "--until-stdin-closes", "--timeout", "120"],
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        recorder = start_recorder(TELEMETRY_TOOL, int(DOMAIN_ID), DDS_CONFIG, cls.recording)
         try:
             cls.sil = subprocess.run(
                 [SIL, "--scenario", "circuit", "--world", WORLD, "--seed", "4", "--max-rounds", "3", "--reproduce",
@@ -61,13 +59,7 @@ class RecordThenPlot(unittest.TestCase):
                  "--out", str(cls.sil_out)],
                 capture_output=True, text=True, timeout=120)
         finally:
-            # Late events are reliable and transient-local: leave the recorder a moment to take the last ones.
-            try:
-                recorder.communicate(input="", timeout=30)
-            except subprocess.TimeoutExpired:
-                recorder.kill()
-                recorder.communicate()
-        cls.recorder_exit = recorder.returncode
+            cls.recorder_exit = stop_recorder(recorder)
         ran = cls.sil.returncode in RAN_EXIT_CODES
         cls.run_data = json.loads((cls.sil_out / "run-data.json").read_text()) if ran else None
         cls.result = json.loads((cls.sil_out / "result.json").read_text()) if ran else None

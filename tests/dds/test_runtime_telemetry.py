@@ -15,7 +15,7 @@ import tempfile
 import unittest
 from pathlib import Path
 
-from runtime_config import write_runtime_config
+from runtime_support import runtime_report, write_runtime_config
 
 RUNTIME = os.environ["LEASH_RUNTIME"]
 TELEMETRY_TOOL = os.environ["LEASH_TELEMETRY_TOOL"]
@@ -47,7 +47,7 @@ class RuntimeTelemetry(unittest.TestCase):
         for line in out.splitlines():
             message = json.loads(line)
             cls.messages.setdefault(message["topic"], []).append(message["data"])
-        cls.report = dict(line.split("=", 1) for line in cls.runtime.stdout.splitlines() if "=" in line)
+        cls.report = runtime_report(cls.runtime.stdout)
 
     @classmethod
     def tearDownClass(cls) -> None:

@@ -1,5 +1,5 @@
-"""The robot.yaml of the DDS tests that run leash_runtime: in-memory devices, the synthetic camera, telemetry on
-over the loopback config, and optionally remote teaching over DDS Security (docs/runtime.md)."""
+"""For the DDS tests that run leash_runtime: its robot.yaml (in-memory devices, the synthetic camera, telemetry on
+over the loopback config, and optionally remote teaching over DDS Security; docs/runtime.md) and its exit report."""
 
 from pathlib import Path
 
@@ -31,3 +31,8 @@ telemetry:
   cyclone_config: {dds_config}
 """)
     return config
+
+
+def runtime_report(output: str) -> dict[str, str]:
+    """The runtime's exit report: its key=value lines."""
+    return dict(line.split("=", 1) for line in output.splitlines() if "=" in line and " " not in line)
