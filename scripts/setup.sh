@@ -24,6 +24,8 @@ packages=(
   libevdev-dev
   # Telemetry (host/telemetry, docs/telemetry.md): Cyclone DDS's C library and its IDL compiler idlc.
   cyclonedds-dev cyclonedds-tools
+  # MCAP recordings (host/tools/telemetry/mcap_writer.cpp): zlib's CRC-32, the one the MCAP format uses.
+  zlib1g-dev
   # Remote teaching over DDS Security: libddsc0debian holds Cyclone's authentication, access-control and crypto
   # plugins (libdds_security_*.so; cyclonedds-dev depends on it, named here because we load them); openssl makes
   # the credentials (host/telemetry/security/make-credentials.sh).
@@ -69,18 +71,21 @@ else
   timeout 1800 apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}" 9>&-
 fi
 
-# The venv is stamped with the requirements it was made from; other requirements make a new one.
+# The venv is stamped with the requirements and the options it was made from; other ones make a new one. It sees
+# Debian's Python packages too (--system-site-packages: matplotlib, numpy, yaml), so leash_plot runs in it when it
+# reads an MCAP recording with PyPI's mcap.
 venv=build/venv
 requirements=scripts/requirements-python.txt
+venv_options="--system-site-packages"
 stamp="$venv/requirements.sha256"
-wanted=$(sha256sum "$requirements" | cut -d' ' -f1)
+wanted="$(sha256sum "$requirements" | cut -d' ' -f1) $venv_options"
 if [ -x "$venv/bin/python" ] && [ "$(cat "$stamp" 2>/dev/null)" = "$wanted" ]; then
   echo "setup: $venv up to date"
 else
   echo "setup: making $venv from $requirements"
   rm -rf "$venv"
   mkdir -p build
-  timeout 300 /usr/bin/python3 -m venv "$venv"
+  timeout 300 /usr/bin/python3 -m venv $venv_options "$venv"
   timeout 900 "$venv/bin/pip" install --quiet --disable-pip-version-check --no-cache-dir -r "$requirements"
   echo "$wanted" > "$stamp"
 fi

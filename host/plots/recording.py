@@ -1,5 +1,5 @@
-"""Turn a telemetry recording (`leash_telemetry record`, one JSON line per sample) into the run-data document of
-docs/figures.md, so that leash_plot draws the same figures from a recording as from a SIL run.
+"""Turn a telemetry recording (`leash_telemetry record`: MCAP, or one JSON line per sample) into the run-data
+document of docs/figures.md, so that leash_plot draws the same figures from a recording as from a SIL run.
 
 What a recording holds and how each part of the run data is rebuilt from it:
 
@@ -28,6 +28,7 @@ from __future__ import annotations
 import bisect
 import json
 import math
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -61,8 +62,11 @@ _TOPICS = {
 }
 
 
-def _read_recording(path: Path) -> _Recording:
-    recording = _Recording()
+MCAP_MAGIC = b"\x89MCAP0\r\n"
+
+
+def _json_lines_samples(path: Path):
+    """(DDS topic, source time ns, data) of each line of a JSON lines recording."""
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
     except (OSError, UnicodeDecodeError) as error:
@@ -72,10 +76,62 @@ def _read_recording(path: Path) -> _Recording:
             continue
         try:
             message = json.loads(line)
-            topic, data = message["topic"], message["data"]
-            source_time_ns = int(message["source_time_ns"])
+            yield message["topic"], int(message["source_time_ns"]), message["data"]
         except (json.JSONDecodeError, KeyError, TypeError, ValueError) as error:
             raise RecordingError(f"'{path}' line {number}: not a leash_telemetry record line ({error})") from None
+
+
+def _as_data(value):
+    """A decoded ROS 2 message as the JSON lines hold it: fields by name, arrays as lists, NaN as None."""
+    if hasattr(value, "__slots__") and not isinstance(value, (str, bytes)):
+        return {name: _as_data(getattr(value, name)) for name in value.__slots__}
+    if isinstance(value, (list, tuple, bytes)):
+        return [_as_data(item) for item in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def _mcap_samples(path: Path):
+    """(DDS topic, source time ns, data) of each message of an MCAP recording, decoded by PyPI's mcap-ros2-support
+    (in the venv scripts/setup.sh makes: run leash_plot with build/venv/bin/python for MCAP)."""
+    try:
+        from mcap.exceptions import McapError
+        from mcap.reader import NonSeekingReader, make_reader
+        from mcap_ros2.decoder import DecoderFactory
+    except ImportError:
+        raise RecordingError(f"'{path}' is MCAP, which needs PyPI's mcap and mcap-ros2-support: run leash_plot with "
+                             "build/venv/bin/python (scripts/setup.sh installs them there)") from None
+    read = 0
+    try:
+        with path.open("rb") as stream:
+            # A finished recording ends with the magic and is read through its index; one whose recorder was
+            # killed has complete chunks (it writes one a second) and no summary, and is read from the start.
+            stream.seek(-len(MCAP_MAGIC), 2)
+            finished = stream.read() == MCAP_MAGIC
+            stream.seek(0)
+            reader = (make_reader if finished else NonSeekingReader)(stream, decoder_factories=[DecoderFactory()])
+            for _, channel, message, decoded in reader.iter_decoded_messages(log_time_order=False):
+                topic = channel.metadata.get("dds_topic", "rt" + channel.topic)
+                yield topic, int(message.publish_time), _as_data(decoded)
+                read += 1
+    except OSError as error:
+        raise RecordingError(f"cannot read '{path}': {error}") from None
+    except (McapError, ValueError, KeyError, EOFError) as error:
+        reason = str(error) or type(error).__name__  # mcap's EndOfFile says nothing of itself
+        if read == 0:
+            raise RecordingError(f"'{path}' is not a readable MCAP recording: {reason}") from None
+        print(f"leash_plot: '{path}' ends early ({reason}): using its first {read} messages", file=sys.stderr)
+
+
+def _read_recording(path: Path) -> _Recording:
+    try:
+        with path.open("rb") as stream:
+            is_mcap = stream.read(len(MCAP_MAGIC)) == MCAP_MAGIC
+    except OSError as error:
+        raise RecordingError(f"cannot read '{path}': {error}") from None
+    recording = _Recording()
+    for topic, source_time_ns, data in (_mcap_samples(path) if is_mcap else _json_lines_samples(path)):
         kind = _TOPICS.get(topic)
         if kind in ("model_states", "poses"):
             getattr(recording, kind).append((source_time_ns, data))

@@ -32,9 +32,10 @@ target_compile_definitions(test_sil_telemetry PRIVATE
   LEASH_SIL_OUT="${CMAKE_CURRENT_BINARY_DIR}/sil-telemetry-out"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
 
-# Record then plot (domain id 120): leash_sil publishes, leash_telemetry records in another process, leash_plot
-# draws from the recording; what it rebuilds must be what the run wrote to run-data.json.
-leash_add_python_dds_test(test_record_then_plot 300
+# Record then plot (domain id 120): leash_sil publishes, leash_telemetry records as MCAP and as JSON lines in two
+# other processes, leash_plot draws from each recording; what it rebuilds must be what the run wrote to
+# run-data.json. In the venv: PyPI's mcap reads the MCAP file as the independent check.
+leash_add_python_dds_test(test_record_then_plot 300 PYTHON ${LEASH_VENV_PYTHON}
   "LEASH_SIL=$<TARGET_FILE:leash_sil>" "LEASH_PLOT=${LEASH_SOURCE_ROOT}/host/plots/leash_plot.py"
   "LEASH_WORLD=${LEASH_SOURCE_ROOT}/sim/worlds/fig4.yaml")
 

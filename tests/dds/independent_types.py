@@ -1,5 +1,5 @@
 """leash's telemetry types declared for Eclipse's Python binding (PyPI cyclonedds), the way a peer that never saw
-leash's IDL would write them from the ROS 2 .msg files (docs/telemetry/msg/, ROS 2's own for the std types): a uint8
+leash's IDL would write them from the ROS 2 .msg files (host/telemetry/msg/leash_msgs/, ROS 2's own for the std types): a uint8
 where leash's IDL has octet, as rosidl maps it. Topic by topic, with the QoS of docs/telemetry.md."""
 
 import math

@@ -6,10 +6,11 @@ from pathlib import Path
 
 
 def start_recorder(tool: str, domain_id: int, dds_config: str, out: Path) -> subprocess.Popen:
-    """Records every topic of the domain into `out` (JSON lines) until stop_recorder(), at most 120 s."""
+    """Records every topic of the domain into `out` until stop_recorder(), at most 120 s: JSON lines when its name
+    ends in .jsonl, else MCAP."""
     return subprocess.Popen(
         [tool, "record", "--domain-id", str(domain_id), "--dds-config", dds_config, "--out", str(out),
-         "--until-stdin-closes", "--timeout", "120"],
+         "--format", "jsonl" if out.suffix == ".jsonl" else "mcap", "--until-stdin-closes", "--timeout", "120"],
         stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
@@ -24,7 +25,7 @@ def stop_recorder(recorder: subprocess.Popen) -> int:
 
 
 def read_recording(path: Path) -> dict[str, list[dict]]:
-    """The recorded samples' data, topic by topic, in the order received."""
+    """The samples' data of a JSON lines recording, topic by topic, in the order received."""
     recorded: dict[str, list[dict]] = {}
     for line in path.read_text().splitlines():
         message = json.loads(line)

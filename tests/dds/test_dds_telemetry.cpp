@@ -243,7 +243,7 @@ TEST_CASE("A missing config file or a bad domain id is a clear error") {
   CHECK_THROWS_WITH(TelemetryPublisher(bad_domain), Catch::Contains("out of range"));
 }
 
-TEST_CASE("leash_telemetry record writes the samples it receives to a file, a JSON line each") {
+TEST_CASE("leash_telemetry record --format jsonl writes the samples it receives to a file, a JSON line each") {
   constexpr std::uint32_t kDomain = 106;
   const std::string path = std::string(LEASH_TEST_OUT) + "/recording.jsonl";
   std::remove(path.c_str());
@@ -252,8 +252,8 @@ TEST_CASE("leash_telemetry record writes the samples it receives to a file, a JS
   REQUIRE(publisher.publish(event(EventKind::correction_started, 1)));
   REQUIRE(publisher.wait_until_drained(2.0));
 
-  ChildProcess recorder({LEASH_TELEMETRY_TOOL, "record", "--out", path, "--domain-id", std::to_string(kDomain),
-                         "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--timeout", "3", "--topics",
+  ChildProcess recorder({LEASH_TELEMETRY_TOOL, "record", "--format", "jsonl", "--out", path, "--domain-id",
+                         std::to_string(kDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--timeout", "3", "--topics",
                          "rt/leash/place_cell_recruited,rt/leash/correction_phase"});
   REQUIRE(recorder.wait(15.0) == 0);
 

@@ -28,6 +28,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-videoio-dev
   libsystemd-dev
   libevdev-dev
+  zlib1g-dev
 )
 toolchain_provides='^(libc6-dev|libc-dev-bin|linux-libc-dev|libcrypt-dev|libgcc-12-dev|libstdc\+\+-12-dev|rpcsvc-proto|libnsl-dev|libtirpc-dev)_'
 

@@ -2,7 +2,8 @@
 //
 //   leash_telemetry list   [--domain-id N] [--dds-config FILE] [--wait S]      the topics being published
 //   leash_telemetry echo   [--topics rt/leash/a,rt/leash/b] [--timeout S]             every sample, a JSON line each
-//   leash_telemetry record --out FILE [--topics ...] [--timeout S]           the same lines, into FILE
+//   leash_telemetry record --out FILE [--format mcap|jsonl] [--topics ...] [--timeout S]
+//                                                     the samples into FILE: MCAP (the default) or the JSON lines
 //   leash_telemetry teach  --device /dev/input/eventN --credentials DIR [--rate 20] [--timeout S]
 //                                                     remote teaching: the gamepad over DDS Security
 //   leash_telemetry teach-listen --credentials DIR [--timeout S]   the robot's end of it, printed
@@ -23,12 +24,14 @@
 #include <iostream>
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "host/telemetry/dds_participant.hpp"
 #include "host/telemetry/dds_topics.hpp"
+#include "host/tools/telemetry/mcap_recording.hpp"
 #include "host/tools/telemetry/message_json.hpp"
 #include "host/tools/telemetry/teach.hpp"
 
@@ -48,6 +51,7 @@ struct Options {
   bool until_stdin_closes = false;
   bool ready = false;
   std::string out;
+  std::string format = "mcap";  ///< record: mcap or jsonl
 };
 
 /// True once stdin reports end of file (or an error): the parent that started us is done.
@@ -58,11 +62,6 @@ bool stdin_closed() {
   char byte = 0;
   return ::read(STDIN_FILENO, &byte, 1) <= 0;
 }
-
-struct Subscription {
-  const TopicInfo* info = nullptr;
-  dds_entity_t reader = 0;
-};
 
 std::vector<std::string> split(const std::string& list) {
   std::vector<std::string> items;
@@ -75,40 +74,11 @@ std::vector<std::string> split(const std::string& list) {
   return items;
 }
 
-std::vector<Subscription> subscribe(const Participant& participant, const std::vector<std::string>& wanted) {
-  std::vector<Subscription> subscriptions;
-  for (const TopicInfo& info : topics()) {
-    if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), info.name) == wanted.end()) continue;
-    const std::string name(info.name);
-    const dds_entity_t topic = dds_create_topic(participant.handle(), info.descriptor, name.c_str(), nullptr, nullptr);
-    if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
-    dds_qos_t* qos = create_recorder_qos(info.qos);
-    const dds_entity_t reader = dds_create_reader(participant.handle(), topic, qos, nullptr);
-    dds_delete_qos(qos);
-    if (reader < 0) throw std::runtime_error(dds_error(("cannot read " + name).c_str(), reader));
-    subscriptions.push_back({&info, reader});
-  }
-  for (const std::string& name : wanted) {
-    bool known = false;
-    for (const Subscription& subscription : subscriptions) known = known || subscription.info->name == name;
-    if (!known) throw std::runtime_error("unknown topic " + name + " (leash_telemetry list shows them)");
-  }
-  return subscriptions;
-}
-
-bool all_matched(const std::vector<Subscription>& subscriptions) {
-  for (const Subscription& subscription : subscriptions) {
-    dds_subscription_matched_status_t status{};
-    if (dds_get_subscription_matched_status(subscription.reader, &status) < 0 || status.current_count == 0) return false;
-  }
-  return true;
-}
-
 /// Writes every sample the readers hold as a JSON line; returns how many.
-std::size_t take_all(const std::vector<Subscription>& subscriptions, std::ostream& out) {
+std::size_t take_all(const std::vector<TopicReader>& subscriptions, std::ostream& out) {
   constexpr std::size_t kBatch = 64;
   std::size_t taken = 0;
-  for (const Subscription& subscription : subscriptions) {
+  for (const TopicReader& subscription : subscriptions) {
     while (true) {
       void* samples[kBatch] = {};
       dds_sample_info_t infos[kBatch];
@@ -130,36 +100,63 @@ std::size_t take_all(const std::vector<Subscription>& subscriptions, std::ostrea
   return taken;
 }
 
-int echo(const Options& options) {
-  std::ofstream file;
-  if (!options.out.empty()) {
-    file.open(options.out);
-    if (!file) {
-      std::fprintf(stderr, "leash_telemetry: cannot open %s for writing\n", options.out.c_str());
-      return 2;
+/// Where echo and record put the samples: JSON lines on stdout or in a file, or an MCAP file.
+class SampleSink {
+ public:
+  SampleSink(const Options& options, const std::vector<TopicReader>& readers) : readers_(readers) {
+    if (options.out.empty()) return;
+    if (options.format == "mcap") {
+      mcap_.emplace(options.out, readers);
+      return;
     }
+    file_.open(options.out);
+    if (!file_) throw std::runtime_error("cannot open " + options.out + " for writing");
   }
-  std::ostream& out = options.out.empty() ? std::cout : file;
+  std::size_t take_all() {
+    if (mcap_) {
+      const std::size_t taken = mcap_->take_all();
+      if (Clock::now() >= next_flush_) {
+        mcap_->flush();
+        next_flush_ = Clock::now() + std::chrono::seconds(1);
+      }
+      return taken;
+    }
+    return ::take_all(readers_, file_.is_open() ? static_cast<std::ostream&>(file_) : std::cout);
+  }
+  void finish() {
+    if (mcap_) mcap_->finish();
+  }
+
+ private:
+  const std::vector<TopicReader>& readers_;
+  std::optional<McapRecording> mcap_;
+  std::ofstream file_;
+  Clock::time_point next_flush_ = Clock::now() + std::chrono::seconds(1);
+};
+
+int echo(const Options& options) {
   const Participant participant(options.dds);
-  const std::vector<Subscription> subscriptions = subscribe(participant, split(options.topics));
+  const std::vector<TopicReader> readers = create_topic_readers(participant, split(options.topics));
+  SampleSink sink(options, readers);
   const dds_entity_t waitset = dds_create_waitset(participant.handle());
-  for (const Subscription& subscription : subscriptions) {
-    dds_waitset_attach(waitset, dds_create_readcondition(subscription.reader, DDS_ANY_STATE), 0);
+  for (const TopicReader& reader : readers) {
+    dds_waitset_attach(waitset, dds_create_readcondition(reader.reader, DDS_ANY_STATE), 0);
   }
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
   bool ready_sent = false;
   std::size_t samples = 0;
   while (interrupted == 0) {
     dds_waitset_wait(waitset, nullptr, 0, DDS_MSECS(20));
-    samples += take_all(subscriptions, out);
-    if (options.ready && !ready_sent && all_matched(subscriptions)) {
+    samples += sink.take_all();
+    if (options.ready && !ready_sent && all_matched(readers)) {
       std::cout << "{\"ready\":true}" << std::endl;
       ready_sent = true;
     }
     if (options.until_stdin_closes && stdin_closed()) break;
     if (options.timeout_s > 0.0 && Clock::now() >= deadline) break;
   }
-  samples += take_all(subscriptions, out);
+  samples += sink.take_all();
+  sink.finish();
   std::fprintf(stderr, "leash_telemetry: %zu samples\n", samples);
   return options.ready && !ready_sent ? 1 : 0;
 }
@@ -221,7 +218,9 @@ int main(int argc, char** argv) {
   add_reading(echo_command);
   CLI::App* record_command = app.add_subcommand("record", "write every sample as a JSON line to a file");
   add_reading(record_command);
-  record_command->add_option("--out", options.out, "the recording (JSON lines)")->required();
+  record_command->add_option("--out", options.out, "the recording")->required();
+  record_command->add_option("--format", options.format, "mcap (ROS 2 messages in CDR, docs/telemetry.md) or jsonl (a JSON line per sample)")
+      ->check(CLI::IsMember({"mcap", "jsonl"}));
   TeachOptions teaching;
   CLI::App* teach_command = app.add_subcommand("teach", "remote teaching: publish a gamepad over DDS Security");
   add_dds(teach_command);

@@ -1,5 +1,5 @@
 #pragma once
-// A received telemetry message as JSON, field names as in the .msg files (docs/telemetry/msg/).
+// A received telemetry message as JSON, field names as in the .msg files (host/telemetry/msg/leash_msgs/).
 
 #include <nlohmann/json.hpp>
 

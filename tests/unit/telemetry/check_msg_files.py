@@ -1,4 +1,4 @@
-"""The .msg files of docs/telemetry/msg/ declare the same fields, in the same order and of the same types, as the
+"""The .msg files of host/telemetry/msg/leash_msgs/ declare the same fields, in the same order and of the same types, as the
 leash_msgs structs of host/telemetry/idl/leash_types.idl: a ROS 2 workspace built from them reads the wire.
 
     check_msg_files.py IDL_FILE MSG_FOLDER     (exit 0: equal; 1: a difference, printed)
