@@ -14,7 +14,8 @@ set(LEASH_PACKAGE_HAS_RUNTIME OFF)
 set(LEASH_PACKAGE_MODULES)
 if(TARGET leash_runtime)
   set(LEASH_PACKAGE_HAS_RUNTIME ON)
-  list(PREPEND LEASH_PACKAGE_PROGRAMS leash_runtime)
+  # leash_telemetry_bridge: the runtime's DDS process, which it starts from beside itself.
+  list(PREPEND LEASH_PACKAGE_PROGRAMS leash_runtime leash_telemetry_bridge)
   # The webcam module the runtime dlopen()s through its RUNPATH, $ORIGIN/../lib/leash (host/runtime/CMakeLists.txt).
   set(LEASH_PACKAGE_MODULES leash_v4l2_camera)
 endif()

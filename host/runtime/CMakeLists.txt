@@ -33,3 +33,5 @@ set_target_properties(leash_runtime PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/h
   INSTALL_RPATH "$ORIGIN/../lib/leash")
 # The CLI11 false positive of hal/can/CMakeLists.txt (CLI::detail::split inlined into main, GCC 12 at -O2).
 set_source_files_properties(runtime_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+# Telemetry's DDS process, which leash_runtime starts from beside itself (host/telemetry/telemetry_bridge.hpp).
+add_dependencies(leash_runtime leash_telemetry_bridge)

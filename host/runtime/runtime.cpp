@@ -15,7 +15,7 @@
 #include "host/runtime/robot_devices.hpp"
 #include "host/runtime/signals.hpp"
 #include "host/telemetry/controller_adapter.hpp"
-#include "host/telemetry/telemetry_publisher.hpp"
+#include "host/telemetry/telemetry_bridge.hpp"
 
 namespace leash::runtime {
 namespace {
@@ -48,17 +48,32 @@ void log_transition(const Logger& log, SupervisorState from, const CycleOutput& 
   log.log(level, line);
 }
 
-/// `devices` configured: remote teaching's counters, if it runs, go into telemetry_stats.
-std::unique_ptr<telemetry::TelemetryPublisher> start_telemetry(const TelemetryConfig& config,
-                                                               const RobotDevices& devices, const Logger& log) {
+/// `devices` configured: remote teaching's counters, if it runs, go into telemetry_stats. DDS runs in a process of
+/// its own (host/telemetry/telemetry_bridge.hpp), started and restarted from here.
+std::unique_ptr<telemetry::TelemetryBridge> start_telemetry(const TelemetryConfig& config, const RobotDevices& devices,
+                                                            const Logger& log) {
   if (!config.enabled) return nullptr;
-  telemetry::PublisherParameters parameters;
+  telemetry::BridgeParameters parameters;
+  parameters.program = telemetry::bridge_program_beside();
   parameters.participant.domain_id = config.domain_id;
   parameters.participant.config_file = config.cyclone_config;
   parameters.remote_teaching_counters = devices.teacher_joystick().remote_counters();
-  auto publisher = std::make_unique<telemetry::TelemetryPublisher>(parameters);
-  log.info("telemetry: publishing on DDS domain " + std::to_string(config.domain_id));
-  return publisher;
+  auto bridge = std::make_unique<telemetry::TelemetryBridge>(parameters);
+  log.info("telemetry: publishing on DDS domain " + std::to_string(config.domain_id) + " from process " +
+           std::to_string(bridge->status().pid) + " (" + parameters.program + ")");
+  return bridge;
+}
+
+/// How often the telemetry process had to be started: a restart is a warning, and the report's counts say it.
+void report_telemetry_process(const telemetry::BridgeStatus& status, const Logger& log) {
+  if (status.exits > 0) {
+    log.warning("telemetry: the DDS process ended " + std::to_string(status.exits) + " times and was restarted (last: " +
+                (status.last_exit_signal != 0 ? "signal " + std::to_string(status.last_exit_signal)
+                                              : "exit code " + std::to_string(status.last_exit_code)) + ")");
+  }
+  std::printf("telemetry_process_starts=%llu\ntelemetry_process_exits=%llu\n",
+              static_cast<unsigned long long>(status.starts), static_cast<unsigned long long>(status.exits));
+  std::fflush(stdout);
 }
 
 /// Memory and devices up to (not including) activation; nullptr after saying why, with `exit_code` set.
@@ -128,13 +143,13 @@ void print_report(const LoopCounters& loop, const LoopTimer& timer, const Runtim
 class ControlLoop {
  public:
   ControlLoop(const RuntimeConfig& config, const Logger& log, hal::Clock& clock, RuntimeController& controller,
-              RobotDevices& devices, telemetry::TelemetryPublisher* publisher, NetworkSaver& saver)
+              RobotDevices& devices, telemetry::TelemetryRings* telemetry, NetworkSaver& saver)
       : config_(config),
         log_(log),
         clock_(clock),
         controller_(controller),
         devices_(devices),
-        publisher_(publisher),
+        telemetry_(telemetry),
         saver_(saver),
         cycle_(config),
         timer_(1.0 / config.control.rate_hz) {}
@@ -159,7 +174,7 @@ class ControlLoop {
       note_requests(requests);
       const CycleOutput step = control_step(now_s, requests.reset);
       watchdog.kick();
-      if (publisher_ != nullptr) publish(step);
+      if (telemetry_ != nullptr) publish(step);
       autosave(now_s);
       // A signal cuts the sleep short; only a stop ends the wait early (it is seen at the top of the loop).
       while (!timer_.wait_next() && !stop_requested()) {
@@ -205,8 +220,8 @@ class ControlLoop {
     telemetry::fill_stream_sample(controller_.navigator(), step.snapshot, step.command, config_.controller.drive,
                                    sample_);
     const telemetry::StepEvents step_events = events_.detect(controller_.navigator().state());
-    for (std::size_t i = 0; i < step_events.count; ++i) publisher_->publish(step_events.events[i]);
-    if (!publisher_->publish(sample_)) ++counters_.telemetry_dropped;
+    for (std::size_t i = 0; i < step_events.count; ++i) telemetry_->push(step_events.events[i]);
+    if (!telemetry_->push(sample_)) ++counters_.telemetry_dropped;
   }
 
   void autosave(double now_s) {
@@ -223,7 +238,7 @@ class ControlLoop {
   hal::Clock& clock_;
   RuntimeController& controller_;
   RobotDevices& devices_;
-  telemetry::TelemetryPublisher* publisher_;
+  telemetry::TelemetryRings* telemetry_;
   NetworkSaver& saver_;
   ControlCycle cycle_;
   LoopTimer timer_;
@@ -273,9 +288,9 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, const Logg
   int exit_code = kExitOk;
   std::unique_ptr<RobotDevices> devices = bring_up(config, clock, *controller, log, exit_code);
   if (!devices) return exit_code;
-  std::unique_ptr<telemetry::TelemetryPublisher> publisher;
+  std::unique_ptr<telemetry::TelemetryBridge> bridge;
   try {
-    publisher = start_telemetry(config.telemetry, *devices, log);
+    bridge = start_telemetry(config.telemetry, *devices, log);
   } catch (const std::exception& error) {
     log.error(std::string("telemetry: ") + error.what());
     return kExitDevice;
@@ -284,9 +299,11 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, const Logg
   enter_realtime_as_configured(config.control, log);
 
   devices->activate();
-  ControlLoop loop(config, log, clock, *controller, *devices, publisher.get(), saver);
+  ControlLoop loop(config, log, clock, *controller, *devices, bridge ? &bridge->rings() : nullptr, saver);
   loop.run(options.duration_s);
-  return shut_down(config, log, *controller, *devices, saver, loop);
+  const int code = shut_down(config, log, *controller, *devices, saver, loop);
+  if (bridge) report_telemetry_process(bridge->status(), log);
+  return code;
 }
 
 int check_robot(const RuntimeConfig& config, const Logger& log) {

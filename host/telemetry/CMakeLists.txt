@@ -19,7 +19,8 @@ target_link_libraries(leash_telemetry_messages PRIVATE leash_telemetry_idl PUBLI
 target_include_directories(leash_telemetry_messages SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 
 add_library(leash_telemetry STATIC dds_topics.cpp dds_participant.cpp dds_security.cpp message_mapping.cpp
-  telemetry_publisher.cpp controller_adapter.cpp remote_command.cpp remote_joystick.cpp remote_joy_writer.cpp)
+  telemetry_publisher.cpp controller_adapter.cpp remote_command.cpp remote_joystick.cpp remote_joy_writer.cpp
+  shared_telemetry_rings.cpp telemetry_bridge.cpp)
 target_link_libraries(leash_telemetry PUBLIC leash_telemetry_messages leash_hal leash_firmware Threads::Threads
   PRIVATE leash_host_memory_file leash_warnings)
 # DDS Security's plugins, loaded by Cyclone at run time from these paths (docs/telemetry.md, "Remote teaching").
@@ -28,3 +29,12 @@ target_compile_definitions(leash_telemetry PRIVATE
   LEASH_DDS_SECURITY_AC_LIBRARY="$<TARGET_FILE:CycloneDDS::dds_security_ac>"
   LEASH_DDS_SECURITY_CRYPTO_LIBRARY="$<TARGET_FILE:CycloneDDS::dds_security_crypto>")
 add_dependencies(leash_telemetry leash_telemetry_idl_generate)
+
+# The DDS writer in a process of its own (telemetry_bridge.hpp), built beside leash_runtime, which looks for it
+# next to itself (installed, both are in bin/).
+find_package(CLI11 REQUIRED)
+add_executable(leash_telemetry_bridge bridge/leash_telemetry_bridge.cpp)
+target_link_libraries(leash_telemetry_bridge PRIVATE leash_telemetry CLI11::CLI11 leash_warnings)
+set_target_properties(leash_telemetry_bridge PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/host/runtime)
+# The CLI11 false positive of hal/can/CMakeLists.txt (GCC 12 at -O2).
+set_source_files_properties(bridge/leash_telemetry_bridge.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

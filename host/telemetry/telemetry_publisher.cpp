@@ -15,10 +15,17 @@ using Clock = std::chrono::steady_clock;
 }  // namespace
 
 TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters)
+    : TelemetryPublisher(parameters, std::make_unique<TelemetryRings>()) {}
+
+TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters, TelemetryRings& rings)
+    : TelemetryPublisher(parameters, nullptr, &rings) {}
+
+TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters, std::unique_ptr<TelemetryRings> own,
+                                       TelemetryRings* external)
     : parameters_(parameters),
       participant_(parameters.participant),
-      streams_(std::make_unique<SpscQueue<StreamSample, kStreamSlots>>()),
-      events_(std::make_unique<SpscQueue<TelemetryEvent, kEventSlots>>()) {
+      own_rings_(std::move(own)),
+      rings_(external != nullptr ? external : own_rings_.get()) {
   for (const TopicInfo& info : topics()) {
     const std::string name(info.name);
     const dds_entity_t topic = dds_create_topic(participant_.handle(), info.descriptor, name.c_str(), nullptr, nullptr);
@@ -41,27 +48,10 @@ TelemetryPublisher::~TelemetryPublisher() {
   thread_.join();
 }
 
-bool TelemetryPublisher::publish(const StreamSample& sample) {
-  if (!streams_->try_push(sample)) {
-    streams_dropped_.fetch_add(1, std::memory_order_relaxed);
-    return false;
-  }
-  streams_queued_.fetch_add(1, std::memory_order_relaxed);
-  return true;
-}
-
-bool TelemetryPublisher::publish(const TelemetryEvent& event) {
-  if (!events_->try_push(event)) {
-    events_dropped_.fetch_add(1, std::memory_order_relaxed);
-    return false;
-  }
-  events_queued_.fetch_add(1, std::memory_order_relaxed);
-  return true;
-}
-
 PublisherStats TelemetryPublisher::stats() const {
-  return {streams_queued_.load(), streams_dropped_.load(), events_queued_.load(), events_dropped_.load(),
-          write_errors_.load()};
+  PublisherStats stats = rings_->counts();
+  stats.write_errors = write_errors_.load();
+  return stats;
 }
 
 std::uint32_t TelemetryPublisher::matched_readers(Topic topic) const {
@@ -91,7 +81,11 @@ bool TelemetryPublisher::wait_for_subscribers(double timeout_s) {
 
 bool TelemetryPublisher::wait_until_drained(double timeout_s) const {
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
-  while (written_.load() < streams_queued_.load() + events_queued_.load()) {
+  const auto queued = [this] {
+    const PublisherStats counts = rings_->counts();
+    return counts.streams_queued + counts.events_queued;
+  };
+  while (written_.load() < queued()) {
     if (Clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -125,11 +119,11 @@ void TelemetryPublisher::drain() {
   while (any) {
     any = false;
     // Events first: a recruitment reaches a subscriber before the state that follows it.
-    while (events_->try_pop(event)) {
+    while (rings_->pop(event)) {
       write_event(event);
       any = true;
     }
-    if (streams_->try_pop(sample)) {
+    if (rings_->pop(sample)) {
       write_stream(sample);
       any = true;
     }

@@ -25,7 +25,7 @@
 #include "host/telemetry/dds_participant.hpp"
 #include "host/telemetry/dds_topics.hpp"
 #include "host/telemetry/remote_command.hpp"
-#include "host/telemetry/spsc_queue.hpp"
+#include "host/telemetry/telemetry_rings.hpp"
 #include "host/telemetry/telemetry_snapshot.hpp"
 
 namespace leash::telemetry {
@@ -43,30 +43,27 @@ struct PublisherParameters {
   std::function<RemoteJoystickCounters()> remote_teaching_counters;
 };
 
-struct PublisherStats {
-  std::uint64_t streams_queued = 0;
-  std::uint64_t streams_dropped = 0;
-  std::uint64_t events_queued = 0;
-  std::uint64_t events_dropped = 0;
-  std::uint64_t write_errors = 0;
-};
-
 class TelemetryPublisher {
  public:
-  static constexpr std::size_t kStreamSlots = 8;    ///< 0.4 s of 20 Hz samples
-  static constexpr std::size_t kEventSlots = 256;
+  static constexpr std::size_t kStreamSlots = TelemetryRings::kStreamSlots;
+  static constexpr std::size_t kEventSlots = TelemetryRings::kEventSlots;
 
-  /// Creates the participant, topics and writers, and starts the publisher thread. Throws std::runtime_error
-  /// with the reason when DDS cannot be set up.
+  /// Creates the participant, topics and writers, and starts the publisher thread on rings of its own. Throws
+  /// std::runtime_error with the reason when DDS cannot be set up.
   explicit TelemetryPublisher(const PublisherParameters& parameters);
+  /// The same on `rings` that another process fills (shared memory, telemetry_bridge.hpp): this one only drains
+  /// them. They must outlive the publisher.
+  TelemetryPublisher(const PublisherParameters& parameters, TelemetryRings& rings);
   /// Publishes what is still queued and the final stats, then stops the thread.
   ~TelemetryPublisher();
   TelemetryPublisher(const TelemetryPublisher&) = delete;
   TelemetryPublisher& operator=(const TelemetryPublisher&) = delete;
 
   /// Control thread: copies `sample` into the ring; false (and a counted drop) when the ring is full.
-  bool publish(const StreamSample& sample);
-  bool publish(const TelemetryEvent& event);
+  bool publish(const StreamSample& sample) { return rings_->push(sample); }
+  bool publish(const TelemetryEvent& event) { return rings_->push(event); }
+  /// The rings publish() fills, for a control loop that only needs to push.
+  TelemetryRings& rings() { return *rings_; }
 
   /// Any thread: the counts so far.
   PublisherStats stats() const;
@@ -81,11 +78,13 @@ class TelemetryPublisher {
   bool wait_for_subscribers(double timeout_s);
   /// Control thread: the stream ring is full, so publish(stream) would drop. A producer that owns its clock (the
   /// simulator) may wait for room instead; a robot's control loop never does.
-  bool streams_full() const { return streams_->full(); }
+  bool streams_full() const { return rings_->streams_full(); }
   /// Blocks until `publish()`ed samples have all been written, or timeout_s passes; true when drained.
   bool wait_until_drained(double timeout_s) const;
 
  private:
+  TelemetryPublisher(const PublisherParameters& parameters, std::unique_ptr<TelemetryRings> own,
+                     TelemetryRings* external = nullptr);
   void run();
   void drain();
   /// `sample` is the publisher thread's own copy: the messages point into it.
@@ -97,13 +96,9 @@ class TelemetryPublisher {
   PublisherParameters parameters_;
   Participant participant_;
   std::array<dds_entity_t, kTopicCount> writers_{};
-  // unique_ptr: the rings are large, and must not move once the thread runs.
-  std::unique_ptr<SpscQueue<StreamSample, kStreamSlots>> streams_;
-  std::unique_ptr<SpscQueue<TelemetryEvent, kEventSlots>> events_;
-  std::atomic<std::uint64_t> streams_queued_{0};
-  std::atomic<std::uint64_t> streams_dropped_{0};
-  std::atomic<std::uint64_t> events_queued_{0};
-  std::atomic<std::uint64_t> events_dropped_{0};
+  // On the heap: the rings are large, and must not move once the thread runs. Null with external rings.
+  std::unique_ptr<TelemetryRings> own_rings_;
+  TelemetryRings* rings_;
   std::atomic<std::uint64_t> write_errors_{0};
   std::atomic<std::uint64_t> written_{0};  ///< streams and events written (or failed), for wait_until_drained
   std::mutex stop_mutex_;

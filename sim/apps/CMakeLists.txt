@@ -9,6 +9,9 @@ target_link_libraries(leash_sil_memory PUBLIC leash_sim_runner leash_host_memory
 add_executable(leash_sil sil_main.cpp sil_telemetry.cpp)
 target_link_libraries(leash_sil PRIVATE leash_sim_report leash_sil_memory leash_telemetry leash_model_text CLI11::CLI11
                                 leash_warnings)
+# --telemetry's DDS process (sim/apps/sil_telemetry.hpp): the build tree's.
+target_compile_definitions(leash_sil PRIVATE LEASH_TELEMETRY_BRIDGE="$<TARGET_FILE:leash_telemetry_bridge>")
+add_dependencies(leash_sil leash_telemetry_bridge)
 
 # World files drawn from seeds (sim/world/world_generator.hpp): leash_world_gen --seed N --out FILE.
 add_executable(leash_world_gen world_gen_main.cpp)

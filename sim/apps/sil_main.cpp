@@ -217,7 +217,7 @@ bool set_up(const Options& options, Experiment& experiment) {
   if (options.telemetry) {
     try {
       SilTelemetryParameters telemetry_parameters;
-      telemetry_parameters.publisher.participant = options.dds;
+      telemetry_parameters.participant = options.dds;
       telemetry_parameters.lossless = !options.realtime;
       telemetry_parameters.wait_for_subscribers_s = options.wait_for_subscribers_s;
       experiment.telemetry = std::make_unique<SilTelemetry>(telemetry_parameters);
@@ -277,7 +277,7 @@ RunSummary teach_and_reproduce(const Options& options, Experiment& experiment) {
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (experiment.telemetry) {
     scenario.set_step_observer(nullptr);
-    const leash::telemetry::PublisherStats sent = experiment.telemetry->publisher().stats();
+    const leash::telemetry::PublisherStats sent = experiment.telemetry->counts();
     std::printf("telemetry: %llu samples and %llu events queued, %llu and %llu dropped (queue full)\n",
                 static_cast<unsigned long long>(sent.streams_queued), static_cast<unsigned long long>(sent.events_queued),
                 static_cast<unsigned long long>(sent.streams_dropped), static_cast<unsigned long long>(sent.events_dropped));

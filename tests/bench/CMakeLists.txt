@@ -33,6 +33,8 @@ set_tests_properties(bench_sil_speed PROPERTIES LABELS bench)
 # The telemetry over Cyclone DDS on loopback: publish cost, end-to-end latency, samples per second, drops at 20 Hz.
 add_executable(bench_telemetry bench_telemetry.cpp)
 target_link_libraries(bench_telemetry PRIVATE leash_telemetry CLI11::CLI11 leash_warnings)
+target_compile_definitions(bench_telemetry PRIVATE LEASH_TELEMETRY_BRIDGE="$<TARGET_FILE:leash_telemetry_bridge>")
+add_dependencies(bench_telemetry leash_telemetry_bridge)
 target_include_directories(bench_telemetry PRIVATE ${LEASH_SOURCE_ROOT})
 add_test(NAME bench_telemetry COMMAND bench_telemetry --dds-config ${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml
   --domain-id 125 --seconds-at-20hz 5)

@@ -5,13 +5,19 @@
 //   2. the cost of publish() on the control thread (goal < 5 us), one sample at a time;
 //   3. samples per second: publish() as fast as possible for a second.
 //
-//   bench_telemetry --dds-config FILE [--domain-id N] [--seconds-at-20hz S]
+//
+// --writer process (the default, as leash_runtime and leash_sil run): the control thread pushes into the shared
+// rings and leash_telemetry_bridge, a process of its own, writes DDS (host/telemetry/telemetry_bridge.hpp);
+// --writer thread: the in-process publisher thread of TelemetryPublisher, as before the DDS process existed.
+//
+//   bench_telemetry --dds-config FILE [--domain-id N] [--seconds-at-20hz S] [--writer process|thread]
 
 #include <poll.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -19,6 +25,7 @@
 #include <CLI/CLI.hpp>
 
 #include "host/telemetry/message_mapping.hpp"
+#include "host/telemetry/telemetry_bridge.hpp"
 #include "host/telemetry/telemetry_publisher.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/percentiles.hpp"
@@ -90,6 +97,36 @@ void report(const char* what, std::vector<double>& samples_us) {
               s.max);
 }
 
+/// The writer under test, behind what the control thread needs of it.
+class Writer {
+ public:
+  Writer(const std::string& kind, const ParticipantParameters& dds) {
+    if (kind == "thread") {
+      PublisherParameters parameters;
+      parameters.participant = dds;
+      publisher_ = std::make_unique<TelemetryPublisher>(parameters);
+      rings_ = &publisher_->rings();
+    } else {
+      BridgeParameters parameters;
+      parameters.program = LEASH_TELEMETRY_BRIDGE;
+      parameters.participant = dds;
+      bridge_ = std::make_unique<TelemetryBridge>(parameters);
+      rings_ = &bridge_->rings();
+    }
+  }
+  TelemetryRings& rings() { return *rings_; }
+  /// Until the rings are empty (taken by the writer, which writes each at once), or timeout_s.
+  void wait_until_taken(double timeout_s) const {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!rings_->empty() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+
+ private:
+  std::unique_ptr<TelemetryPublisher> publisher_;
+  std::unique_ptr<TelemetryBridge> bridge_;
+  TelemetryRings* rings_ = nullptr;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -102,23 +139,23 @@ int main(int argc, char** argv) {
   app.add_option("--domain-id", dds.domain_id, "DDS domain id")->check(CLI::Range(0, 230));
   app.add_option("--seconds-at-20hz", seconds_at_20hz, "length of the 20 Hz part, s")->check(CLI::Range(0.1, 3600.0));
   app.add_flag("--subscriber", subscriber, "be the subscriber process (the bench starts it)");
+  std::string writer_kind = "process";
+  app.add_option("--writer", writer_kind, "who writes DDS: process (leash_telemetry_bridge) or thread (in process)")
+      ->check(CLI::IsMember({"process", "thread"}));
   CLI11_PARSE(app, argc, argv);
   if (subscriber) return subscribe(dds);
 
   leash::test::ChildProcess child({argv[0], "--subscriber", "--dds-config", dds.config_file, "--domain-id",
                                    std::to_string(dds.domain_id)});
-  PublisherParameters parameters;
-  parameters.participant = dds;
-  TelemetryPublisher publisher(parameters);
+  Writer writer(writer_kind, dds);
+  TelemetryRings& rings = writer.rings();
   std::string line;
   if (!child.read_line(line, 15.0) || line != "ready") {
     std::fprintf(stderr, "bench_telemetry: the subscriber did not match within 15 s\n");
     return 1;
   }
-  const auto deadline = Clock::now() + std::chrono::seconds(15);
-  while (publisher.matched_readers(Topic::model_state) == 0 && Clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  // The reader has matched the writer; give the writer's side of discovery a moment too.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
 
   // 1. 20 Hz, full state.
   const int at_20hz = static_cast<int>(seconds_at_20hz * 20.0);
@@ -128,12 +165,12 @@ int main(int argc, char** argv) {
     StreamSample sample = full_sample(k);
     const auto start = Clock::now();
     sample.time_s = now_s();
-    publisher.publish(sample);
+    rings.push(sample);
     cost_20hz_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
     next += std::chrono::milliseconds(50);
     std::this_thread::sleep_until(next);
   }
-  const PublisherStats after_20hz = publisher.stats();
+  const PublisherStats after_20hz = rings.counts();
 
   // 2. publish() one sample at a time, the ring drained in between.
   constexpr int kCostSamples = 2000;
@@ -142,23 +179,23 @@ int main(int argc, char** argv) {
     StreamSample sample = full_sample(100000 + k);
     const auto start = Clock::now();
     sample.time_s = now_s();
-    publisher.publish(sample);
+    rings.push(sample);
     cost_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
-    publisher.wait_until_drained(1.0);
+    writer.wait_until_taken(1.0);
   }
 
   // 3. As fast as possible for one second.
-  const PublisherStats before_burst = publisher.stats();
+  const PublisherStats before_burst = rings.counts();
   const auto burst_start = Clock::now();
   int burst_index = 200000;
   while (Clock::now() - burst_start < std::chrono::seconds(1)) {
     StreamSample sample = full_sample(burst_index++);
     sample.time_s = now_s();
-    publisher.publish(sample);
+    rings.push(sample);
   }
-  publisher.wait_until_drained(5.0);
+  writer.wait_until_taken(5.0);
   const double burst_s = std::chrono::duration<double>(Clock::now() - burst_start).count();
-  const PublisherStats after_burst = publisher.stats();
+  const PublisherStats after_burst = rings.counts();
 
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   child.close_stdin();
@@ -182,12 +219,13 @@ int main(int argc, char** argv) {
   child.wait(10.0);
 
   const std::uint64_t burst_written = after_burst.streams_queued - before_burst.streams_queued;
-  std::printf("telemetry over Cyclone DDS on loopback, full state (%zu place cells), subscriber in another process\n",
-              kMaxPlaceCells);
+  std::printf("telemetry over Cyclone DDS on loopback, full state (%zu place cells), subscriber in another process, "
+              "DDS written by %s\n", kMaxPlaceCells,
+              writer_kind == "process" ? "leash_telemetry_bridge (a process of its own)" : "a thread of this process");
   std::printf("20 Hz for %.1f s: %d published, %llu dropped, %d received\n", seconds_at_20hz, at_20hz,
               static_cast<unsigned long long>(after_20hz.streams_dropped), received_20hz);
-  report("publish() on the control thread, 20 Hz", cost_20hz_us);
-  report("publish() on the control thread, back to back", cost_us);
+  report("push on the control thread, 20 Hz", cost_20hz_us);
+  report("push on the control thread, one at a time", cost_us);
   std::printf("%-44s goal 5 us\n", "");
   report("end-to-end latency at 20 Hz", latency_20hz_us);
   report("end-to-end latency, one sample at a time", latency_one_us);

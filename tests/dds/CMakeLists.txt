@@ -23,6 +23,14 @@ target_compile_definitions(test_dds_telemetry PRIVATE
   LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}"
   LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
 
+# The DDS process and its supervisor (domain ids 126-127): restart, stop, refusals.
+leash_add_test(test_telemetry_bridge LABEL dds SOURCES test_telemetry_bridge.cpp LIBRARIES leash_telemetry)
+add_dependencies(test_telemetry_bridge leash_telemetry_bridge)
+target_compile_definitions(test_telemetry_bridge PRIVATE
+  LEASH_TELEMETRY_BRIDGE="$<TARGET_FILE:leash_telemetry_bridge>"
+  LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}"
+  LEASH_DDS_LOOPBACK_CONFIG="${LEASH_SOURCE_ROOT}/host/telemetry/cyclonedds-loopback.xml")
+
 leash_add_test(test_sil_telemetry LABEL dds SOURCES test_sil_telemetry.cpp LIBRARIES nlohmann_json::nlohmann_json)
 add_dependencies(test_sil_telemetry leash_telemetry_tool leash_sil)
 target_compile_definitions(test_sil_telemetry PRIVATE
@@ -60,6 +68,10 @@ target_compile_definitions(test_remote_teaching PRIVATE
 # The onboard runtime publishes (domain id 121): leash_runtime on in-memory devices, leash_telemetry echo in
 # another process.
 leash_add_python_dds_test(test_runtime_telemetry 120 "LEASH_RUNTIME=$<TARGET_FILE:leash_runtime>")
+
+# The runtime's DDS process killed twice mid-run, by SIGKILL and SIGSEGV (domain id 122): the loop keeps its period,
+# the process is started again, telemetry resumes within 2 s, and the drop counts match the samples missing.
+leash_add_python_dds_test(test_telemetry_process_restart 120 "LEASH_RUNTIME=$<TARGET_FILE:leash_runtime>")
 
 # leash_runtime with joystick.source: remote (domain ids 151 telemetry, 152 remote teaching): the runtime as a
 # subprocess on in-memory devices, remote_joy_sender steering it, leash_telemetry echo reading its stats.
