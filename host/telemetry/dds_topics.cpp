@@ -27,6 +27,13 @@ const std::array<TopicInfo, kTopicCount>& topics() {
   return table;
 }
 
+dds_entity_t create_topic(dds_entity_t participant, const TopicInfo& info) {
+  const std::string name(info.name);
+  const dds_entity_t topic = dds_create_topic(participant, info.descriptor, name.c_str(), nullptr, nullptr);
+  if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
+  return topic;
+}
+
 dds_entity_t create_remote_joy_topic(dds_entity_t participant) {
   const std::string name(kRemoteJoyTopic);
   const dds_entity_t topic = dds_create_topic(participant, &sensor_msgs_msg_dds__Joy__desc, name.c_str(), nullptr, nullptr);

@@ -33,6 +33,10 @@ inline constexpr std::size_t kTopicCount = 10;
 const std::array<TopicInfo, kTopicCount>& topics();
 const TopicInfo& topic_info(Topic topic);
 
+/// The DDS topic of `info` on `participant`, for its writers and readers. Throws std::runtime_error with Cyclone's
+/// reason.
+dds_entity_t create_topic(dds_entity_t participant, const TopicInfo& info);
+
 /// Remote teaching (docs/telemetry.md): the teaching host publishes sensor_msgs/Joy here and the robot reads it,
 /// both on DDS Security participants only (governance protects this topic). Not in topics(): that table is what
 /// the robot publishes (the publisher writes every entry and the tools echo them), and this is a command to it.

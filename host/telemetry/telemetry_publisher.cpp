@@ -27,13 +27,13 @@ TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters, st
       own_rings_(std::move(own)),
       rings_(external != nullptr ? external : own_rings_.get()) {
   for (const TopicInfo& info : topics()) {
-    const std::string name(info.name);
-    const dds_entity_t topic = dds_create_topic(participant_.handle(), info.descriptor, name.c_str(), nullptr, nullptr);
-    if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
+    const dds_entity_t topic = create_topic(participant_.handle(), info);
     dds_qos_t* qos = create_qos(info.qos);
     const dds_entity_t writer = dds_create_writer(participant_.handle(), topic, qos, nullptr);
     dds_delete_qos(qos);
-    if (writer < 0) throw std::runtime_error(dds_error(("cannot create the writer of " + name).c_str(), writer));
+    if (writer < 0) {
+      throw std::runtime_error(dds_error(("cannot create the writer of " + std::string(info.name)).c_str(), writer));
+    }
     writers_[static_cast<std::size_t>(info.topic)] = writer;
   }
   thread_ = std::thread([this] { run(); });

@@ -53,6 +53,7 @@ struct Options {
   std::string teacher = "scripted";
   std::uint64_t seed = 1;
   float circuit_radius_m = 1.2F;
+  float cruise_speed_mps = leash::HeadingControlParameters{}.cruise_speed_mps;
   std::string out = "out/sil";
   int max_rounds = 80;
   int clean_rounds = 2;
@@ -123,6 +124,9 @@ void add_options(CLI::App& app, Options& options) {
                  "the circuit's radius around the room's centre, as leash_sim_bridge's --radius-m (default 1.2)")
       ->check(CLI::Range(0.2F, 2.5F));
   app.add_option("--seed", options.seed, "seed of every random stream");
+  app.add_option("--cruise-speed-mps", options.cruise_speed_mps,
+                 "the robot's forward speed with nothing ahead, as the runtime's controller.cruise_speed_mps")
+      ->check(CLI::Range(0.02F, 0.5F));
   app.add_option("--model", options.model,
                  "leash (ours) or paper (Sec. II as written), then +switch / -switch to turn one of ours on or off "
                  "(firmware/control/model_description.hpp, docs/model.md)")
@@ -192,6 +196,7 @@ bool set_up(const Options& options, Experiment& experiment) {
   std::string model_error;
   experiment.model = *leash::parse_model_description(options.model, model_error);
   leash::apply_model_description(experiment.model, experiment.simulation.controller);
+  experiment.simulation.controller.navigator.heading.cruise_speed_mps = options.cruise_speed_mps;
   SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;

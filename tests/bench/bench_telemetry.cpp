@@ -41,7 +41,7 @@ double now_s() { return std::chrono::duration<double>(Clock::now().time_since_ep
 int subscribe(const ParticipantParameters& dds) {
   const Participant participant(dds);
   const TopicInfo& info = topic_info(Topic::model_state);
-  const dds_entity_t topic = dds_create_topic(participant.handle(), info.descriptor, std::string(info.name).c_str(), nullptr, nullptr);
+  const dds_entity_t topic = create_topic(participant.handle(), info);
   dds_qos_t* qos = create_recorder_qos(info.qos);
   const dds_entity_t reader = dds_create_reader(participant.handle(), topic, qos, nullptr);
   dds_delete_qos(qos);

@@ -14,13 +14,11 @@ std::vector<TopicReader> create_topic_readers(const Participant& participant, co
   std::vector<TopicReader> readers;
   for (const TopicInfo& info : topics()) {
     if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), info.name) == wanted.end()) continue;
-    const std::string name(info.name);
-    const dds_entity_t topic = dds_create_topic(participant.handle(), info.descriptor, name.c_str(), nullptr, nullptr);
-    if (topic < 0) throw std::runtime_error(dds_error(("cannot create topic " + name).c_str(), topic));
+    const dds_entity_t topic = create_topic(participant.handle(), info);
     dds_qos_t* qos = create_recorder_qos(info.qos);
     const dds_entity_t reader = dds_create_reader(participant.handle(), topic, qos, nullptr);
     dds_delete_qos(qos);
-    if (reader < 0) throw std::runtime_error(dds_error(("cannot read " + name).c_str(), reader));
+    if (reader < 0) throw std::runtime_error(dds_error(("cannot read " + std::string(info.name)).c_str(), reader));
     readers.push_back({&info, reader});
   }
   return readers;
