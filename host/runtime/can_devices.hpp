@@ -29,7 +29,7 @@ class CanDevices final : public RobotDevices {
   bool motor_error() const noexcept override;
   void flush(double timeout_s) noexcept override;
   hal::RobotIo& io() noexcept override { return io_; }
-  const RuntimeJoystick& teacher_joystick() const noexcept override { return joystick_; }
+  RuntimeJoystick& teacher_joystick() noexcept override { return joystick_; }
   std::string report() const override;
 
  private:

@@ -84,7 +84,7 @@ class InMemoryDevices final : public RobotDevices {
   bool motor_error() const noexcept override { return false; }
   void flush(double /*timeout_s*/) noexcept override {}
   hal::RobotIo& io() noexcept override { return io_; }
-  const RuntimeJoystick& teacher_joystick() const noexcept override { return teacher_joystick_; }
+  RuntimeJoystick& teacher_joystick() noexcept override { return teacher_joystick_; }
   /// The wheels' last speeds and whether they are idle: wheels_idle=1 wheels_left_radps=0 ...
   std::string report() const override;
 

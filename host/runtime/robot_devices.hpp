@@ -50,8 +50,8 @@ class RobotDevices {
   /// Tries to get queued commands onto the wire, at most timeout_s.
   virtual void flush(double timeout_s) noexcept = 0;
   virtual hal::RobotIo& io() noexcept = 0;
-  /// The joystick io() reads, for remote teaching's counters.
-  virtual const RuntimeJoystick& teacher_joystick() const noexcept = 0;
+  /// The joystick io() reads, to attach remote teaching's channel once the DDS process runs.
+  virtual RuntimeJoystick& teacher_joystick() noexcept = 0;
   /// key=value lines of the backend's counters, for the exit report.
   virtual std::string report() const = 0;
 };

@@ -48,31 +48,45 @@ void log_transition(const Logger& log, SupervisorState from, const CycleOutput& 
   log.log(level, line);
 }
 
-/// `devices` configured: remote teaching's counters, if it runs, go into telemetry_stats. DDS runs in a process of
-/// its own (host/telemetry/telemetry_bridge.hpp), started and restarted from here.
-std::unique_ptr<telemetry::TelemetryBridge> start_telemetry(const TelemetryConfig& config, const RobotDevices& devices,
-                                                            const Logger& log) {
-  if (!config.enabled) return nullptr;
+/// The DDS process (host/telemetry/telemetry_bridge.hpp), started and restarted from here, when telemetry or remote
+/// teaching is on: it publishes the one and reads the other, whose channel goes to the teacher's joystick.
+std::unique_ptr<telemetry::TelemetryBridge> start_dds_process(const RuntimeConfig& config, RobotDevices& devices,
+                                                              const Logger& log) {
+  const bool remote_teaching = config.joystick.source == JoystickSource::remote;
+  if (!config.telemetry.enabled && !remote_teaching) return nullptr;
   telemetry::BridgeParameters parameters;
   parameters.program = telemetry::bridge_program_beside();
-  parameters.participant.domain_id = config.domain_id;
-  parameters.participant.config_file = config.cyclone_config;
-  parameters.remote_teaching_counters = devices.teacher_joystick().remote_counters();
+  parameters.telemetry = config.telemetry.enabled;
+  parameters.participant.domain_id = config.telemetry.domain_id;
+  parameters.participant.config_file = config.telemetry.cyclone_config;
+  if (remote_teaching) {
+    parameters.remote_teaching = {config.joystick.remote.credentials_dir, config.joystick.remote.domain_id,
+                                  config.joystick.remote.cyclone_config};
+  }
   auto bridge = std::make_unique<telemetry::TelemetryBridge>(parameters);
-  log.info("telemetry: publishing on DDS domain " + std::to_string(config.domain_id) + " from process " +
-           std::to_string(bridge->status().pid) + " (" + parameters.program + ")");
+  if (remote_teaching) devices.teacher_joystick().attach_remote(bridge->remote_joy());
+  const std::string process = " from process " + std::to_string(bridge->status().pid) + " (" + parameters.program + ")";
+  if (config.telemetry.enabled) {
+    log.info("telemetry: publishing on DDS domain " + std::to_string(config.telemetry.domain_id) + process);
+  }
+  if (remote_teaching) {
+    log.info("joystick: remote teaching read on DDS domain " + std::to_string(config.joystick.remote.domain_id) +
+             process);
+  }
   return bridge;
 }
 
-/// How often the telemetry process had to be started: a restart is a warning, and the report's counts say it.
-void report_telemetry_process(const telemetry::BridgeStatus& status, const Logger& log) {
+/// How often the DDS process had to be started: a restart is a warning, and the report's counts say it.
+void report_dds_process(const telemetry::BridgeStatus& status, const Logger& log) {
   if (status.exits > 0) {
-    log.warning("telemetry: the DDS process ended " + std::to_string(status.exits) + " times and was restarted (last: " +
+    log.warning("telemetry: the DDS process ended " + std::to_string(status.exits) + " times (" +
+                std::to_string(status.hangs) + " hung) and was restarted (last: " +
                 (status.last_exit_signal != 0 ? "signal " + std::to_string(status.last_exit_signal)
                                               : "exit code " + std::to_string(status.last_exit_code)) + ")");
   }
-  std::printf("telemetry_process_starts=%llu\ntelemetry_process_exits=%llu\n",
-              static_cast<unsigned long long>(status.starts), static_cast<unsigned long long>(status.exits));
+  std::printf("telemetry_process_starts=%llu\ntelemetry_process_exits=%llu\ntelemetry_process_hangs=%llu\n",
+              static_cast<unsigned long long>(status.starts), static_cast<unsigned long long>(status.exits),
+              static_cast<unsigned long long>(status.hangs));
   std::fflush(stdout);
 }
 
@@ -290,7 +304,7 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, const Logg
   if (!devices) return exit_code;
   std::unique_ptr<telemetry::TelemetryBridge> bridge;
   try {
-    bridge = start_telemetry(config.telemetry, *devices, log);
+    bridge = start_dds_process(config, *devices, log);
   } catch (const std::exception& error) {
     log.error(std::string("telemetry: ") + error.what());
     return kExitDevice;
@@ -299,10 +313,11 @@ int run_robot(const RuntimeConfig& config, const RunOptions& options, const Logg
   enter_realtime_as_configured(config.control, log);
 
   devices->activate();
-  ControlLoop loop(config, log, clock, *controller, *devices, bridge ? &bridge->rings() : nullptr, saver);
+  ControlLoop loop(config, log, clock, *controller, *devices,
+                   config.telemetry.enabled ? &bridge->rings() : nullptr, saver);
   loop.run(options.duration_s);
   const int code = shut_down(config, log, *controller, *devices, saver, loop);
-  if (bridge) report_telemetry_process(bridge->status(), log);
+  if (bridge) report_dds_process(bridge->status(), log);
   return code;
 }
 

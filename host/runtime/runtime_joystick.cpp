@@ -19,15 +19,15 @@ std::string RuntimeJoystick::open() {
   if (evdev_) return evdev_->open();
   if (config_.source != JoystickSource::remote) return {};
   try {
-    telemetry::RemoteJoystickParameters parameters;
-    parameters.participant.domain_id = config_.remote.domain_id;
-    parameters.participant.config_file = config_.remote.cyclone_config;
-    parameters.participant.security = telemetry::credentials_in(config_.remote.credentials_dir, "robot");
-    remote_ = std::make_unique<telemetry::RemoteJoystick>(parameters, clock_);
+    telemetry::require_readable(telemetry::credentials_in(config_.remote.credentials_dir, "robot"));
   } catch (const std::exception& error) {
     return std::string("joystick remote: ") + error.what();
   }
   return {};
+}
+
+void RuntimeJoystick::attach_remote(telemetry::RemoteJoyChannel& channel) {
+  remote_ = std::make_unique<telemetry::RemoteJoystick>(channel, clock_);
 }
 
 Sample<JoystickState> RuntimeJoystick::read() noexcept {
@@ -36,12 +36,6 @@ Sample<JoystickState> RuntimeJoystick::read() noexcept {
   const Sample<JoystickState> sample = remote_ ? remote_->read() : Sample<JoystickState>{};
   if (sample.status != SampleStatus::stale) return sample;
   return {JoystickState{}, clock_.now_s(), SampleStatus::ok};
-}
-
-std::function<telemetry::RemoteJoystickCounters()> RuntimeJoystick::remote_counters() const {
-  if (!remote_) return {};
-  const telemetry::RemoteJoystick* remote = remote_.get();
-  return [remote] { return remote->counters(); };
 }
 
 std::string RuntimeJoystick::report() const {

@@ -19,7 +19,7 @@ target_link_libraries(leash_telemetry_messages PRIVATE leash_telemetry_idl PUBLI
 target_include_directories(leash_telemetry_messages SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 
 add_library(leash_telemetry STATIC dds_topics.cpp dds_participant.cpp dds_security.cpp message_mapping.cpp
-  telemetry_publisher.cpp controller_adapter.cpp remote_command.cpp remote_joystick.cpp remote_joy_writer.cpp
+  telemetry_publisher.cpp controller_adapter.cpp remote_command.cpp remote_joystick.cpp remote_joy_reader.cpp remote_joy_writer.cpp
   shared_telemetry_rings.cpp telemetry_bridge.cpp)
 target_link_libraries(leash_telemetry PUBLIC leash_telemetry_messages leash_hal leash_firmware Threads::Threads
   PRIVATE leash_host_memory_file leash_warnings)

@@ -24,6 +24,17 @@ SecurityFiles credentials_in(const std::string& directory, const std::string& id
           (dir / "governance.p7s").string(),  (dir / ("permissions-" + identity + ".p7s")).string()};
 }
 
+void require_readable(const SecurityFiles& files) {
+  dds_qos_t* qos = dds_create_qos();
+  try {
+    set_security_properties(qos, files);
+  } catch (...) {
+    dds_delete_qos(qos);
+    throw;
+  }
+  dds_delete_qos(qos);
+}
+
 void set_security_properties(dds_qos_t* qos, const SecurityFiles& files) {
   const std::string identity_ca = file_uri(files.identity_ca, "identity CA");
   const std::string certificate = file_uri(files.identity_certificate, "identity certificate");

@@ -22,6 +22,10 @@ struct SecurityFiles {
 /// The files make-credentials.sh wrote into `directory` for `identity` ("robot" or "teacher").
 SecurityFiles credentials_in(const std::string& directory, const std::string& identity);
 
+/// Throws std::runtime_error naming the first of `files` that cannot be read, as set_security_properties does:
+/// to refuse bad credentials before a participant is made elsewhere (in the DDS process).
+void require_readable(const SecurityFiles& files);
+
 /// Sets the dds.sec.auth.*, dds.sec.access.* and dds.sec.crypto.* properties on `qos` (a participant's).
 /// Throws std::runtime_error naming the first file that cannot be read: Cyclone would only say "Error".
 void set_security_properties(dds_qos_t* qos, const SecurityFiles& files);

@@ -1,62 +1,39 @@
 #pragma once
-// The robot's end of remote teaching (docs/telemetry.md, "Remote teaching"): a hal::Joystick fed by a DDS
-// reader of rt/leash/remote_joy on a DDS Security participant. Remote teaching is off unless the runtime builds
-// one of these; it refuses to exist without credentials.
+// The robot's end of remote teaching on the control thread (docs/telemetry.md, "Remote teaching"): a
+// hal::Joystick over the RemoteJoyChannel that RemoteJoyReader fills from DDS, on the robot from the DDS
+// process through shared memory.
 //
-//   Cyclone's listener thread: take the Joy sample, check its axes, store it in a LatestValue (wait-free)
+//   DDS process: RemoteJoyReader takes the Joy sample, checks its axes, stores it in the channel (lock-free)
 //   control thread: read() takes the newest, judges its age (RemoteCommandGate), returns the sample
 //
-// read() is noexcept and never waits: no DDS call, no lock. Participants without credentials from the same CA
-// never match (governance: no unauthenticated participants; read and write access control on the topic), so
-// their commands never reach the listener at all.
-
-#include <atomic>
-#include <cstdint>
+// read() is noexcept and never waits: no DDS call, no lock, no system call but the wall clock's vDSO read. With
+// no reader behind the channel (the DDS process died or hangs and is being started again) it reads fault, so
+// the controller ignores it and, while teaching, the supervisor holds the robot as for a teacher lost.
 
 #include "hal/clock.hpp"
 #include "hal/joystick.hpp"
-#include "host/telemetry/dds_participant.hpp"
-#include "host/telemetry/latest_value.hpp"
 #include "host/telemetry/remote_command.hpp"
+#include "host/telemetry/remote_joy_channel.hpp"
 
 namespace leash::telemetry {
 
-struct RemoteJoystickParameters {
-  /// security must be set: the robot's credentials (credentials_in(dir, "robot")).
-  ParticipantParameters participant;
-  RemoteCommandLimits limits;
-};
-
 class RemoteJoystick final : public hal::Joystick {
  public:
-  /// Stamps are moved to `control_clock` (the loop's), ages are judged on the wall clock. Throws
-  /// std::runtime_error without credentials or when DDS cannot be set up.
-  RemoteJoystick(const RemoteJoystickParameters& parameters, const hal::Clock& control_clock);
-  ~RemoteJoystick() override = default;
-  RemoteJoystick(const RemoteJoystick&) = delete;
-  RemoteJoystick& operator=(const RemoteJoystick&) = delete;
+  /// Stamps are moved to `control_clock` (the loop's), ages are judged on the wall clock. `channel` and
+  /// `control_clock` must outlive this.
+  RemoteJoystick(RemoteJoyChannel& channel, const hal::Clock& control_clock, const RemoteCommandLimits& limits = {});
 
   Sample<JoystickState> read() noexcept override;
 
   /// Any thread.
-  RemoteJoystickCounters counters() const noexcept;
+  RemoteJoystickCounters counters() const noexcept { return channel_.counters(); }
   /// Writers of rt/leash/remote_joy matched so far (after authentication and access control).
-  std::uint32_t matched_writers() const;
+  std::uint32_t matched_writers() const noexcept { return channel_.matched_writers.load(); }
 
  private:
-  static void on_data_available(dds_entity_t reader, void* self);
-
+  RemoteJoyChannel& channel_;
   const hal::Clock& control_clock_;
   RemoteCommandGate gate_;
-  LatestValue<RemoteCommand> newest_;
-  std::atomic<std::uint64_t> received_{0};
-  std::atomic<std::uint64_t> refused_{0};
-  std::atomic<std::uint64_t> accepted_{0};
-  std::atomic<std::uint64_t> ignored_{0};
-  // Last, so it is deleted first: deleting the participant deletes the reader and waits for its listener, which
-  // writes the members above.
-  Participant participant_;
-  dds_entity_t reader_ = 0;
 };
 
 }  // namespace leash::telemetry

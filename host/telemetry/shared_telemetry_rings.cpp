@@ -14,12 +14,14 @@
 namespace leash::telemetry {
 
 struct SharedTelemetryRings::Layout {
-  static constexpr std::uint64_t kMagic = 0x4C45415348544C31ULL;  // "LEASHTL1"
+  static constexpr std::uint64_t kMagic = 0x4C45415348544C32ULL;  // "LEASHTL2"
   std::uint64_t magic = kMagic;
   std::uint64_t size = sizeof(Layout);  ///< a build whose rings differ has another size
   std::atomic<std::uint64_t> writer_starts{0};
   std::atomic<bool> subscribers_found{false};
+  std::atomic<std::uint64_t> heartbeats{0};
   TelemetryRings rings;
+  RemoteJoyChannel remote_joy;
 };
 
 namespace {
@@ -77,6 +79,7 @@ SharedTelemetryRings::SharedTelemetryRings(SharedTelemetryRings&& other) noexcep
 
 TelemetryRings& SharedTelemetryRings::rings() { return layout_->rings; }
 const TelemetryRings& SharedTelemetryRings::rings() const { return layout_->rings; }
+RemoteJoyChannel& SharedTelemetryRings::remote_joy() { return layout_->remote_joy; }
 
 void SharedTelemetryRings::mark_writer_ready(bool subscribers_found) {
   layout_->subscribers_found.store(subscribers_found);
@@ -86,5 +89,9 @@ void SharedTelemetryRings::mark_writer_ready(bool subscribers_found) {
 bool SharedTelemetryRings::subscribers_found() const { return layout_->subscribers_found.load(); }
 
 std::uint64_t SharedTelemetryRings::writer_starts() const { return layout_->writer_starts.load(); }
+
+void SharedTelemetryRings::beat() { layout_->heartbeats.fetch_add(1, std::memory_order_relaxed); }
+
+std::uint64_t SharedTelemetryRings::heartbeats() const { return layout_->heartbeats.load(std::memory_order_relaxed); }
 
 }  // namespace leash::telemetry

@@ -1,12 +1,14 @@
 #pragma once
-// TelemetryRings in shared memory, for a DDS writer in another process (telemetry_bridge.hpp). The control process
-// creates it (a memfd, sealed at its size) and the writer process attaches the descriptor it inherits. A header
-// says what the memory holds, so a writer from another build, whose rings have another layout, is refused rather
-// than reading them wrong.
+// The memory the control process shares with its DDS process (telemetry_bridge.hpp): the TelemetryRings the
+// control thread fills and the DDS process drains, remote teaching's RemoteJoyChannel the other way, and the DDS
+// process's heartbeat. The control process creates it (a memfd, sealed at its size) and the DDS process attaches
+// the descriptor it inherits. A header says what the memory holds, so a DDS process from another build, whose
+// layout differs, is refused rather than reading it wrong.
 
 #include <atomic>
 #include <cstdint>
 
+#include "host/telemetry/remote_joy_channel.hpp"
 #include "host/telemetry/telemetry_rings.hpp"
 
 namespace leash::telemetry {
@@ -28,12 +30,17 @@ class SharedTelemetryRings {
 
   TelemetryRings& rings();
   const TelemetryRings& rings() const;
+  RemoteJoyChannel& remote_joy();
   int fd() const { return fd_; }
   /// The writer process says it has its DDS writers (once per start), and whether every topic had a subscriber
   /// when it was asked to wait for them; the control process waits for it.
   void mark_writer_ready(bool subscribers_found);
   std::uint64_t writer_starts() const;
   bool subscribers_found() const;
+  /// The DDS process says it is still working (its publisher thread went round since the last beat); the
+  /// control process, seeing no beat for a while, takes it for hung.
+  void beat();
+  std::uint64_t heartbeats() const;
 
  private:
   struct Layout;

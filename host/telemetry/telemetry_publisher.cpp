@@ -99,6 +99,7 @@ void TelemetryPublisher::run() {
   std::unique_lock lock(stop_mutex_);
   while (!stop_) {
     lock.unlock();
+    passes_.fetch_add(1, std::memory_order_relaxed);
     drain();
     if (Clock::now() >= next_stats) {
       write_stats(last_time_s_);

@@ -81,6 +81,9 @@ class TelemetryPublisher {
   bool streams_full() const { return rings_->streams_full(); }
   /// Blocks until `publish()`ed samples have all been written, or timeout_s passes; true when drained.
   bool wait_until_drained(double timeout_s) const;
+  /// Any thread: how many times the publisher thread has gone round (drain, stats, wait); one that stops
+  /// counting is stuck, in DDS or stopped (the DDS process's heartbeat, telemetry_bridge.hpp).
+  std::uint64_t passes() const { return passes_.load(std::memory_order_relaxed); }
 
  private:
   TelemetryPublisher(const PublisherParameters& parameters, std::unique_ptr<TelemetryRings> own,
@@ -101,6 +104,7 @@ class TelemetryPublisher {
   TelemetryRings* rings_;
   std::atomic<std::uint64_t> write_errors_{0};
   std::atomic<std::uint64_t> written_{0};  ///< streams and events written (or failed), for wait_until_drained
+  std::atomic<std::uint64_t> passes_{0};
   std::mutex stop_mutex_;
   std::condition_variable stop_signal_;
   bool stop_ = false;  ///< guarded by stop_mutex_

@@ -8,7 +8,6 @@
 #include <atomic>
 #include <cstdint>
 
-#include "host/telemetry/remote_command.hpp"
 #include "host/telemetry/spsc_queue.hpp"
 #include "host/telemetry/telemetry_snapshot.hpp"
 
@@ -43,19 +42,6 @@ class TelemetryRings {
     return {streams_queued_.load(), streams_dropped_.load(), events_queued_.load(), events_dropped_.load(), 0};
   }
 
-  /// Remote teaching's counters, for telemetry_stats when the DDS writer is another process: set by the control
-  /// process, read by the writer.
-  void set_remote_counters(const RemoteJoystickCounters& counters) {
-    remote_received_.store(counters.received, std::memory_order_relaxed);
-    remote_refused_.store(counters.refused_out_of_range, std::memory_order_relaxed);
-    remote_accepted_.store(counters.accepted, std::memory_order_relaxed);
-    remote_stale_.store(counters.ignored_stale, std::memory_order_relaxed);
-  }
-  RemoteJoystickCounters remote_counters() const {
-    return {remote_received_.load(std::memory_order_relaxed), remote_refused_.load(std::memory_order_relaxed),
-            remote_accepted_.load(std::memory_order_relaxed), remote_stale_.load(std::memory_order_relaxed)};
-  }
-
  private:
   template <class Ring, class Value>
   static bool push_counted(Ring& ring, const Value& value, std::atomic<std::uint64_t>& queued,
@@ -77,10 +63,6 @@ class TelemetryRings {
   std::atomic<std::uint64_t> streams_dropped_{0};
   std::atomic<std::uint64_t> events_queued_{0};
   std::atomic<std::uint64_t> events_dropped_{0};
-  std::atomic<std::uint64_t> remote_received_{0};
-  std::atomic<std::uint64_t> remote_refused_{0};
-  std::atomic<std::uint64_t> remote_accepted_{0};
-  std::atomic<std::uint64_t> remote_stale_{0};
 };
 
 }  // namespace leash::telemetry

@@ -57,9 +57,10 @@ target_link_libraries(remote_joy_sender PRIVATE leash_telemetry CLI11::CLI11 lea
 set_source_files_properties(remote_joy_sender.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 leash_add_test(test_remote_teaching LABEL dds SOURCES test_remote_teaching.cpp
   LIBRARIES leash_telemetry nlohmann_json::nlohmann_json)
-add_dependencies(test_remote_teaching leash_telemetry_tool remote_joy_sender)
+add_dependencies(test_remote_teaching leash_telemetry_tool remote_joy_sender leash_telemetry_bridge)
 target_compile_definitions(test_remote_teaching PRIVATE
   LEASH_TELEMETRY_TOOL="$<TARGET_FILE:leash_telemetry_tool>"
+  LEASH_TELEMETRY_BRIDGE="$<TARGET_FILE:leash_telemetry_bridge>"
   LEASH_REMOTE_JOY_SENDER="$<TARGET_FILE:remote_joy_sender>"
   LEASH_MAKE_CREDENTIALS="${LEASH_SOURCE_ROOT}/host/telemetry/security/make-credentials.sh"
   LEASH_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/remote-teaching"

@@ -1,11 +1,13 @@
-// Remote teaching over DDS Security on loopback (docs/telemetry.md, "Remote teaching"): the robot's
-// RemoteJoystick in this process, the senders in other processes. Each test makes fresh credentials and has its
+// Remote teaching over DDS Security on loopback (docs/telemetry.md, "Remote teaching"), its robot's end as on the
+// robot: the reader in a DDS process of its own (leash_telemetry_bridge, started by a TelemetryBridge here), the
+// RemoteJoystick in this process over their shared memory, the senders in other processes. Each test makes fresh credentials and has its
 // own domain ids (140-150); every wait is bounded.
 
 #include <catch2/catch.hpp>
 
 #include <fcntl.h>
 #include <linux/input.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -23,7 +25,9 @@
 
 #include "firmware/control/teaching.hpp"
 #include "hal/linux/monotonic_clock.hpp"
+#include "host/telemetry/remote_joy_reader.hpp"
 #include "host/telemetry/remote_joystick.hpp"
+#include "host/telemetry/telemetry_bridge.hpp"
 #include "host/telemetry/telemetry_publisher.hpp"
 #include "tests/dds/loopback_capture.hpp"
 #include "tests/dds/remote_teaching_support.hpp"
@@ -43,11 +47,22 @@ using leash::test::sender;
 
 namespace {
 
-RemoteJoystickParameters robot(std::uint32_t domain_id, const std::string& credentials) {
-  RemoteJoystickParameters parameters;
-  parameters.participant = {domain_id, LEASH_DDS_LOOPBACK_CONFIG, credentials_in(credentials, "robot")};
+/// A DDS process that reads remote teaching only.
+BridgeParameters teaching_only(std::uint32_t domain_id, const std::string& credentials) {
+  BridgeParameters parameters;
+  parameters.program = LEASH_TELEMETRY_BRIDGE;
+  parameters.telemetry = false;
+  parameters.remote_teaching = {credentials, domain_id, LEASH_DDS_LOOPBACK_CONFIG};
   return parameters;
 }
+
+/// The robot's end: the DDS process and the control thread's joystick on its channel.
+struct Robot {
+  Robot(const BridgeParameters& parameters, const hal::Clock& clock)
+      : bridge(parameters), joystick(bridge.remote_joy(), clock) {}
+  TelemetryBridge bridge;
+  RemoteJoystick joystick;
+};
 
 /// Reads the joystick every 2 ms, handing each sample to `observe`, until it returns true or timeout_s passes;
 /// the seconds it took, or -1 on timeout.
@@ -79,7 +94,8 @@ TEST_CASE("Senders without credentials get no command accepted, the teacher with
   const std::string credentials = make_credentials("credentials-140");
   const std::string other_ca = make_credentials("credentials-140-other-ca");
   const hal::MonotonicClock clock;
-  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+  Robot robot(teaching_only(kDomain, credentials), clock);
+  RemoteJoystick& joystick = robot.joystick;
 
   {
     // 3 s of valid, fresh commands each: a plain participant, and a teacher certified by another CA.
@@ -118,7 +134,8 @@ TEST_CASE("Out-of-range commands are refused and counted, and the last good valu
   constexpr std::uint32_t kDomain = 141;
   const std::string credentials = make_credentials("credentials-141");
   const hal::MonotonicClock clock;
-  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+  Robot robot(teaching_only(kDomain, credentials), clock);
+  RemoteJoystick& joystick = robot.joystick;
   // A lead-in of good commands, then 10 each: turn axis 1.5, turn axis NaN, an unused axis at -1.01.
   ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s,
                               {"0.5,0,0,0@0*30", "1.5,0,0,0@0*10", "nan,0,0,0@0*10", "0.5,0,0,-1.01@0*10"}));
@@ -149,7 +166,8 @@ TEST_CASE("A command stamped 300 ms ago is ignored and counted, and the joystick
   constexpr std::uint32_t kDomain = 142;
   const std::string credentials = make_credentials("credentials-142");
   const hal::MonotonicClock clock;
-  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+  Robot robot(teaching_only(kDomain, credentials), clock);
+  RemoteJoystick& joystick = robot.joystick;
   ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s, {"0,0,0,0@0*30", "0.8,0,0,0@0.3*20"}));
   std::string line;
   REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
@@ -179,7 +197,8 @@ TEST_CASE("After a fresh command and silence the joystick stops turning the robo
   constexpr std::uint32_t kDomain = 143;
   const std::string credentials = make_credentials("credentials-143");
   const hal::MonotonicClock clock;
-  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+  Robot robot(teaching_only(kDomain, credentials), clock);
+  RemoteJoystick& joystick = robot.joystick;
   ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s, {"0.8,0,0,0@0*40"}));
   std::string line;
   REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
@@ -215,7 +234,8 @@ TEST_CASE("leash_telemetry teach sends an evdev gamepad to the robot over DDS Se
   std::filesystem::remove(pad);
   REQUIRE(::mkfifo(pad.c_str(), 0600) == 0);
   const hal::MonotonicClock clock;
-  RemoteJoystick joystick(robot(kDomain, credentials), clock);
+  Robot robot(teaching_only(kDomain, credentials), clock);
+  RemoteJoystick& joystick = robot.joystick;
   ChildProcess teach({LEASH_TELEMETRY_TOOL, "teach", "--device", pad, "--credentials", credentials, "--domain-id",
                       std::to_string(kDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--ready", "--timeout", "60",
                       "--until-stdin-closes"});
@@ -273,16 +293,52 @@ TEST_CASE("leash_telemetry teach sends an evdev gamepad to the robot over DDS Se
               read_cost.median * 1e6, read_cost.p99 * 1e6, read_cost.max * 1e6, read_costs_s.size());
 }
 
-TEST_CASE("Remote teaching refuses to run without its credentials or its gamepad") {
+TEST_CASE("A DDS process killed or stopped while teaching reads fault until the next one delivers commands") {
+  constexpr std::uint32_t kDomain = 139;
+  const std::string credentials = make_credentials("credentials-139");
   const hal::MonotonicClock clock;
-  RemoteJoystickParameters plain;
-  plain.participant.domain_id = 145;
-  plain.participant.config_file = LEASH_DDS_LOOPBACK_CONFIG;
-  CHECK_THROWS_WITH(RemoteJoystick(plain, clock), Catch::Contains("needs DDS Security credentials"));
+  Robot robot(teaching_only(kDomain, credentials), clock);
+  RemoteJoystick& joystick = robot.joystick;
+  // 40 s of a turn of 0.5 at 20 Hz: the teacher outlives both interruptions and their security handshakes.
+  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s, {"0.5,0,0,0@0*800"}));
+  std::string line;
+  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
+  REQUIRE(line == "{\"matched\":true}");
+  const auto turning = [](const Sample<JoystickState>& sample) { return reads(sample, 0.5F); };
+  REQUIRE(read_until(joystick, kHandshakeTimeout_s, turning) >= 0.0);
+  for (const int signal : {SIGKILL, SIGSTOP}) {
+    const pid_t victim = robot.bridge.status().pid;
+    REQUIRE(::kill(victim, signal) == 0);
+    // Killed: seen at the next look (20 ms). Stopped: once its heartbeat has been still for hang_after_s (1 s).
+    const double fault_s = read_until(joystick, 5.0, [](const Sample<JoystickState>& s) {
+      return s.status == SampleStatus::fault;
+    });
+    CHECK(fault_s >= 0.0);
+    CHECK(fault_s < (signal == SIGKILL ? 0.5 : 2.0));
+    const double back_s = read_until(joystick, kHandshakeTimeout_s, turning);
+    REQUIRE(back_s >= 0.0);
+    CHECK(robot.bridge.status().pid != victim);
+    std::printf("remote teaching: DDS process %s: joystick fault after %.3f s, commands back %.3f s later\n",
+                signal == SIGKILL ? "killed" : "stopped", fault_s, back_s);
+  }
+  const BridgeStatus status = robot.bridge.status();
+  CHECK(status.starts == 3);
+  CHECK(status.exits == 2);
+  CHECK(status.hangs == 1);
+  CHECK(joystick.counters().accepted > 0);
+}
 
+TEST_CASE("Remote teaching refuses to run without its credentials or its gamepad") {
+  RemoteJoyChannel channel;
+  const ParticipantParameters plain{145, LEASH_DDS_LOOPBACK_CONFIG, {}};
+  CHECK_THROWS_WITH(RemoteJoyReader(plain, channel), Catch::Contains("needs DDS Security credentials"));
+  CHECK_FALSE(channel.reader_up.load());
+  CHECK_THROWS_WITH(TelemetryBridge(teaching_only(145, "")), Catch::Contains("nothing to do"));
+
+  // Missing files are named before any process starts.
   const std::string empty = std::string(LEASH_TEST_OUT) + "/no-credentials";
   std::filesystem::create_directories(empty);
-  CHECK_THROWS_WITH(RemoteJoystick(robot(145, empty), clock), Catch::Contains("identity CA " + empty + "/ca.pem"));
+  CHECK_THROWS_WITH(TelemetryBridge(teaching_only(145, empty)), Catch::Contains("identity CA " + empty + "/ca.pem"));
 
   const std::string credentials = make_credentials("credentials-145");
   ChildProcess no_pad({LEASH_TELEMETRY_TOOL, "teach", "--device", "/dev/input/leash-no-such-pad", "--credentials",
@@ -290,20 +346,20 @@ TEST_CASE("Remote teaching refuses to run without its credentials or its gamepad
   CHECK(no_pad.wait(kProcessTimeout_s) == 2);
 }
 
-TEST_CASE("Telemetry and remote teaching run in one process on two domains and never on one") {
+TEST_CASE("Telemetry and remote teaching run in one DDS process on two domains and never on one") {
   constexpr std::uint32_t kTelemetryDomain = 146;
   constexpr std::uint32_t kTeachingDomain = 147;
   const std::string credentials = make_credentials("credentials-147");
   const hal::MonotonicClock clock;
-  RemoteJoystick joystick(robot(kTeachingDomain, credentials), clock);
-  PublisherParameters telemetry;
-  telemetry.participant.domain_id = kTelemetryDomain;
-  telemetry.participant.config_file = LEASH_DDS_LOOPBACK_CONFIG;
-  telemetry.stats_period_s = 0.1;
-  telemetry.remote_teaching_counters = [&joystick] { return joystick.counters(); };
-  TelemetryPublisher publisher(telemetry);
-  CHECK_THROWS_WITH(RemoteJoystick(robot(kTelemetryDomain, credentials), clock),
-                    Catch::Contains("DDS domain 146 is already open in this process"));
+  BridgeParameters both = teaching_only(kTeachingDomain, credentials);
+  both.telemetry = true;
+  both.participant.domain_id = kTelemetryDomain;
+  both.participant.config_file = LEASH_DDS_LOOPBACK_CONFIG;
+  BridgeParameters one_domain = both;
+  one_domain.remote_teaching.domain_id = kTelemetryDomain;
+  CHECK_THROWS_WITH(TelemetryBridge(one_domain), Catch::Contains("two DDS domains, both are 146"));
+  Robot robot(both, clock);
+  RemoteJoystick& joystick = robot.joystick;
 
   ChildProcess echo({LEASH_TELEMETRY_TOOL, "echo", "--topics", "rt/leash/telemetry_stats", "--domain-id",
                      std::to_string(kTelemetryDomain), "--dds-config", LEASH_DDS_LOOPBACK_CONFIG, "--ready",
@@ -340,7 +396,8 @@ TEST_CASE("The teaching commands are encrypted on the wire while plain telemetry
 
   LoopbackCapture teaching_wire(marker);
   {
-    RemoteJoystick joystick(robot(kTeachingDomain, credentials), clock);
+    Robot robot(teaching_only(kTeachingDomain, credentials), clock);
+  RemoteJoystick& joystick = robot.joystick;
     ChildProcess teacher(sender(kTeachingDomain, credentials, kHandshakeTimeout_s, {"0.3183099,0,0,0@0*20"}));
     std::string line;
     REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -57,6 +58,32 @@ TEST_CASE("The DDS process starts, is started again when it dies, and stops with
   CHECK_FALSE(process_exists(first));
 }
 
+TEST_CASE("A DDS process that stops beating is killed and started again, and its successor is left alone") {
+  TelemetryBridge bridge(parameters(126));
+  const pid_t stopped = bridge.status().pid;
+  REQUIRE(::kill(stopped, SIGSTOP) == 0);
+  const auto stop_time = std::chrono::steady_clock::now();
+  const auto deadline = stop_time + std::chrono::seconds(5);
+  while ((bridge.status().pid == 0 || bridge.status().pid == stopped) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const double replaced_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - stop_time).count();
+  // hang_after_s (1 s) of a still heartbeat, then the restart delay (0.2 s).
+  CHECK(replaced_s > 1.0);
+  CHECK(replaced_s < 2.5);
+  CHECK_FALSE(process_exists(stopped));
+  // The next one beats: still the same process two hang periods later.
+  const pid_t next = bridge.status().pid;
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  const BridgeStatus status = bridge.status();
+  CHECK(status.pid == next);
+  CHECK(status.starts == 2);
+  CHECK(status.exits == 1);
+  CHECK(status.hangs == 1);
+  CHECK(status.last_exit_signal == SIGKILL);
+  std::printf("telemetry bridge: a stopped DDS process replaced after %.3f s\n", replaced_s);
+}
+
 TEST_CASE("A DDS process that cannot start is an error naming it") {
   BridgeParameters missing = parameters(127);
   missing.program = "/nonexistent/leash_telemetry_bridge";
@@ -80,7 +107,7 @@ TEST_CASE("Shared memory that is not this build's telemetry rings is refused") {
   // The DDS process says so and exits 2 (the bridge would start it again, slower and slower).
   const pid_t child = ::fork();
   if (child == 0) {
-    ::execl(LEASH_TELEMETRY_BRIDGE, LEASH_TELEMETRY_BRIDGE, "--rings-fd", "0", static_cast<char*>(nullptr));
+    ::execl(LEASH_TELEMETRY_BRIDGE, LEASH_TELEMETRY_BRIDGE, "--shared-memory-fd", "0", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   int status = 0;

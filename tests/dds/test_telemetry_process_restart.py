@@ -1,8 +1,10 @@
 """No DDS fault stops the control loop: leash_runtime (in-memory devices, telemetry on, domain id 122) publishes
 through its DDS process, leash_telemetry_bridge. The test kills that process twice in the middle of the run, with
-SIGKILL and then SIGSEGV (a crash inside Cyclone ends it the same way), while leash_telemetry echo listens in a
-third process. The runtime must keep its period, start the DDS process again each time, and the telemetry must
-come back within 2 s of each kill, its counters saying how many samples were lost.
+SIGKILL and then SIGSEGV (a crash inside Cyclone ends it the same way), then stops it with SIGSTOP (a process hung
+in DDS looks the same), while leash_telemetry echo listens in a third process. The runtime must keep its period,
+start the DDS process again each time (the stopped one once its heartbeat has been still for 1 s), and the
+telemetry must come back within 2 s of each kill (of the hang's detection for the stopped one), its counters
+saying how many samples were lost.
 
     ctest -R test_telemetry_process_restart   (ctest sets the paths below)
 """
@@ -14,6 +16,7 @@ import os
 import resource
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -26,10 +29,12 @@ TELEMETRY_TOOL = os.environ["LEASH_TELEMETRY_TOOL"]
 DDS_CONFIG = os.environ["LEASH_DDS_LOOPBACK_CONFIG"]
 DOMAIN_ID = 122
 RATE_HZ = 20
-RUN_S = 12
-KILLS = ((3.0, signal.SIGKILL), (7.0, signal.SIGSEGV))  # seconds after the runtime started, signal
+RUN_S = 14
+KILLS = ((3.0, signal.SIGKILL), (7.0, signal.SIGSEGV), (10.0, signal.SIGSTOP))  # s after the runtime started
+HANG_AFTER_S = 1.0  # TelemetryBridge's default: a stopped process is killed once its heartbeat is this old
 RESUME_LIMIT_S = 2.0
-# Measured: 4 per restart, none refused by the ring (a restart takes 0.24 s, the ring holds 0.4 s).
+# Measured: 4 per restart, none refused by the ring (a restart takes 0.24 s, the ring holds 0.4 s). The stopped
+# process's second is refused by the full ring instead, and counted as dropped.
 LOST_PER_RESTART_AT_MOST = 8
 
 
@@ -110,7 +115,8 @@ class TelemetryProcessRestart(unittest.TestCase):
         self.assertEqual(self.runtime_exit, 0, self.runtime_out + self.runtime_err)
         self.assertEqual(int(self.report["telemetry_process_starts"]), 1 + len(KILLS))
         self.assertEqual(int(self.report["telemetry_process_exits"]), len(KILLS))
-        self.assertIn("was restarted (last: signal 11)", self.runtime_err)
+        self.assertEqual(int(self.report["telemetry_process_hangs"]), 1)
+        self.assertIn("the DDS process ended 3 times (1 hung) and was restarted (last: signal 9)", self.runtime_err)
 
     def test_the_control_loop_kept_its_period(self) -> None:
         period_ms = 1e3 / RATE_HZ
@@ -120,10 +126,13 @@ class TelemetryProcessRestart(unittest.TestCase):
 
     def test_telemetry_resumes_within_2_s_of_each_kill(self) -> None:
         written_ns = [source for source, _ in self.messages.get("rt/leash/model_state", [])]
-        for kill_ns in self.kills_ns:
+        for kill_ns, (_, signal_number) in zip(self.kills_ns, KILLS):
             after = [source for source in written_ns if source > kill_ns]
             self.assertTrue(after, "no model state after a kill")
-            self.assertLess((min(after) - kill_ns) * 1e-9, RESUME_LIMIT_S)
+            limit_s = RESUME_LIMIT_S + (HANG_AFTER_S if signal_number == signal.SIGSTOP else 0.0)
+            resumed_s = (min(after) - kill_ns) * 1e-9
+            print(f"telemetry resumed {resumed_s:.3f} s after {signal.Signals(signal_number).name}", file=sys.stderr)
+            self.assertLess(resumed_s, limit_s)
 
     def test_the_counters_say_how_many_samples_were_lost(self) -> None:
         stamps = self.stamps_s()
@@ -137,6 +146,7 @@ class TelemetryProcessRestart(unittest.TestCase):
         # Beyond those, a restart costs what the dead process had taken from the ring and not written, and what the
         # new one writes before the subscriber has matched it (best effort: not delivered): a few samples.
         self.assertGreaterEqual(missing, dropped)
+        print(f"{missing} of {steps} steps missing, {dropped} of them refused by the full ring", file=sys.stderr)
         self.assertLessEqual(missing - dropped, LOST_PER_RESTART_AT_MOST * len(KILLS))
 
 

@@ -11,6 +11,7 @@
 #include "hal/linux/monotonic_clock.hpp"
 #include "hal/linux/realtime_clock.hpp"
 #include "host/telemetry/dds_security.hpp"
+#include "host/telemetry/remote_joy_reader.hpp"
 #include "host/telemetry/remote_joy_writer.hpp"
 #include "host/telemetry/remote_joystick.hpp"
 
@@ -80,10 +81,12 @@ int teach(const TeachOptions& options, const std::function<bool()>& stop) {
 
 int listen(const ListenOptions& options, const std::function<bool()>& stop) {
   const hal::MonotonicClock clock;
-  RemoteJoystickParameters parameters;
-  parameters.participant = options.dds;
-  parameters.participant.security = credentials_in(options.credentials_dir, options.identity);
-  RemoteJoystick joystick(parameters, clock);
+  ParticipantParameters participant = options.dds;
+  participant.security = credentials_in(options.credentials_dir, options.identity);
+  // The robot's two halves in one process: the DDS reader and the control thread's joystick, over one channel.
+  RemoteJoyChannel channel;
+  const RemoteJoyReader reader(participant, channel);
+  RemoteJoystick joystick(channel, clock);
 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();

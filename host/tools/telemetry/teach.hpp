@@ -2,8 +2,8 @@
 // leash_telemetry teach: remote teaching from the host (docs/telemetry.md, "Remote teaching"). Reads an evdev
 // gamepad and publishes its state as sensor_msgs/Joy on rt/leash/remote_joy at a fixed rate, each command
 // stamped on the wall clock when it is sent, over a DDS Security participant with the teacher's credentials.
-// leash_telemetry teach-listen: the robot's end without the robot, to try it out: a RemoteJoystick read at a fixed
-// rate, printed.
+// leash_telemetry teach-listen: the robot's end without the robot, to try it out: a RemoteJoyReader and the
+// RemoteJoystick over its channel, in this one process, read at a fixed rate, printed.
 
 #include <functional>
 #include <string>
