@@ -81,12 +81,12 @@ def _json_lines_samples(path: Path):
             raise RecordingError(f"'{path}' line {number}: not a leash_telemetry record line ({error})") from None
 
 
-def _as_data(value):
+def as_data(value):
     """A decoded ROS 2 message as the JSON lines hold it: fields by name, arrays as lists, NaN as None."""
     if hasattr(value, "__slots__") and not isinstance(value, (str, bytes)):
-        return {name: _as_data(getattr(value, name)) for name in value.__slots__}
+        return {name: as_data(getattr(value, name)) for name in value.__slots__}
     if isinstance(value, (list, tuple, bytes)):
-        return [_as_data(item) for item in value]
+        return [as_data(item) for item in value]
     if isinstance(value, float) and not math.isfinite(value):
         return None
     return value
@@ -113,7 +113,7 @@ def _mcap_samples(path: Path):
             reader = (make_reader if finished else NonSeekingReader)(stream, decoder_factories=[DecoderFactory()])
             for _, channel, message, decoded in reader.iter_decoded_messages(log_time_order=False):
                 topic = channel.metadata.get("dds_topic", "rt" + channel.topic)
-                yield topic, int(message.publish_time), _as_data(decoded)
+                yield topic, int(message.publish_time), as_data(decoded)
                 read += 1
     except OSError as error:
         raise RecordingError(f"cannot read '{path}': {error}") from None

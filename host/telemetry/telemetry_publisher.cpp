@@ -15,17 +15,19 @@ using Clock = std::chrono::steady_clock;
 }  // namespace
 
 TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters)
-    : TelemetryPublisher(parameters, std::make_unique<TelemetryRings>()) {}
-
-TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters, TelemetryRings& rings)
-    : TelemetryPublisher(parameters, nullptr, &rings) {}
-
-TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters, std::unique_ptr<TelemetryRings> own,
-                                       TelemetryRings* external)
     : parameters_(parameters),
       participant_(parameters.participant),
-      own_rings_(std::move(own)),
-      rings_(external != nullptr ? external : own_rings_.get()) {
+      own_rings_(std::make_unique<TelemetryRings>()),
+      rings_(own_rings_.get()) {
+  start();
+}
+
+TelemetryPublisher::TelemetryPublisher(const PublisherParameters& parameters, TelemetryRings& rings)
+    : parameters_(parameters), participant_(parameters.participant), rings_(&rings) {
+  start();
+}
+
+void TelemetryPublisher::start() {
   for (const TopicInfo& info : topics()) {
     const dds_entity_t topic = create_topic(participant_.handle(), info);
     dds_qos_t* qos = create_qos(info.qos);

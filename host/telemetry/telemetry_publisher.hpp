@@ -86,8 +86,8 @@ class TelemetryPublisher {
   std::uint64_t passes() const { return passes_.load(std::memory_order_relaxed); }
 
  private:
-  TelemetryPublisher(const PublisherParameters& parameters, std::unique_ptr<TelemetryRings> own,
-                     TelemetryRings* external = nullptr);
+  /// The constructors' common part: the writers, then the publisher thread.
+  void start();
   void run();
   void drain();
   /// `sample` is the publisher thread's own copy: the messages point into it.

@@ -29,7 +29,7 @@ DOMAIN_ID = "120"
 sys.path.insert(0, str(PLOT.parent))
 from mcap.reader import NonSeekingReader, make_reader  # noqa: E402
 from mcap_ros2.decoder import DecoderFactory  # noqa: E402
-from recording import run_data_from_recording  # noqa: E402
+from recording import as_data, run_data_from_recording  # noqa: E402
 from telemetry_recorder import read_recording, start_recorder, stop_recorder  # noqa: E402  (the tool's folder is only known at run time)
 
 # leash_sil waits for the publisher rather than drop a sample, so every step is recorded and an event's pose is its
@@ -59,17 +59,6 @@ ROS2_TYPES = {
 # Reliable (event and state QoS): every sample reaches every matched reader.
 RELIABLE_TOPICS = ("rt/leash/learning_counts", "rt/leash/place_cell_recruited", "rt/leash/context_recruited",
                    "rt/leash/correction_phase", "rt/leash/telemetry_stats")
-
-
-def as_json(value):
-    """A decoded ROS 2 message as leash_telemetry writes it in JSON: fields by name, NaN as null."""
-    if hasattr(value, "__slots__"):
-        return {name: as_json(getattr(value, name)) for name in value.__slots__}
-    if isinstance(value, list):
-        return [as_json(item) for item in value]
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
 
 
 def angle_difference_rad(a: float, b: float) -> float:
@@ -199,7 +188,7 @@ class RecordThenPlot(unittest.TestCase):
             for _, channel, message, value in self.mcap_reader(stream).iter_decoded_messages(log_time_order=False):
                 # The encapsulation header: CDR little endian, then options (their low bits count the padding).
                 self.assertEqual(message.data[:2], b"\x00\x01")
-                decoded.setdefault(channel.metadata["dds_topic"], []).append(as_json(value))
+                decoded.setdefault(channel.metadata["dds_topic"], []).append(as_data(value))
         for topic in RELIABLE_TOPICS:
             with self.subTest(topic):
                 self.assertEqual(decoded[topic], recorded[topic])
