@@ -64,6 +64,23 @@ struct Robot {
   RemoteJoystick joystick;
 };
 
+/// Fresh credentials, the robot's end reading remote teaching alone on `domain_id`, and a credentialed teacher
+/// (remote_joy_sender) that has matched it and sends `sends`.
+struct TeachingSession {
+  TeachingSession(std::uint32_t domain_id, const std::vector<std::string>& sends)
+      : credentials(make_credentials("credentials-" + std::to_string(domain_id))),
+        robot(teaching_only(domain_id, credentials), clock),
+        teacher(sender(domain_id, credentials, kHandshakeTimeout_s, sends)) {
+    std::string line;
+    REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
+    REQUIRE(line == "{\"matched\":true}");
+  }
+  const hal::MonotonicClock clock;
+  const std::string credentials;
+  Robot robot;
+  ChildProcess teacher;
+};
+
 /// Reads the joystick every 2 ms, handing each sample to `observe`, until it returns true or timeout_s passes;
 /// the seconds it took, or -1 on timeout.
 template <class Observe>
@@ -132,16 +149,9 @@ TEST_CASE("Senders without credentials get no command accepted, the teacher with
 
 TEST_CASE("Out-of-range commands are refused and counted, and the last good value is kept") {
   constexpr std::uint32_t kDomain = 141;
-  const std::string credentials = make_credentials("credentials-141");
-  const hal::MonotonicClock clock;
-  Robot robot(teaching_only(kDomain, credentials), clock);
-  RemoteJoystick& joystick = robot.joystick;
   // A lead-in of good commands, then 10 each: turn axis 1.5, turn axis NaN, an unused axis at -1.01.
-  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s,
-                              {"0.5,0,0,0@0*30", "1.5,0,0,0@0*10", "nan,0,0,0@0*10", "0.5,0,0,-1.01@0*10"}));
-  std::string line;
-  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
-  REQUIRE(line == "{\"matched\":true}");
+  TeachingSession session(kDomain, {"0.5,0,0,0@0*30", "1.5,0,0,0@0*10", "nan,0,0,0@0*10", "0.5,0,0,-1.01@0*10"});
+  RemoteJoystick& joystick = session.robot.joystick;
   REQUIRE(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return reads(s, 0.5F); }) >= 0.0);
 
   int out_of_range_reads = 0;
@@ -155,7 +165,7 @@ TEST_CASE("Out-of-range commands are refused and counted, and the last good valu
     if (sample.ok()) other_value_read = other_value_read || sample.value.axes[JoystickState::kTurnAxis] != 0.5F;
     return false;
   });
-  CHECK(teacher.wait(kProcessTimeout_s) == 0);
+  CHECK(session.teacher.wait(kProcessTimeout_s) == 0);
   CHECK(out_of_range_reads > 0);
   CHECK_FALSE(other_value_read);
   CHECK(joystick.counters().refused_out_of_range == 30);
@@ -164,14 +174,8 @@ TEST_CASE("Out-of-range commands are refused and counted, and the last good valu
 
 TEST_CASE("A command stamped 300 ms ago is ignored and counted, and the joystick reads stale") {
   constexpr std::uint32_t kDomain = 142;
-  const std::string credentials = make_credentials("credentials-142");
-  const hal::MonotonicClock clock;
-  Robot robot(teaching_only(kDomain, credentials), clock);
-  RemoteJoystick& joystick = robot.joystick;
-  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s, {"0,0,0,0@0*30", "0.8,0,0,0@0.3*20"}));
-  std::string line;
-  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
-  REQUIRE(line == "{\"matched\":true}");
+  TeachingSession session(kDomain, {"0,0,0,0@0*30", "0.8,0,0,0@0.3*20"});
+  RemoteJoystick& joystick = session.robot.joystick;
   REQUIRE(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return reads(s, 0.0F); }) >= 0.0);
 
   bool old_command_read = false;
@@ -181,7 +185,7 @@ TEST_CASE("A command stamped 300 ms ago is ignored and counted, and the joystick
     turned = turned || turns_the_robot(sample);
     return false;
   });
-  CHECK(teacher.wait(kProcessTimeout_s) == 0);
+  CHECK(session.teacher.wait(kProcessTimeout_s) == 0);
   CHECK_FALSE(old_command_read);
   CHECK_FALSE(turned);
   const RemoteJoystickCounters counters = joystick.counters();
@@ -195,14 +199,8 @@ TEST_CASE("A command stamped 300 ms ago is ignored and counted, and the joystick
 
 TEST_CASE("After a fresh command and silence the joystick stops turning the robot within 200 ms") {
   constexpr std::uint32_t kDomain = 143;
-  const std::string credentials = make_credentials("credentials-143");
-  const hal::MonotonicClock clock;
-  Robot robot(teaching_only(kDomain, credentials), clock);
-  RemoteJoystick& joystick = robot.joystick;
-  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s, {"0.8,0,0,0@0*40"}));
-  std::string line;
-  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
-  REQUIRE(line == "{\"matched\":true}");
+  TeachingSession session(kDomain, {"0.8,0,0,0@0*40"});
+  RemoteJoystick& joystick = session.robot.joystick;
   REQUIRE(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return turns_the_robot(s); }) >= 0.0);
 
   // Until the sender falls silent and after: no sample that turns the robot is older than 200 ms. Ages are taken
@@ -212,14 +210,14 @@ TEST_CASE("After a fresh command and silence the joystick stops turning the robo
   double stopped_after_s = -1.0;
   const auto silence_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   while (stopped_after_s < 0.0 && std::chrono::steady_clock::now() < silence_deadline) {
-    const double before_s = clock.now_s();
+    const double before_s = session.clock.now_s();
     const Sample<JoystickState> sample = joystick.read();
     if (turns_the_robot(sample)) oldest_turning_age_s = std::max(oldest_turning_age_s, before_s - sample.stamp_s);
-    if (sample.status == SampleStatus::stale) stopped_after_s = clock.now_s() - sample.stamp_s;
+    if (sample.status == SampleStatus::stale) stopped_after_s = session.clock.now_s() - sample.stamp_s;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   REQUIRE(stopped_after_s >= 0.0);
-  CHECK(teacher.wait(kProcessTimeout_s) == 0);
+  CHECK(session.teacher.wait(kProcessTimeout_s) == 0);
   CHECK(oldest_turning_age_s <= 0.2 + 1e-3);  // read() takes the wall clock and the control clock microseconds apart
   CHECK(stopped_after_s > 0.2);
   CHECK_FALSE(turns_the_robot(joystick.read()));
@@ -295,19 +293,13 @@ TEST_CASE("leash_telemetry teach sends an evdev gamepad to the robot over DDS Se
 
 TEST_CASE("A DDS process killed or stopped while teaching reads fault until the next one delivers commands") {
   constexpr std::uint32_t kDomain = 139;
-  const std::string credentials = make_credentials("credentials-139");
-  const hal::MonotonicClock clock;
-  Robot robot(teaching_only(kDomain, credentials), clock);
-  RemoteJoystick& joystick = robot.joystick;
   // 40 s of a turn of 0.5 at 20 Hz: the teacher outlives both interruptions and their security handshakes.
-  ChildProcess teacher(sender(kDomain, credentials, kHandshakeTimeout_s, {"0.5,0,0,0@0*800"}));
-  std::string line;
-  REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
-  REQUIRE(line == "{\"matched\":true}");
+  TeachingSession session(kDomain, {"0.5,0,0,0@0*800"});
+  RemoteJoystick& joystick = session.robot.joystick;
   const auto turning = [](const Sample<JoystickState>& sample) { return reads(sample, 0.5F); };
   REQUIRE(read_until(joystick, kHandshakeTimeout_s, turning) >= 0.0);
   for (const int signal : {SIGKILL, SIGSTOP}) {
-    const pid_t victim = robot.bridge.status().pid;
+    const pid_t victim = session.robot.bridge.status().pid;
     REQUIRE(::kill(victim, signal) == 0);
     // Killed: seen at the next look (20 ms). Stopped: once its heartbeat has been still for hang_after_s (1 s).
     const double fault_s = read_until(joystick, 5.0, [](const Sample<JoystickState>& s) {
@@ -317,11 +309,11 @@ TEST_CASE("A DDS process killed or stopped while teaching reads fault until the 
     CHECK(fault_s < (signal == SIGKILL ? 0.5 : 2.0));
     const double back_s = read_until(joystick, kHandshakeTimeout_s, turning);
     REQUIRE(back_s >= 0.0);
-    CHECK(robot.bridge.status().pid != victim);
+    CHECK(session.robot.bridge.status().pid != victim);
     std::printf("remote teaching: DDS process %s: joystick fault after %.3f s, commands back %.3f s later\n",
                 signal == SIGKILL ? "killed" : "stopped", fault_s, back_s);
   }
-  const BridgeStatus status = robot.bridge.status();
+  const BridgeStatus status = session.robot.bridge.status();
   CHECK(status.starts == 3);
   CHECK(status.exits == 2);
   CHECK(status.hangs == 1);
@@ -391,19 +383,13 @@ TEST_CASE("The teaching commands are encrypted on the wire while plain telemetry
   constexpr float kMarker = 0.3183099F;
   std::vector<std::uint8_t> marker(sizeof kMarker);
   std::memcpy(marker.data(), &kMarker, sizeof kMarker);
-  const std::string credentials = make_credentials("credentials-148");
-  const hal::MonotonicClock clock;
 
   LoopbackCapture teaching_wire(marker);
   {
-    Robot robot(teaching_only(kTeachingDomain, credentials), clock);
-  RemoteJoystick& joystick = robot.joystick;
-    ChildProcess teacher(sender(kTeachingDomain, credentials, kHandshakeTimeout_s, {"0.3183099,0,0,0@0*20"}));
-    std::string line;
-    REQUIRE(teacher.read_line(line, kHandshakeTimeout_s));
-    REQUIRE(line == "{\"matched\":true}");
+    TeachingSession session(kTeachingDomain, {"0.3183099,0,0,0@0*20"});
+    RemoteJoystick& joystick = session.robot.joystick;
     CHECK(read_until(joystick, kHandshakeTimeout_s, [](const Sample<JoystickState>& s) { return reads(s, kMarker); }) >= 0.0);
-    CHECK(teacher.wait(kProcessTimeout_s) == 0);  // all 20 sent
+    CHECK(session.teacher.wait(kProcessTimeout_s) == 0);  // all 20 sent
     CHECK(joystick.counters().accepted > 0);
   }
   teaching_wire.stop();
