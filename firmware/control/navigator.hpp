@@ -41,6 +41,12 @@ struct NavigatorParameters {
   /// this; above it the place is known, and a V^PC couple shares the raw winner's place. Lower recruits too few
   /// places to hold the routes, higher recruits places the routes do not need (docs/experiment-log.md).
   float place_recruitment_floor = 0.4F;
+  /// Steering from the couples near the winner (Couples::steering_orientation): the margin of PC^I below the
+  /// winner's within which couples add their orientation to where the robot steers; 0: the winner's alone, as the
+  /// paper. The wrong-action detection judges the winner's orientation either way. Off by default until the
+  /// results page is made with it: at 0.25 the circuit learned in 42 of 60 fresh seeds against 6, pick-and-place in
+  /// the default world in 47 of 60 against 48 with 39 reproduction corrections against 13 (docs/experiment-log.md).
+  float steering_blend = 0.0F;
   /// The weight of a new panorama in PC^R: PC^R <- w * recognition + (1 - w) * PC^R, once per panorama (1: the
   /// last panorama alone). A place cell's recognition varies from one sweep to the next at the same spot (image
   /// noise, a few degrees of heading), so near the border of two places the raw winner flipped for one panorama, a
@@ -198,8 +204,9 @@ class Navigator {
     if (teacher.interaction) {
       state_.motion.turn_radps = teacher.turn_radps;
     } else if (state_.competition.winner != kNone) {
-      state_.motion.turn_radps =
-          heading_turn_rate(state_.competition.desired_orientation_rad, heading_rad, parameters_.heading);
+      const float steering_rad = network_.couples.steering_orientation(biased_, network_.place_cells.size(),
+                                                                       state_.competition, parameters_.steering_blend);
+      state_.motion.turn_radps = heading_turn_rate(steering_rad, heading_rad, parameters_.heading);
     } else {
       state_.motion.turn_radps = 0.0F;
     }

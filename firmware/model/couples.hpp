@@ -15,6 +15,7 @@
 // without the old couples being inhibited there (docs/model.md, recruitment).
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 #include "firmware/common/capacity.hpp"
@@ -77,6 +78,32 @@ class Couples {
     }
     if (result.winner != kNone) result.desired_orientation_rad = orientation_rad_[static_cast<std::size_t>(result.winner)];
     return result;
+  }
+
+  /// The orientation the robot steers toward. margin 0: the winner's, theta_d (Sec. II). Above 0: the circular mean
+  /// of the orientations of the couples whose PC^I is within `margin` of the winner's, each weighted by how far
+  /// above PC^I_{i_M} - margin it is, so the winner weighs most and a couple at the margin nothing. Place fields
+  /// are broad and the winner among neighbouring place cells follows the robot late and flips with the view's
+  /// noise; the mean hands the robot from one couple to the next gradually (docs/experiment-log.md, 2026-12-24).
+  /// Inhibited couples are out of it as they are out of the competition. Where the couples in the margin nearly
+  /// cancel (their mean vector under a tenth of their total weight: they point every which way), the winner's,
+  /// rather than a direction none of them points to.
+  float steering_orientation(const Layer& biased, std::size_t cell_count, const Competition& competition,
+                             float margin) const {
+    if (competition.winner == kNone || margin <= 0.0F) return competition.desired_orientation_rad;
+    const float floor = competition.winner_activity - margin;
+    float x = 0.0F;
+    float y = 0.0F;
+    float total = 0.0F;
+    for (std::size_t i = 0; i < cell_count; ++i) {
+      if (biased[i] <= floor) continue;
+      const float weight = biased[i] - floor;
+      x += weight * std::cos(orientation_rad_[i]);
+      y += weight * std::sin(orientation_rad_[i]);
+      total += weight;
+    }
+    if (std::hypot(x, y) < 0.1F * total) return competition.desired_orientation_rad;
+    return std::atan2(y, x);
   }
 
   /// For the memory codec: a restored couple is never pending.

@@ -179,7 +179,7 @@ void read_control(const Field& field, ControlConfig& out) {
 
 void read_controller(const Field& field, ControllerParameters& out) {
   const Mapping controller(field, {"cruise_speed_mps", "turn_gain_radps", "max_turn_rate_radps", "slow_down_range_m",
-                                   "stop_range_m", "obstacle_range_m", "place_recruitment_floor", "panorama_weight",
+                                   "stop_range_m", "obstacle_range_m", "place_recruitment_floor", "panorama_weight", "steering_blend",
                                    "model", "joystick_dead_zone",
                                    "joystick_turn_rate_radps",
                                    "wheel_radius_m", "track_width_m", "max_wheel_speed_radps"});
@@ -196,6 +196,7 @@ void read_controller(const Field& field, ControllerParameters& out) {
   optional_within(controller, "obstacle_range_m", 0.0F, 5.0F, out.navigator.obstacle_range_m);
   optional_within(controller, "place_recruitment_floor", 0.0F, 1.0F, out.navigator.place_recruitment_floor);
   optional_within(controller, "panorama_weight", 0.05F, 1.0F, out.navigator.panorama_weight);
+  optional_within(controller, "steering_blend", 0.0F, 1.0F, out.navigator.steering_blend);
   optional_within(controller, "joystick_dead_zone", 0.0F, 0.9F, out.teaching.dead_zone);
   optional_within(controller, "joystick_turn_rate_radps", 0.0F, 10.0F, out.teaching.max_turn_rate_radps);
   optional_within(controller, "wheel_radius_m", 0.005F, 0.5F, out.drive.wheel_radius_m);

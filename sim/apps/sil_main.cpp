@@ -54,6 +54,7 @@ struct Options {
   std::uint64_t seed = 1;
   float circuit_radius_m = 1.2F;
   float cruise_speed_mps = leash::HeadingControlParameters{}.cruise_speed_mps;
+  float steering_blend = leash::NavigatorParameters{}.steering_blend;
   std::string out = "out/sil";
   int max_rounds = 80;
   int clean_rounds = 2;
@@ -127,6 +128,9 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--cruise-speed-mps", options.cruise_speed_mps,
                  "the robot's forward speed with nothing ahead, as the runtime's controller.cruise_speed_mps")
       ->check(CLI::Range(0.02F, 0.5F));
+  app.add_option("--steering-blend", options.steering_blend,
+                 "steer by the couples within this much PC^I of the winner, as the runtime's controller.steering_blend")
+      ->check(CLI::Range(0.0F, 1.0F));
   app.add_option("--model", options.model,
                  "leash (ours) or paper (Sec. II as written), then +switch / -switch to turn one of ours on or off "
                  "(firmware/control/model_description.hpp, docs/model.md)")
@@ -197,6 +201,7 @@ bool set_up(const Options& options, Experiment& experiment) {
   experiment.model = *leash::parse_model_description(options.model, model_error);
   leash::apply_model_description(experiment.model, experiment.simulation.controller);
   experiment.simulation.controller.navigator.heading.cruise_speed_mps = options.cruise_speed_mps;
+  experiment.simulation.controller.navigator.steering_blend = options.steering_blend;
   SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
