@@ -44,8 +44,8 @@ struct NavigatorParameters {
   /// Steering from the couples near the winner (Couples::steering_orientation): the margin of PC^I below the
   /// winner's within which couples add their orientation to where the robot steers; 0: the winner's alone, as the
   /// paper. The wrong-action detection judges the winner's orientation either way. Off by default until the
-  /// results page is made with it: at 0.25 the circuit learned in 42 of 60 fresh seeds against 6, pick-and-place in
-  /// the default world in 47 of 60 against 48 with 39 reproduction corrections against 13 (docs/experiment-log.md).
+  /// results page is made with it: it helps the circuit and costs the default world's pick-and-place corrections
+  /// (docs/experiment-log.md, 2026-12-24, has the numbers).
   float steering_blend = 0.0F;
   /// The weight of a new panorama in PC^R: PC^R <- w * recognition + (1 - w) * PC^R, once per panorama (1: the
   /// last panorama alone). A place cell's recognition varies from one sweep to the next at the same spot (image

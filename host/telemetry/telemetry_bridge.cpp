@@ -167,7 +167,7 @@ void TelemetryBridge::supervise() {
   std::uint64_t ready_starts = shared_.writer_starts();  // the first child is ready: the constructor waited
   std::uint64_t last_heartbeats = shared_.heartbeats();
   auto last_beat = Clock::now();
-  bool killed = false;  ///< the running child was killed for hanging
+  bool killed = false;  // the running child was killed for hanging
   while (!stop_) {
     const auto now = Clock::now();
     if (pid != 0 && reap(pid)) {
