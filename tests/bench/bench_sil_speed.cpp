@@ -1,6 +1,7 @@
 // Benchmark (prints numbers; asserts nothing about time): how much faster than real time the Bullet virtual platform
 // runs the whole pick-and-place task, camera rendering, vision, controller, teacher and physics included, on one
-// core. The goal is 100x; the ratio printed is against that.
+// core. The goal is 400x, so that a sweep of a hundred runs takes minutes (docs/benchmarks.md); the ratio printed is
+// against that.
 //
 //   bench_sil_speed [--rounds N] [--seed S] [--world FILE]
 
@@ -40,6 +41,6 @@ int main(int argc, char** argv) {
   const double factor = sim_s / wall_s;
   std::printf("pick-and-place, %d rounds, seed %llu: %.1f s simulated in %.2f s of wall time\n", rounds, seed, sim_s,
               wall_s);
-  std::printf("  real-time factor %.0fx (goal 100x: ratio %.2f)\n", factor, factor / 100.0);
+  std::printf("  real-time factor %.0fx (goal 400x: ratio %.2f)\n", factor, factor / 400.0);
   return 0;
 }
