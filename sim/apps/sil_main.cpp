@@ -35,6 +35,7 @@
 #include "host/config/model_description_text.hpp"
 #include "sim/apps/sil_memory.hpp"
 #include "sim/apps/sil_telemetry.hpp"
+#include "sim/devices/sim_compass.hpp"
 #include "sim/runner/probes.hpp"
 #include "sim/runner/round_statistics.hpp"
 #include "sim/runner/run_report.hpp"
@@ -55,6 +56,7 @@ struct Options {
   float circuit_radius_m = 1.2F;
   float cruise_speed_mps = leash::HeadingControlParameters{}.cruise_speed_mps;
   float steering_blend = leash::NavigatorParameters{}.steering_blend;
+  float compass_noise_rad = leash::sim::SimCompassParameters{}.noise_sigma_rad;
   std::string out = "out/sil";
   int max_rounds = 80;
   int clean_rounds = 2;
@@ -131,6 +133,9 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--steering-blend", options.steering_blend,
                  "steer by the couples within this much PC^I of the winner, as the runtime's controller.steering_blend")
       ->check(CLI::Range(0.0F, 1.0F));
+  app.add_option("--compass-noise-rad", options.compass_noise_rad,
+                 "standard deviation of the compass's noise on each read (default 1 degree)")
+      ->check(CLI::Range(0.0F, 0.5F));
   app.add_option("--model", options.model,
                  "leash (ours) or paper (Sec. II as written), then +switch / -switch to turn one of ours on or off "
                  "(firmware/control/model_description.hpp, docs/model.md)")
@@ -197,6 +202,7 @@ bool set_up(const Options& options, Experiment& experiment) {
   }
 
   experiment.simulation.devices.seed = options.seed;
+  experiment.simulation.devices.compass.noise_sigma_rad = options.compass_noise_rad;
   std::string model_error;
   experiment.model = *leash::parse_model_description(options.model, model_error);
   leash::apply_model_description(experiment.model, experiment.simulation.controller);

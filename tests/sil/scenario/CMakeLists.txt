@@ -10,12 +10,12 @@ set_tests_properties(leash_sil_rejects_a_bad_world PROPERTIES LABELS sil
 leash_add_test(test_sil_place_cells LABEL sil SOURCES test_sil_place_cells.cpp LIBRARIES leash_sim_report leash_sim_world)
 target_compile_definitions(test_sil_place_cells PRIVATE LEASH_WORLDS_DIR="${LEASH_SOURCE_ROOT}/sim/worlds")
 
-# leash_sil's --save-memory and --load-memory, through the program (sim/apps/sil_memory.hpp).
+# leash_sil through the program: --save-memory and --load-memory (sim/apps/sil_memory.hpp), the sensor options.
 find_package(nlohmann_json 3 REQUIRED)
-leash_add_test(test_sil_memory LABEL sil SOURCES test_sil_memory.cpp
+leash_add_test(test_sil_program LABEL sil SOURCES test_sil_program.cpp
   LIBRARIES leash_host_memory_file nlohmann_json::nlohmann_json)
-target_compile_definitions(test_sil_memory PRIVATE LEASH_SIL_EXE="$<TARGET_FILE:leash_sil>"
+target_compile_definitions(test_sil_program PRIVATE LEASH_SIL_EXE="$<TARGET_FILE:leash_sil>"
   LEASH_WORLDS_DIR="${LEASH_SOURCE_ROOT}/sim/worlds")
-add_dependencies(test_sil_memory leash_sil)
+add_dependencies(test_sil_program leash_sil)
 
 leash_add_test(test_round_statistics LABEL sil SOURCES test_round_statistics.cpp LIBRARIES leash_sim_report)

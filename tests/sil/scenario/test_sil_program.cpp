@@ -1,6 +1,7 @@
-// leash_sil's memory files (sim/apps/sil_memory.hpp), through the program itself: a circuit taught by one run and
+// leash_sil through the program itself. Its memory files (sim/apps/sil_memory.hpp): a circuit taught by one run and
 // saved with --save-memory loads in a second run (--load-memory) that then needs no teaching correction, and a
-// memory file that does not load stops the run with exit code 3 and its reason, never a crash.
+// memory file that does not load stops the run with exit code 3 and its reason, never a crash. Its sensor option:
+// --compass-noise-rad reaches the simulated compass.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -115,4 +116,19 @@ TEST_CASE("A memory that cannot be saved is named, the results are still written
   CHECK(run.output.find("leash_sil: memory: ") != std::string::npos);
   CHECK(run.output.find(unwritable) != std::string::npos);
   CHECK(std::filesystem::exists(directory / "out" / "result.json"));
+}
+
+TEST_CASE("The compass noise option reaches the compass: no noise drives another trajectory, "
+          "the default's value the same") {
+  TemporaryDirectory directory;
+  auto hash_with = [&](const std::string& option, const std::string& name) {
+    const SilRun run = run_sil("--seed 1 --max-rounds 1 --reproduce 0 " + option + " --out " +
+                                   (directory / name).string(), 120.0);
+    INFO(run.output);
+    REQUIRE((run.exit_code == 0 || run.exit_code == 1));  // one lap does not teach the circuit: 1, not learned
+    return result_of(directory / name)["trajectory_hash"].get<std::string>();
+  };
+  const std::string by_default = hash_with("", "default");
+  CHECK(hash_with("--compass-noise-rad 0.017453292", "one-degree") == by_default);
+  CHECK(hash_with("--compass-noise-rad 0", "noiseless") != by_default);
 }
