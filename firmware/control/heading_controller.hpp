@@ -13,9 +13,8 @@ namespace leash {
 struct HeadingControlParameters {
   float turn_gain_radps = 1.5F;       ///< omega = gain * sin(theta_d - theta_cur) (docs/design.md)
   /// Clip on |omega|. A wrong couple that wins for a moment turns the robot at most this fast, so a short one
-  /// leaves it within the teacher's tolerance, and a turn between couples is a smooth arc. Pick-and-place,
-  /// corrections in rounds 31-40 over seeds 1-10, 11-20, 21-30, 31-40: 25, 26, 25, 48 against 37, 59, 47, 42 with
-  /// 1.0 rad/s; 0.4 and 0.7 rad/s gave more (127 and 61 on seeds 1-10; docs/experiment-log.md).
+  /// leaves it within the teacher's tolerance, and a turn between couples is a smooth arc. Slower and faster clips
+  /// measured worse (docs/experiment-log.md, the eighth round: 0.4 to 1.0 rad/s).
   float max_turn_rate_radps = 0.6F;
   float cruise_speed_mps = 0.15F;     ///< forward speed with nothing ahead
   float slow_down_range_m = 0.60F;    ///< below this range the forward speed falls linearly...

@@ -29,9 +29,8 @@ struct PickAndPlaceParameters {
   /// 0.12 m and the controller's stop range 0.2 m put a robot stopped in front of it at about 0.47 m, and that is
   /// where the couples of the next leg are recruited. With 0.6 m their place cell already won in the last 0.15 m
   /// of the approach, where the robot slows down, and turned it away before it had arrived: a correction at the
-  /// block, round after round. At 0.8 m the robot has arrived before the next leg's place cell takes over.
-  /// Pick-and-place, corrections in rounds 31-40 summed over seeds 1-10, 11-20, 21-30, 31-40: 37, 59, 47, 42
-  /// against 79, 57, 59, 77 with 0.6 m (docs/experiment-log.md).
+  /// block, round after round. At 0.8 m the robot has arrived before the next leg's place cell takes over
+  /// (docs/experiment-log.md, the seventh round, has both measured).
   float arrival_distance_m = 0.80F;
   /// Stay this long at a block before the gripper button is pressed, counted from the arrival even while the
   /// teacher is still steering: the handling then ends that correction where the robot's heading is, and a couple

@@ -15,10 +15,8 @@ struct RouteFollowerParameters {
   /// Head for the point this far along the route beyond the robot's nearest point on it. 1.2 m, about twice the
   /// half-maximum radius of a place field (0.68 m): with 0.6 m the wanted heading swung through a via point's
   /// whole turn within half a metre, a sharper turn than one place cell's couple can follow, and the robot was
-  /// corrected there round after round, half a second before the next place cell would have turned it (seed 9,
-  /// the via point before B).
-  /// Pick-and-place, corrections in rounds 31-40 summed over seeds 1-10, 11-20, 21-30: 79, 57, 59 against 94,
-  /// 110, 108 with 0.6 m (docs/experiment-log.md).
+  /// corrected there round after round, half a second before the next place cell would have turned it
+  /// (docs/experiment-log.md, the sixth round, has the trace and the look-aheads measured).
   float look_ahead_m = 1.2F;
   /// The nearest point is searched only this far beyond the progress so far: enough for any step of a robot at
   /// 0.2 m/s, short enough not to reach a later stretch of a route that doubles back.
