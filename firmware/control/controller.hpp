@@ -1,7 +1,7 @@
 #pragma once
 // The controller: one step() per control period, a sensor snapshot in, actuator commands out.
 //
-//   safety check -> gripper buttons -> pan sweep + vision (a panorama about once per sweep) -> navigator
+//   safety check -> gripper buttons -> heading estimate -> pan sweep + vision (a panorama about once per sweep) -> navigator
 //   (place cells, couples, action evaluation, teaching) -> wheel speeds
 //
 // Construct it once (it holds about 4 MB with DefaultCapacity: allocate it at start-up, not on a stack);
@@ -13,6 +13,7 @@
 
 #include "firmware/common/capacity.hpp"
 #include "firmware/control/drive_kinematics.hpp"
+#include "firmware/control/heading_estimator.hpp"
 #include "firmware/control/navigator.hpp"
 #include "firmware/control/pan_sweep.hpp"
 #include "firmware/control/safety_monitor.hpp"
@@ -32,6 +33,7 @@ struct ControllerParameters {
   TeachingParameters teaching;
   GripperParameters gripper;
   DriveGeometry drive;
+  HeadingEstimatorParameters heading_estimator;
 };
 
 template <class Capacity = DefaultCapacity>
@@ -42,7 +44,8 @@ class Controller {
         navigator_(parameters.navigator),
         extractor_(parameters.vision),
         sweep_(parameters.pan_sweep),
-        safety_(parameters.safety) {}
+        safety_(parameters.safety),
+        heading_estimator_(parameters.heading_estimator) {}
 
   ControllerCommand step(const SensorSnapshot& snapshot) {
     ControllerCommand command;
@@ -58,7 +61,8 @@ class Controller {
       return command;
     }
 
-    const float heading_rad = snapshot.compass_heading_rad.value;
+    const float heading_rad = heading_estimator_.update(snapshot.time_s, snapshot.compass_heading_rad.value,
+                                                        snapshot.wheels.value, parameters_.drive);
     sweep_.align(heading_rad);
     const Panorama<Capacity>* panorama = take_camera_frame(snapshot, heading_rad);
     command.pan_servo = sweep_.command();
@@ -110,6 +114,7 @@ class Controller {
   LandmarkExtractor extractor_;
   PanSweep sweep_;
   SafetyMonitor safety_;
+  HeadingEstimator heading_estimator_;
   GripperButtons buttons_;
   GripperClass gripper_class_;
   BoundedVector<Landmark, kMaxLandmarksPerImage> image_landmarks_;

@@ -36,6 +36,7 @@
 #include "sim/apps/sil_memory.hpp"
 #include "sim/apps/sil_telemetry.hpp"
 #include "sim/devices/sim_compass.hpp"
+#include "sim/devices/sim_wheel_motors.hpp"
 #include "sim/runner/probes.hpp"
 #include "sim/runner/round_statistics.hpp"
 #include "sim/runner/run_report.hpp"
@@ -56,7 +57,10 @@ struct Options {
   float circuit_radius_m = 1.2F;
   float cruise_speed_mps = leash::HeadingControlParameters{}.cruise_speed_mps;
   float steering_blend = leash::NavigatorParameters{}.steering_blend;
+  float place_recruitment_floor = leash::NavigatorParameters{}.place_recruitment_floor;
   float compass_noise_rad = leash::sim::SimCompassParameters{}.noise_sigma_rad;
+  float odometry_scale_sigma = leash::sim::SimWheelMotorsParameters{}.odometry_scale_sigma;
+  float heading_time_constant_s = leash::HeadingEstimatorParameters{}.compass_time_constant_s;
   std::string out = "out/sil";
   int max_rounds = 80;
   int clean_rounds = 2;
@@ -133,9 +137,20 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--steering-blend", options.steering_blend,
                  "steer by the couples within this much PC^I of the winner, as the runtime's controller.steering_blend")
       ->check(CLI::Range(0.0F, 1.0F));
+  app.add_option("--place-recruitment-floor", options.place_recruitment_floor,
+                 "during a correction, recruit a place cell when none is this active, as the runtime's "
+                 "controller.place_recruitment_floor")
+      ->check(CLI::Range(0.0F, 1.0F));
   app.add_option("--compass-noise-rad", options.compass_noise_rad,
                  "standard deviation of the compass's noise on each read (default 1 degree)")
       ->check(CLI::Range(0.0F, 0.5F));
+  app.add_option("--odometry-scale-sigma", options.odometry_scale_sigma,
+                 "standard deviation of each wheel encoder's scale error, drawn per seed (default 0.02)")
+      ->check(CLI::Range(0.0F, 0.2F));
+  app.add_option("--heading-time-constant-s", options.heading_time_constant_s,
+                 "fuse odometry with the compass, pulled toward it with this time constant; 0: the compass alone, as "
+                 "the runtime's controller.heading_time_constant_s")
+      ->check(CLI::Range(0.0F, 10.0F));
   app.add_option("--model", options.model,
                  "leash (ours) or paper (Sec. II as written), then +switch / -switch to turn one of ours on or off "
                  "(firmware/control/model_description.hpp, docs/model.md)")
@@ -203,11 +218,14 @@ bool set_up(const Options& options, Experiment& experiment) {
 
   experiment.simulation.devices.seed = options.seed;
   experiment.simulation.devices.compass.noise_sigma_rad = options.compass_noise_rad;
+  experiment.simulation.devices.wheels.odometry_scale_sigma = options.odometry_scale_sigma;
+  experiment.simulation.controller.heading_estimator.compass_time_constant_s = options.heading_time_constant_s;
   std::string model_error;
   experiment.model = *leash::parse_model_description(options.model, model_error);
   leash::apply_model_description(experiment.model, experiment.simulation.controller);
   experiment.simulation.controller.navigator.heading.cruise_speed_mps = options.cruise_speed_mps;
   experiment.simulation.controller.navigator.steering_blend = options.steering_blend;
+  experiment.simulation.controller.navigator.place_recruitment_floor = options.place_recruitment_floor;
   SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;

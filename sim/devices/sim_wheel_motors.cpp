@@ -2,7 +2,16 @@
 
 #include <cmath>
 
+#include "sim/world/gaussian_noise.hpp"
+
 namespace leash::sim {
+
+SimWheelMotors::SimWheelMotors(RobotBody& body, const hal::Clock& clock, std::uint64_t seed,
+                               const SimWheelMotorsParameters& parameters)
+    : body_(body), clock_(clock) {
+  GaussianNoise noise(seed);
+  for (float& scale : encoder_scales_) scale = 1.0F + parameters.odometry_scale_sigma * static_cast<float>(noise.next());
+}
 
 void SimWheelMotors::command(float left_radps, float right_radps) noexcept {
   if (!std::isfinite(left_radps) || !std::isfinite(right_radps)) {
@@ -18,6 +27,13 @@ void SimWheelMotors::stop() noexcept {
   body_.command_wheels(0.0F, 0.0F);
 }
 
-Sample<WheelState> SimWheelMotors::read() noexcept { return {body_.wheels(), clock_.now_s(), SampleStatus::ok}; }
+Sample<WheelState> SimWheelMotors::read() noexcept {
+  WheelState encoders = body_.wheels();
+  for (std::size_t side = 0; side < encoder_scales_.size(); ++side) {
+    encoders.position_rad[side] *= encoder_scales_[side];
+    encoders.velocity_radps[side] *= encoder_scales_[side];
+  }
+  return {encoders, clock_.now_s(), SampleStatus::ok};
+}
 
 }  // namespace leash::sim

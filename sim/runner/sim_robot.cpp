@@ -21,7 +21,7 @@ SimCameraParameters camera_with_seed(SimCameraParameters camera, std::uint64_t s
 
 SimRobot::SimRobot(const WorldDescription& world, const SimRobotParameters& parameters)
     : physics_(world, parameters.robot),
-      wheels_(physics_.robot(), clock_),
+      wheels_(physics_.robot(), clock_, derived_seed(parameters.seed, 2), parameters.wheels),
       compass_(physics_.robot(), clock_, derived_seed(parameters.seed, 0), parameters.compass),
       ultrasonic_(physics_.scene(), physics_.robot(), clock_, parameters.ultrasonic),
       pan_servo_(clock_, parameters.pan_servo),

@@ -22,8 +22,9 @@
 namespace leash::sim {
 
 struct SimRobotParameters {
-  std::uint64_t seed = 1;  ///< every random stream (compass noise, camera noise) derives from it
+  std::uint64_t seed = 1;  ///< every random stream (compass noise, camera noise, encoder scales) derives from it
   RobotBodyParameters robot;
+  SimWheelMotorsParameters wheels;
   SimCompassParameters compass;
   SimUltrasonicParameters ultrasonic;
   SimPanServoParameters pan_servo;

@@ -1,5 +1,6 @@
 #pragma once
-// The physics and every simulated device but the camera, stepped in lockstep at 200 Hz as the platform runs them.
+// The physics and every simulated device but the camera, stepped in lockstep at 200 Hz as the platform runs them;
+// the encoders read the wheels' turn exactly.
 
 #include <cmath>
 #include <cstdint>
@@ -19,7 +20,7 @@ inline constexpr float kPhysicsStep_s = 0.005F;  ///< 200 Hz, docs/design.md's s
 struct SimRig {
   explicit SimRig(const WorldDescription& world, std::uint64_t seed = 1, const SimCompassParameters& compass_parameters = {})
       : physics(world),
-        wheels(physics.robot(), clock),
+        wheels(physics.robot(), clock, 1, SimWheelMotorsParameters{.odometry_scale_sigma = 0.0F}),
         compass(physics.robot(), clock, seed, compass_parameters),
         ultrasonic(physics.scene(), physics.robot(), clock),
         pan_servo(clock),

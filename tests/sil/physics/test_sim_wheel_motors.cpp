@@ -1,4 +1,5 @@
-// The wheel motors device: commands reach the body, stop() brakes, encoders read as the body's wheels turn.
+// The wheel motors device: commands reach the body, stop() brakes, encoders read as the body's wheels turn, each
+// times its seeded scale.
 #include <catch2/catch.hpp>
 
 #include <limits>
@@ -46,4 +47,27 @@ TEST_CASE("Wheel motors: a command that is not finite is dropped and counted") {
   rig.run_for(0.5F);
   CHECK(rig.wheels.dropped_commands() == 1);
   CHECK(rig.wheels.read().value.velocity_radps[0] == Approx(5.0F).epsilon(1e-3));
+}
+
+TEST_CASE("Wheel motors: each encoder reads its wheel's turn times a scale drawn from the seed") {
+  SimRig rig(room(10.0F, 10.0F, {2.0F, 5.0F, 0.0F}));
+  const SimWheelMotorsParameters parameters{.odometry_scale_sigma = 0.02F};
+  SimWheelMotors scaled(rig.physics.robot(), rig.clock, 42, parameters);
+  const SimWheelMotors same_seed(rig.physics.robot(), rig.clock, 42, parameters);
+  const SimWheelMotors other_seed(rig.physics.robot(), rig.clock, 43, parameters);
+  CHECK(scaled.encoder_scales() == same_seed.encoder_scales());
+  CHECK(scaled.encoder_scales() != other_seed.encoder_scales());
+  for (const float scale : scaled.encoder_scales()) {
+    CHECK(scale != 1.0F);
+    CHECK(std::abs(scale - 1.0F) < 0.1F);  // five sigmas
+  }
+
+  rig.wheels.command(6.0F, 4.0F);
+  rig.run_for(1.0F);
+  const WheelState truth = rig.wheels.read().value;
+  const WheelState read = scaled.read().value;
+  for (std::size_t side = 0; side < 2; ++side) {
+    CHECK(read.velocity_radps[side] == Approx(truth.velocity_radps[side] * scaled.encoder_scales()[side]));
+    CHECK(read.position_rad[side] == Approx(truth.position_rad[side] * scaled.encoder_scales()[side]));
+  }
 }

@@ -1,7 +1,7 @@
 // leash_sil through the program itself. Its memory files (sim/apps/sil_memory.hpp): a circuit taught by one run and
 // saved with --save-memory loads in a second run (--load-memory) that then needs no teaching correction, and a
-// memory file that does not load stops the run with exit code 3 and its reason, never a crash. Its sensor option:
-// --compass-noise-rad reaches the simulated compass.
+// memory file that does not load stops the run with exit code 3 and its reason, never a crash. Its sensor and place
+// options reach the simulated devices and the controller.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -118,17 +118,30 @@ TEST_CASE("A memory that cannot be saved is named, the results are still written
   CHECK(std::filesystem::exists(directory / "out" / "result.json"));
 }
 
-TEST_CASE("The compass noise option reaches the compass: no noise drives another trajectory, "
-          "the default's value the same") {
+TEST_CASE("The sensor and place options reach the devices and the controller") {
   TemporaryDirectory directory;
-  auto hash_with = [&](const std::string& option, const std::string& name) {
+  auto result_with = [&](const std::string& option, const std::string& name) {
     const SilRun run = run_sil("--seed 1 --max-rounds 1 --reproduce 0 " + option + " --out " +
                                    (directory / name).string(), 120.0);
     INFO(run.output);
     REQUIRE((run.exit_code == 0 || run.exit_code == 1));  // one lap does not teach the circuit: 1, not learned
-    return result_of(directory / name)["trajectory_hash"].get<std::string>();
+    return result_of(directory / name);
   };
-  const std::string by_default = hash_with("", "default");
+  auto hash_with = [&](const std::string& option, const std::string& name) {
+    return result_with(option, name)["trajectory_hash"].get<std::string>();
+  };
+  const nlohmann::json by_default_result = result_with("", "default");
+  const std::string by_default = by_default_result["trajectory_hash"].get<std::string>();
   CHECK(hash_with("--compass-noise-rad 0.017453292", "one-degree") == by_default);
   CHECK(hash_with("--compass-noise-rad 0", "noiseless") != by_default);
+  CHECK(hash_with("--place-recruitment-floor 0.4", "floor-default") == by_default);
+  // A higher floor takes more of the lap's places for unknown ones, and recruits more place cells.
+  CHECK(result_with("--place-recruitment-floor 0.9", "floor-high")["place_cells"].get<int>() >
+        by_default_result["place_cells"].get<int>());
+  // The compass alone (the default) reads no odometry, so the encoders' scales change nothing...
+  CHECK(hash_with("--odometry-scale-sigma 0.1", "odometry-off-by-ten-percent") == by_default);
+  // ...until the heading estimate fuses them.
+  const std::string fused = hash_with("--heading-time-constant-s 1", "fused");
+  CHECK(fused != by_default);
+  CHECK(hash_with("--heading-time-constant-s 1 --odometry-scale-sigma 0", "fused-exact-odometry") != fused);
 }

@@ -1,5 +1,5 @@
 leash_add_test(test_control LABEL unit
-  SOURCES test_controller.cpp test_model_switches.cpp test_navigator_load.cpp
+  SOURCES test_controller.cpp test_heading_estimator.cpp test_model_switches.cpp test_navigator_load.cpp
   LIBRARIES leash_firmware leash_model_text)
 
 # Its own binary: it interposes the allocator, and compiles Eigen with run-time malloc checks armed

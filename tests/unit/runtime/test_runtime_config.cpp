@@ -67,6 +67,7 @@ TEST_CASE("Keys left out keep their documented defaults") {
   CHECK(load.config.controller.navigator.place_recruitment_floor == 0.4F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.5F);
   CHECK(load.config.controller.navigator.steering_blend == 0.0F);
+  CHECK(load.config.controller.heading_estimator.compass_time_constant_s == 0.0F);
   CHECK(load.config.controller.navigator.network.inhibition.gripper_contexts);
   CHECK(load.config.controller.navigator.network.inhibition.width_specific_couples);
   CHECK(load.config.controller.navigator.copy_known_places);
@@ -80,6 +81,7 @@ TEST_CASE("Tuned controller parameters reach the controller's parameter structs"
   track_width_m: 0.3
   panorama_weight: 0.7
   steering_blend: 0.25
+  heading_time_constant_s: 1.5
   model: leash-gripper_contexts-width_specific_couples
 control:
   rate_hz: 50
@@ -97,6 +99,7 @@ telemetry:
   CHECK(load.config.controller.drive.track_width_m == 0.3F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.7F);
   CHECK(load.config.controller.navigator.steering_blend == 0.25F);
+  CHECK(load.config.controller.heading_estimator.compass_time_constant_s == 1.5F);
   CHECK_FALSE(load.config.controller.navigator.network.inhibition.gripper_contexts);
   CHECK_FALSE(load.config.controller.navigator.network.inhibition.width_specific_couples);
   CHECK(load.config.control.rate_hz == 50.0);
