@@ -8,7 +8,7 @@
 //
 // With the compass's noise white and of deviation sigma, the estimate's is about sigma * sqrt(dt / (2 tau)); a
 // relative yaw error e of the odometry while turning at omega costs a lag of about e * omega * tau. tau = 0 is the
-// compass alone, as the paper's robot had it. docs/design.md, "The heading".
+// compass alone, as the paper's robot had it (the model switch heading_estimate). docs/design.md, "The heading".
 //
 // The controller calls update() only on steps the safety monitor passed, so both samples are fresh and finite.
 
@@ -21,8 +21,9 @@
 namespace leash {
 
 struct HeadingEstimatorParameters {
-  /// How long the compass takes to pull the estimate back (s); 0: the compass's read as it is (the paper).
-  float compass_time_constant_s = 0.0F;
+  /// How long the compass takes to pull the estimate back (s); 0: the compass's read as it is (the paper). 1 s
+  /// leaves a sixth of the compass's noise and, with a wheel 2 % off, lags a turn by about a degree.
+  float compass_time_constant_s = 1.0F;
   /// A gap between two updates longer than this (a safety stop, a late step) restarts from the compass, since the
   /// odometry of the gap is unknown.
   float max_gap_s = 0.25F;

@@ -20,7 +20,7 @@ struct ModelSwitch {
   void (*restore_paper)(ControllerParameters&);  ///< sets the paper's value
 };
 
-inline constexpr std::array<ModelSwitch, 19> kModelSwitches{{
+inline constexpr std::array<ModelSwitch, 20> kModelSwitches{{
     {"gripper_contexts", "Eq. 9 alone: only the specific contexts inhibit (no w^G)",
      [](ControllerParameters& p) { p.navigator.network.inhibition.gripper_contexts = false; }},
     {"width_specific_couples", "a new couple is free at every gripper width",
@@ -59,6 +59,8 @@ inline constexpr std::array<ModelSwitch, 19> kModelSwitches{{
      [](ControllerParameters& p) { p.navigator.network.contexts.place_tolerance = 0.0F; }},
     {"obstacle_corrections_stay_specific", "a gripper context keeps every wrong couple, an obstacle ahead or not",
      [](ControllerParameters& p) { p.navigator.network.inhibition.gripper_contexts_ignore_obstacles = false; }},
+    {"heading_estimate", "theta_cur is the compass's read",
+     [](ControllerParameters& p) { p.heading_estimator.compass_time_constant_s = 0.0F; }},
 }};
 
 /// Which switches are on (ours).

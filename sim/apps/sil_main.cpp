@@ -148,8 +148,9 @@ void add_options(CLI::App& app, Options& options) {
                  "standard deviation of each wheel encoder's scale error, drawn per seed (default 0.02)")
       ->check(CLI::Range(0.0F, 0.2F));
   app.add_option("--heading-time-constant-s", options.heading_time_constant_s,
-                 "fuse odometry with the compass, pulled toward it with this time constant; 0: the compass alone, as "
-                 "the runtime's controller.heading_time_constant_s")
+                 "fuse odometry with the compass, pulled toward it with this time constant (default 1); 0: the "
+                 "compass alone, as --model paper or -heading_estimate; as the runtime's "
+                 "controller.heading_time_constant_s")
       ->check(CLI::Range(0.0F, 10.0F));
   app.add_option("--model", options.model,
                  "leash (ours) or paper (Sec. II as written), then +switch / -switch to turn one of ours on or off "

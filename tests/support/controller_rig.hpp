@@ -1,6 +1,7 @@
 #pragma once
 // A bench for the whole Controller without a world: it answers each command with the snapshot a compliant robot
-// would give (the pan servo settles where it was told, the heading follows the commanded turn), shows the camera a
+// would give (the pan servo settles where it was told, the wheels turn as commanded and the compass reads the
+// heading they give, without noise), shows the camera a
 // different textured scene per pan angle and per "place", and lets a test drive the joystick.
 
 #include <array>
@@ -42,7 +43,9 @@ class ControllerRig {
     snapshot.pan_servo = {{command.pan_servo.angle_rad, false}, time_s_, SampleStatus::ok};
     snapshot.ultrasonic_range_m = {range_m, time_s_, SampleStatus::ok};
     snapshot.gripper = {{gripper_width_m, false}, time_s_, SampleStatus::ok};
-    snapshot.wheels = {WheelState{}, time_s_, SampleStatus::ok};
+    WheelState wheels;
+    wheels.velocity_radps = {command.wheels.left_radps, command.wheels.right_radps};
+    snapshot.wheels = {wheels, time_s_, SampleStatus::ok};
     JoystickState joystick;
     joystick.connected = true;
     joystick.axes[JoystickState::kTurnAxis] = turn_axis;

@@ -138,10 +138,12 @@ TEST_CASE("The sensor and place options reach the devices and the controller") {
   // A higher floor takes more of the lap's places for unknown ones, and recruits more place cells.
   CHECK(result_with("--place-recruitment-floor 0.9", "floor-high")["place_cells"].get<int>() >
         by_default_result["place_cells"].get<int>());
-  // The compass alone (the default) reads no odometry, so the encoders' scales change nothing...
-  CHECK(hash_with("--odometry-scale-sigma 0.1", "odometry-off-by-ten-percent") == by_default);
-  // ...until the heading estimate fuses them.
-  const std::string fused = hash_with("--heading-time-constant-s 1", "fused");
-  CHECK(fused != by_default);
-  CHECK(hash_with("--heading-time-constant-s 1 --odometry-scale-sigma 0", "fused-exact-odometry") != fused);
+  // The heading estimate (the default) reads the encoders, whose scales the seed draws...
+  CHECK(hash_with("--heading-time-constant-s 1", "fused") == by_default);
+  CHECK(hash_with("--odometry-scale-sigma 0", "exact-odometry") != by_default);
+  // ...and the compass alone reads none.
+  const std::string compass_alone = hash_with("--heading-time-constant-s 0", "compass-alone");
+  CHECK(compass_alone != by_default);
+  CHECK(hash_with("--heading-time-constant-s 0 --odometry-scale-sigma 0.1", "compass-alone-odometry-off") ==
+        compass_alone);
 }

@@ -266,7 +266,10 @@ TEST_CASE("images become a panorama, and a couple recruited while teaching keeps
   command = controller->step(rig.respond(command, 0, 0.0F));  // released
   for (std::size_t i = 0; i < network.place_cells.size(); ++i) {
     CHECK_FALSE(network.couples.pending(i));
-    CHECK_THAT(network.couples.orientation_rad(i), WithinAbs(rig.heading_rad(), 1e-5));
+    // The heading as the controller estimates it: the odometry's trapezoid misses half a step's turn when the
+    // rig's ideal motors start turning (0.02 rad), and the compass has pulled it back a little since.
+    CHECK(network.couples.orientation_rad(i) == controller->navigator().state().heading_rad);
+    CHECK_THAT(network.couples.orientation_rad(i), WithinAbs(rig.heading_rad(), 0.02));
   }
   // And one of them now leads the robot.
   command = controller->step(rig.respond(command, 0, 0.0F));

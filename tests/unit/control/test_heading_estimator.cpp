@@ -33,7 +33,7 @@ float error_rad(float estimate_rad, double truth_rad) {
 }  // namespace
 
 TEST_CASE("Heading estimator: with no time constant it is the compass's read") {
-  HeadingEstimator estimator;
+  HeadingEstimator estimator({.compass_time_constant_s = 0.0F});
   CHECK(estimator.update(0.0, 1.25F, turning_at(0.5F), kDrive) == 1.25F);
   CHECK(estimator.update(kPeriod_s, 3.5F, turning_at(0.5F), kDrive) == 3.5F);
   CHECK(estimator.update(2 * kPeriod_s, -0.5F, turning_at(0.5F), kDrive) == Approx(kTwoPi - 0.5F));

@@ -3,12 +3,14 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "host/config/model_description_text.hpp"
+#include "firmware/control/heading_estimator.hpp"
 #include "firmware/control/navigator.hpp"
 #include "tests/support/small_capacity.hpp"
 #include "tests/support/synthetic_network.hpp"
@@ -252,6 +254,24 @@ TEST_CASE("obstacle memory: ours keeps US on for obstacle_memory_s after the ech
   CHECK(us_over_time(0.0F) == std::vector<bool>{true, false, false, false, false});
 }
 
+TEST_CASE("heading estimate: ours smooths the compass with the odometry, while the paper's theta_cur is the compass's read") {
+  ControllerParameters ours;
+  ControllerParameters paper;
+  apply_model_description(ModelDescription::paper(), paper);
+  HeadingEstimator ours_estimator(ours.heading_estimator);
+  HeadingEstimator paper_estimator(paper.heading_estimator);
+  const DriveGeometry drive;
+  const WheelState standing{};
+  // A robot standing still, its compass reading 1 rad give or take 0.05 rad, read after read.
+  for (int step = 0; step < 40; ++step) {
+    const float read_rad = kHeading_rad + (step % 2 == 0 ? 0.05F : -0.05F);
+    const double time_s = 0.05 * step;
+    CHECK(paper_estimator.update(time_s, read_rad, standing, drive) == read_rad);
+    const float estimate_rad = ours_estimator.update(time_s, read_rad, standing, drive);
+    if (step > 0) CHECK(std::fabs(estimate_rad - kHeading_rad) < 0.05F);
+  }
+}
+
 TEST_CASE("the context-free winner is the couple that would win without the active context's inhibitions and ties") {
   // The context inhibits place 0's couple; a copy of place 0 recruited in it, heading elsewhere, wins instead.
   Rig rig(with_ours(), true, 0.0F, true);
@@ -306,6 +326,7 @@ TEST_CASE("the paper's model description sets every switch's paper value, and le
   apply_model_description(ModelDescription::leash(), leash_parameters);
   CHECK(leash_parameters.navigator.panorama_weight == defaults.navigator.panorama_weight);
   CHECK(leash_parameters.navigator.network.vigilance.rate == defaults.navigator.network.vigilance.rate);
+  CHECK(leash_parameters.heading_estimator.compass_time_constant_s == defaults.heading_estimator.compass_time_constant_s);
 
   ControllerParameters paper;
   apply_model_description(ModelDescription::paper(), paper);
@@ -329,4 +350,5 @@ TEST_CASE("the paper's model description sets every switch's paper value, and le
   CHECK(n.obstacle_memory_s == 0.0F);
   CHECK(n.network.contexts.place_tolerance == 0.0F);
   CHECK_FALSE(n.network.inhibition.gripper_contexts_ignore_obstacles);
+  CHECK(paper.heading_estimator.compass_time_constant_s == 0.0F);
 }

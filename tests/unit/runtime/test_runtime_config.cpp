@@ -67,7 +67,7 @@ TEST_CASE("Keys left out keep their documented defaults") {
   CHECK(load.config.controller.navigator.place_recruitment_floor == 0.4F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.5F);
   CHECK(load.config.controller.navigator.steering_blend == 0.0F);
-  CHECK(load.config.controller.heading_estimator.compass_time_constant_s == 0.0F);
+  CHECK(load.config.controller.heading_estimator.compass_time_constant_s == 1.0F);
   CHECK(load.config.controller.navigator.network.inhibition.gripper_contexts);
   CHECK(load.config.controller.navigator.network.inhibition.width_specific_couples);
   CHECK(load.config.controller.navigator.copy_known_places);
