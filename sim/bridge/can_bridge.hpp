@@ -27,6 +27,7 @@
 #include "sim/runner/sim_robot.hpp"
 #include "sim/teacher/circuit_task.hpp"
 #include "sim/teacher/heading_teacher.hpp"
+#include "sim/teacher/standing_still.hpp"
 #include "sim/teacher/pick_and_place_task.hpp"
 
 namespace leash::sim::bridge {
@@ -101,6 +102,7 @@ class CanBridge {
   hal::can::emulator::IoNodeDevice io_node_;
   hal::SharedFrameWriter* frames_;
   HeadingTeacher teacher_;
+  StandingStill standing_still_;
   CircuitTask circuit_;
   PickAndPlaceTask pick_and_place_;
   double clock_offset_s_;  ///< CLOCK_MONOTONIC time = sim time + this

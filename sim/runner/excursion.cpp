@@ -63,6 +63,7 @@ ExcursionReport run_excursion(const WorldDescription& world, const SimulationPar
 
   auto excursion = simulation_at(world, simulation, network, start);
   HeadingTeacher teacher(teacher_parameters);
+  StandingStill standing_still;
   const BlockDetour detour(world.blocks, task.detour);
   excursion->set_joystick(0.0F, button_for(gripper));
   excursion->hold_wheels(true);
@@ -79,7 +80,8 @@ ExcursionReport run_excursion(const WorldDescription& world, const SimulationPar
     }
     const float to_target_rad = wrap_to_two_pi(std::atan2(target->y_m - pose.y_m, target->x_m - pose.x_m));
     const float desired_rad = detour.heading_rad(pose, to_target_rad, target_name);
-    excursion->set_joystick(teacher.turn_axis(pose.heading_rad, desired_rad, excursion->time_s()),
+    excursion->set_joystick(teacher.turn_axis(pose.heading_rad, desired_rad, excursion->time_s(), true,
+                                              standing_still.update(pose, excursion->time_s())),
                             GripperAction::hold_current);
     excursion->step();
     const NavigatorState& state = excursion->controller().navigator().state();

@@ -14,6 +14,7 @@
 #include "sim/geometry/floor_point.hpp"
 #include "sim/runner/simulation.hpp"
 #include "sim/teacher/heading_teacher.hpp"
+#include "sim/teacher/standing_still.hpp"
 #include "sim/teacher/pick_and_place_task.hpp"
 
 namespace leash::sim {

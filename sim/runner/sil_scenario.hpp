@@ -18,6 +18,7 @@
 #include "sim/runner/step_trace.hpp"
 #include "sim/teacher/circuit_task.hpp"
 #include "sim/teacher/heading_teacher.hpp"
+#include "sim/teacher/standing_still.hpp"
 #include "sim/teacher/pick_and_place_task.hpp"
 #include "sim/world/splitmix64.hpp"
 
@@ -115,6 +116,7 @@ class SilScenario {
   SilScenarioParameters parameters_;
   Simulation simulation_;
   HeadingTeacher teacher_;
+  StandingStill standing_still_;
   CircuitTask circuit_;
   PickAndPlaceTask pick_and_place_;
   SplitMix64 presence_draws_;  ///< the occasional blocks' rounds, from the run's seed

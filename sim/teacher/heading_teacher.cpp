@@ -47,7 +47,8 @@ float HeadingTeacher::deflected_axis(float error_rad) {
   return std::clamp(axis + static_cast<float>(tremor_.uniform(-half_width, half_width)), -1.0F, 1.0F);
 }
 
-float HeadingTeacher::turn_axis(float heading_rad, float desired_rad, double time_s, bool may_start) {
+float HeadingTeacher::turn_axis(float heading_rad, float desired_rad, double time_s, bool may_start,
+                                bool standing_still) {
   const float error_rad = wrap_to_pi(desired_rad - heading_rad);
   const float magnitude_rad = error_rad < 0.0F ? -error_rad : error_rad;
   const float dt_s = static_cast<float>(time_s - previous_time_s_);
@@ -69,7 +70,9 @@ float HeadingTeacher::turn_axis(float heading_rad, float desired_rad, double tim
       return 0.0F;
     }
   } else {
-    if (!may_start || magnitude_rad <= correct_above_rad_ || improving) {
+    const float threshold_rad =
+        standing_still ? std::min(correct_above_rad_, parameters_.standing_still_correct_above_rad) : correct_above_rad_;
+    if (!may_start || magnitude_rad <= threshold_rad || improving) {
       wrong_ = false;
       return 0.0F;
     }

@@ -5,7 +5,8 @@
 // teacher, it does not count the time the robot spends already turning toward the right heading, and a robot
 // making a U-turn on its own is not heading wrong whichever way it turns. Scripted, it is the same at every
 // correction; varied (TeacherVariability), each correction has its own threshold and reaction time and the hand on
-// the joystick is not quite steady, as a human's.
+// the joystick is not quite steady, as a human's. A robot standing still (StandingStill) is corrected beyond a
+// smaller error: it will not put itself right, and a human would not wait for it to.
 
 #include <cstdint>
 #include <optional>
@@ -43,6 +44,8 @@ struct HeadingTeacherParameters {
   float deflection = 0.8F;           ///< joystick turn axis while correcting, in (0, 1]
   float min_progress_radps = 0.3F;   ///< an error shrinking at least this fast is the robot correcting itself
   float u_turn_above_rad = 2.5F;     ///< beyond this error (about 145 degrees) turning either way is progress
+  /// A robot standing still is corrected beyond this error (about 11 degrees) rather than the threshold.
+  float standing_still_correct_above_rad = 0.2F;
   /// None (the default): scripted, correct_above_rad and reaction_time_s every time, bit for bit as before it
   /// existed. Set: those two are drawn per correction instead, and the deflection trembles.
   std::optional<TeacherVariability> variability;
@@ -53,8 +56,10 @@ class HeadingTeacher {
   explicit HeadingTeacher(const HeadingTeacherParameters& parameters = {});
 
   /// The joystick turn axis for this step: 0 when not correcting. With `may_start` false no correction starts, but
-  /// one under way goes on until the robot is aligned with `desired_rad`.
-  float turn_axis(float heading_rad, float desired_rad, double time_s, bool may_start = true);
+  /// one under way goes on until the robot is aligned with `desired_rad`. `standing_still`: the robot has not moved
+  /// for a while (StandingStill), and a correction starts beyond standing_still_correct_above_rad.
+  float turn_axis(float heading_rad, float desired_rad, double time_s, bool may_start = true,
+                  bool standing_still = false);
 
   std::uint32_t corrections() const { return corrections_; }
   bool correcting() const { return correcting_; }

@@ -1,4 +1,4 @@
-// The simulated teacher and its tasks, without physics: poses are set by hand.
+// The simulated teacher and its tasks, without physics: poses are set by hand. And how it sees a robot stand still.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include "sim/teacher/heading_teacher.hpp"
 #include "sim/teacher/pick_and_place_task.hpp"
 #include "sim/teacher/route_follower.hpp"
+#include "sim/teacher/standing_still.hpp"
 
 using namespace leash;
 using namespace leash::sim;
@@ -264,4 +265,31 @@ TEST_CASE("a teacher told not to start a correction starts none, but finishes th
   CHECK(teacher.turn_axis(0.5F, 1.5F, 1.10, false) == parameters.deflection);  // and goes on, held back or not
   CHECK(teacher.turn_axis(1.45F, 1.5F, 1.20, false) == 0.0F);  // until aligned
   CHECK(teacher.corrections() == 1);
+}
+
+TEST_CASE("a robot standing still is corrected beyond 0.2 rad, one moving only beyond the threshold") {
+  HeadingTeacherParameters parameters;  // 0.6 rad for 1 s; standing still, 0.2 rad
+  HeadingTeacher moving(parameters);
+  HeadingTeacher standing(parameters);
+  for (int step = 0; step <= 40; ++step) {
+    const double time_s = 0.05 * step;
+    CHECK(moving.turn_axis(0.0F, 0.4F, time_s) == 0.0F);
+    const float axis = standing.turn_axis(0.0F, 0.4F, time_s, true, true);
+    CHECK(axis == (time_s >= 1.0 ? parameters.deflection : 0.0F));  // after the reaction time
+  }
+  CHECK(moving.corrections() == 0);
+  CHECK(standing.corrections() == 1);
+  // Within 0.2 rad even a robot standing still is left alone.
+  HeadingTeacher close_enough(parameters);
+  for (int step = 0; step <= 40; ++step) CHECK(close_enough.turn_axis(0.0F, 0.15F, 0.05 * step, true, true) == 0.0F);
+}
+
+TEST_CASE("standing still: within 3 cm for 3 s, and moving on starts the count again") {
+  StandingStill still;
+  CHECK_FALSE(still.update({1.0F, 1.0F, 0.0F}, 0.0));
+  CHECK_FALSE(still.update({1.02F, 1.0F, 2.0F}, 2.9));  // turning in place is standing still too
+  CHECK(still.update({1.02F, 1.01F, 2.0F}, 3.0));
+  CHECK_FALSE(still.update({1.1F, 1.0F, 2.0F}, 3.1));  // 10 cm away: moved
+  CHECK_FALSE(still.update({1.1F, 1.0F, 2.0F}, 6.0));
+  CHECK(still.update({1.1F, 1.0F, 2.0F}, 6.2));
 }
