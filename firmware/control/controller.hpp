@@ -1,8 +1,8 @@
 #pragma once
 // The controller: one step() per control period, a sensor snapshot in, actuator commands out.
 //
-//   safety check -> gripper buttons -> heading estimate -> pan sweep + vision (a panorama about once per sweep) -> navigator
-//   (place cells, couples, action evaluation, teaching) -> wheel speeds
+//   safety check -> gripper buttons -> heading estimate -> pan sweep + vision (a panorama about once per sweep)
+//   -> navigator (place cells, couples, action evaluation, teaching) -> wheel speeds
 //
 // Construct it once (it holds about 4 MB with DefaultCapacity: allocate it at start-up, not on a stack);
 // after that step() allocates nothing and reads nothing but its argument.
