@@ -14,7 +14,8 @@ What a recording holds and how each part of the run data is rebuilt from it:
 - contexts: one per rt/leash/context_recruited event, at the pose of its step, attached to the event's raw winner;
   `inhibits` is the last active_context_inhibits seen while it was active (its inhibitions change only then);
   `changed_winner_steps` counts the reproduction steps where it was active without an interaction and the winner
-  was not the raw winner, as the simulator counts them.
+  was not the raw winner. The simulator counts fewer: only the steps where the winner is not the one that would
+  win without the context, and points another way (sim/runner/sil_scenario.cpp); the telemetry carries neither.
 - corrections: one per rt/leash/correction_phase start, at the pose of its step. A recording knows no rounds:
   their `round` is 0.
 - world: from the world file the simulator ran (its room size and blocks, docs/world-format.md).

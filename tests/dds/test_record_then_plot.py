@@ -120,8 +120,11 @@ class RecordThenPlot(unittest.TestCase):
         self.assertGreater(len(expected), 0)
         self.assertEqual([(c["index"], c["place_cell"], c["inhibits"]) for c in got],
                          [(c["index"], c["place_cell"], c["inhibits"]) for c in expected])
-        self.assertEqual([c["changed_winner_steps"] > 0 for c in got],
-                         [c["changed_winner_steps"] > 0 for c in expected])
+        # The recording's count is the looser one (host/plots/recording.py): every context the simulator says
+        # changed the winner, the recording says so too.
+        for want, have in zip(expected, got):
+            if want["changed_winner_steps"] > 0:
+                self.assertGreater(have["changed_winner_steps"], 0)
         for want, have in zip(expected, got):
             self.assertLess(math.hypot(want["x_m"] - have["x_m"], want["y_m"] - have["y_m"]), POSITION_TOLERANCE_M)
 

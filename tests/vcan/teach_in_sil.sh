@@ -1,9 +1,10 @@
 #!/bin/sh
 # Host side of runtime_sil_memory (runtime_round.sh): leash_sil teaches the CAN bridge's circuit (the default world,
-# radius 0.6 m, seed 1: the bridge's) until three laps in a row need no correction, reproduces it, and saves the
+# radius 0.6 m, seed 1: the bridge's) until five laps in a row need no correction, reproduces it, and saves the
 # memory for the guest; then it drives one lap from that memory in a fresh run, from the start pose at standstill as
-# the robot (and the bridge) starts. Three clean laps, not two: with two, seed 1 still needed 2 corrections in its
-# 5 reproduction laps. Writes, in OUT:
+# the robot (and the bridge) starts. Five clean laps: with three (or four), seed 1 taught in 8 laps then needed 9
+# corrections in its 10 reproduction laps; with five it is taught in 23 and reproduces 10 without one (2026-12-24,
+# heading estimate on). Writes, in OUT:
 #   sil-circuit.leash   the memory, in the runtime's format
 #   sil-circuit.txt     what the guest compares with: place_cells=N, reproduction_rounds=R,
 #                       reproduction_corrections=C (the laps right after teaching), fresh_lap_corrections=F (the
@@ -17,7 +18,7 @@ out=$3
 mkdir -p "$out"
 rm -f "$out/sil-circuit.leash" "$out/sil-circuit.txt"
 rc=0
-timeout 300 "$sil" --scenario circuit --world "$world" --radius-m 0.6 --seed 1 --clean-rounds 3 --reproduce 10 \
+timeout 300 "$sil" --scenario circuit --world "$world" --radius-m 0.6 --seed 1 --clean-rounds 5 --reproduce 10 \
   --save-memory "$out/sil-circuit.leash" --out "$out/sil-circuit" > "$out/sil-circuit.log" 2>&1 || rc=$?
 cat "$out/sil-circuit.log"
 [ "$rc" = 0 ] || { echo "teach_in_sil: leash_sil exit code $rc: the circuit was not learned"; exit 1; }
