@@ -20,7 +20,7 @@ struct ModelSwitch {
   void (*restore_paper)(ControllerParameters&);  ///< sets the paper's value
 };
 
-inline constexpr std::array<ModelSwitch, 20> kModelSwitches{{
+inline constexpr std::array<ModelSwitch, 21> kModelSwitches{{
     {"gripper_contexts", "Eq. 9 alone: only the specific contexts inhibit (no w^G)",
      [](ControllerParameters& p) { p.navigator.network.inhibition.gripper_contexts = false; }},
     {"width_specific_couples", "a new couple is free at every gripper width",
@@ -61,6 +61,8 @@ inline constexpr std::array<ModelSwitch, 20> kModelSwitches{{
      [](ControllerParameters& p) { p.navigator.network.inhibition.gripper_contexts_ignore_obstacles = false; }},
     {"heading_estimate", "theta_cur is the compass's read",
      [](ControllerParameters& p) { p.heading_estimator.compass_time_constant_s = 0.0F; }},
+    {"steering_by_nearby_couples", "the winning couple's orientation is the one to follow",
+     [](ControllerParameters& p) { p.navigator.steering_blend = 0.0F; }},
 }};
 
 /// Which switches are on (ours).

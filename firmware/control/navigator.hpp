@@ -43,10 +43,14 @@ struct NavigatorParameters {
   float place_recruitment_floor = 0.4F;
   /// Steering from the couples near the winner (Couples::steering_orientation): the margin of PC^I below the
   /// winner's within which couples add their orientation to where the robot steers; 0: the winner's alone, as the
-  /// paper. The wrong-action detection judges the winner's orientation either way. Off by default until the
-  /// results page is made with it: it helps the circuit and costs the default world's pick-and-place corrections
-  /// (docs/experiment-log.md, 2026-12-24, has the numbers).
-  float steering_blend = 0.0F;
+  /// paper (the model switch steering_by_nearby_couples). The wrong-action detection judges the winner's
+  /// orientation either way. Couples recruited on either side of a route lean back toward it; steering by the
+  /// winner alone swings the robot from one side's lean to the other's, steering by their mean follows the route
+  /// (docs/model.md, steering).
+  float steering_blend = 0.25F;
+  /// Only couples whose orientation is within this of the winner's join the mean: near orientations merge, far
+  /// ones (another leg of the task, the alternative a specific context left free) do not pull the robot.
+  float steering_window_rad = 1.0F;
   /// The weight of a new panorama in PC^R: PC^R <- w * recognition + (1 - w) * PC^R, once per panorama (1: the
   /// last panorama alone). A place cell's recognition varies from one sweep to the next at the same spot (image
   /// noise, a few degrees of heading), so near the border of two places the raw winner flipped for one panorama, a
@@ -205,7 +209,8 @@ class Navigator {
       state_.motion.turn_radps = teacher.turn_radps;
     } else if (state_.competition.winner != kNone) {
       const float steering_rad = network_.couples.steering_orientation(biased_, network_.place_cells.size(),
-                                                                       state_.competition, parameters_.steering_blend);
+                                                                       state_.competition, parameters_.steering_blend,
+                                                                       parameters_.steering_window_rad);
       state_.motion.turn_radps = heading_turn_rate(steering_rad, heading_rad, parameters_.heading);
     } else {
       state_.motion.turn_radps = 0.0F;

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "firmware/common/angles.hpp"
 #include "firmware/common/capacity.hpp"
 #include "firmware/common/neural.hpp"
 
@@ -81,15 +82,16 @@ class Couples {
   }
 
   /// The orientation the robot steers toward. margin 0: the winner's, theta_d (Sec. II). Above 0: the circular mean
-  /// of the orientations of the couples whose PC^I is within `margin` of the winner's, each weighted by how far
-  /// above PC^I_{i_M} - margin it is, so the winner weighs most and a couple at the margin nothing. Place fields
-  /// are broad and the winner among neighbouring place cells follows the robot late and flips with the view's
-  /// noise; the mean hands the robot from one couple to the next gradually (docs/experiment-log.md, 2026-12-24).
-  /// Inhibited couples are out of it as they are out of the competition. Where the couples in the margin nearly
-  /// cancel (their mean vector under a tenth of their total weight: they point every which way), the winner's,
-  /// rather than a direction none of them points to.
+  /// of the orientations of the couples whose PC^I is within `margin` of the winner's and whose orientation is within
+  /// `window_rad` of the winner's, each weighted by how far above PC^I_{i_M} - margin it is, so the winner weighs most
+  /// and a couple at the margin nothing. Place fields are broad and the winner among neighbouring place cells follows
+  /// the robot late and flips with the view's noise; the mean hands the robot from one couple to the next gradually
+  /// (docs/experiment-log.md, 2026-12-24). The window makes it a readout that merges near orientations and selects
+  /// among far ones: a couple pointing another way (another leg of the task, the alternative a context spared) is
+  /// not averaged in. Inhibited couples are out of it as they are out of the competition. Where the couples in the
+  /// mean nearly cancel (their mean vector under a tenth of their total weight), the winner's.
   float steering_orientation(const Layer& biased, std::size_t cell_count, const Competition& competition,
-                             float margin) const {
+                             float margin, float window_rad) const {
     if (competition.winner == kNone || margin <= 0.0F) return competition.desired_orientation_rad;
     const float floor = competition.winner_activity - margin;
     float x = 0.0F;
@@ -97,6 +99,7 @@ class Couples {
     float total = 0.0F;
     for (std::size_t i = 0; i < cell_count; ++i) {
       if (biased[i] <= floor) continue;
+      if (std::fabs(wrap_to_pi(orientation_rad_[i] - competition.desired_orientation_rad)) > window_rad) continue;
       const float weight = biased[i] - floor;
       x += weight * std::cos(orientation_rad_[i]);
       y += weight * std::sin(orientation_rad_[i]);

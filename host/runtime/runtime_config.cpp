@@ -180,7 +180,7 @@ void read_control(const Field& field, ControlConfig& out) {
 void read_controller(const Field& field, ControllerParameters& out) {
   const Mapping controller(field, {"cruise_speed_mps", "turn_gain_radps", "max_turn_rate_radps", "slow_down_range_m",
                                    "stop_range_m", "obstacle_range_m", "place_recruitment_floor", "panorama_weight", "steering_blend",
-                                   "heading_time_constant_s", "model", "joystick_dead_zone",
+                                   "steering_window_rad", "heading_time_constant_s", "model", "joystick_dead_zone",
                                    "joystick_turn_rate_radps",
                                    "wheel_radius_m", "track_width_m", "max_wheel_speed_radps"});
   HeadingControlParameters& heading = out.navigator.heading;
@@ -197,6 +197,7 @@ void read_controller(const Field& field, ControllerParameters& out) {
   optional_within(controller, "place_recruitment_floor", 0.0F, 1.0F, out.navigator.place_recruitment_floor);
   optional_within(controller, "panorama_weight", 0.05F, 1.0F, out.navigator.panorama_weight);
   optional_within(controller, "steering_blend", 0.0F, 1.0F, out.navigator.steering_blend);
+  optional_within(controller, "steering_window_rad", 0.0F, kPi, out.navigator.steering_window_rad);
   optional_within(controller, "heading_time_constant_s", 0.0F, 10.0F, out.heading_estimator.compass_time_constant_s);
   optional_within(controller, "joystick_dead_zone", 0.0F, 0.9F, out.teaching.dead_zone);
   optional_within(controller, "joystick_turn_rate_radps", 0.0F, 10.0F, out.teaching.max_turn_rate_radps);

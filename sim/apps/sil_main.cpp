@@ -57,6 +57,7 @@ struct Options {
   float circuit_radius_m = 1.2F;
   float cruise_speed_mps = leash::HeadingControlParameters{}.cruise_speed_mps;
   float steering_blend = leash::NavigatorParameters{}.steering_blend;
+  float steering_window_rad = leash::NavigatorParameters{}.steering_window_rad;
   float place_recruitment_floor = leash::NavigatorParameters{}.place_recruitment_floor;
   float compass_noise_rad = leash::sim::SimCompassParameters{}.noise_sigma_rad;
   float odometry_scale_sigma = leash::sim::SimWheelMotorsParameters{}.odometry_scale_sigma;
@@ -137,6 +138,10 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--steering-blend", options.steering_blend,
                  "steer by the couples within this much PC^I of the winner, as the runtime's controller.steering_blend")
       ->check(CLI::Range(0.0F, 1.0F));
+  app.add_option("--steering-window-rad", options.steering_window_rad,
+                 "with --steering-blend, only the couples whose orientation is within this of the winner's, as the "
+                 "runtime's controller.steering_window_rad")
+      ->check(CLI::Range(0.0F, 3.1415927F));
   app.add_option("--place-recruitment-floor", options.place_recruitment_floor,
                  "during a correction, recruit a place cell when none is this active, as the runtime's "
                  "controller.place_recruitment_floor")
@@ -226,6 +231,7 @@ bool set_up(const Options& options, Experiment& experiment) {
   leash::apply_model_description(experiment.model, experiment.simulation.controller);
   experiment.simulation.controller.navigator.heading.cruise_speed_mps = options.cruise_speed_mps;
   experiment.simulation.controller.navigator.steering_blend = options.steering_blend;
+  experiment.simulation.controller.navigator.steering_window_rad = options.steering_window_rad;
   experiment.simulation.controller.navigator.place_recruitment_floor = options.place_recruitment_floor;
   SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};

@@ -40,9 +40,13 @@ struct LapResult {
 /// The navigator for the synthetic landmark world. Its landmarks are recognised exactly, so its place cells answer
 /// higher than the camera's (raw winner median 0.69 over ten open-gripper laps, against 0.49 on the Bullet routes)
 /// and a place is unknown below a higher level: floor 0.7 (0.6 and 0.8 fail the scripted tests; docs/model.md).
+/// It steers by the winner alone, as the paper: these scenarios exist to exercise the action evaluation and the
+/// contexts, and steered by the couples near the winner the synthetic circuit is followed with too few wrong
+/// actions to exercise them (no context in six laps).
 inline NavigatorParameters scripted_navigator_parameters() {
   NavigatorParameters parameters;
   parameters.place_recruitment_floor = 0.7F;
+  parameters.steering_blend = 0.0F;
   return parameters;
 }
 

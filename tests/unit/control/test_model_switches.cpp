@@ -272,6 +272,39 @@ TEST_CASE("heading estimate: ours smooths the compass with the odometry, while t
   }
 }
 
+TEST_CASE("steering by nearby couples: ours turns toward the mean of the near orientations, the paper toward the winner's") {
+  // Place 0 with three couples on it (the cell and two copies, so all three tie in PC^I): kHeading_rad, 0.4 rad to
+  // its left, and the opposite way. The robot heads kHeading_rad.
+  auto turn_rate = [](const NavigatorParameters& parameters) {
+    auto navigator = std::make_unique<TestNavigator>(parameters);
+    auto network = std::make_unique<Network<SmallCapacity>>(parameters.network);
+    int index = kNone;
+    REQUIRE(network->place_cells.recruit(view_of_place(0), network->landmarks, index) == PlaceRecruitment::recruited);
+    network->couples.add(0, kHeading_rad, kNone, false);
+    for (const float orientation_rad : {kHeading_rad + 0.4F, kHeading_rad + kPi}) {
+      REQUIRE(network->place_cells.recruit_copy(0, index) == PlaceRecruitment::recruited);
+      network->couples.add(static_cast<std::size_t>(index), orientation_rad, kNone, false);
+    }
+    navigator->load_network(*network);
+    NavigatorInput input;
+    input.heading_rad = kHeading_rad;
+    input.range_m = 5.0F;
+    const Panorama<SmallCapacity> at_place = view_of_place(0);
+    navigator->step(input, &at_place);
+    REQUIRE(navigator->state().competition.winner == 0);
+    return navigator->state().motion.turn_radps;
+  };
+  const NavigatorParameters ours = with_ours();
+  REQUIRE(ours.steering_blend > 0.0F);
+  REQUIRE(ours.steering_window_rad < kPi - 0.4F);
+  // The opposite couple is outside the window: the mean is that of the two near ones, 0.2 rad to the left.
+  CHECK(turn_rate(ours) == Approx(heading_turn_rate(kHeading_rad + 0.2F, kHeading_rad, ours.heading)));
+
+  ControllerParameters paper;
+  apply_model_description(ModelDescription::paper(), paper);
+  CHECK(turn_rate(paper.navigator) == 0.0F);
+}
+
 TEST_CASE("the context-free winner is the couple that would win without the active context's inhibitions and ties") {
   // The context inhibits place 0's couple; a copy of place 0 recruited in it, heading elsewhere, wins instead.
   Rig rig(with_ours(), true, 0.0F, true);
@@ -351,4 +384,5 @@ TEST_CASE("the paper's model description sets every switch's paper value, and le
   CHECK(n.network.contexts.place_tolerance == 0.0F);
   CHECK_FALSE(n.network.inhibition.gripper_contexts_ignore_obstacles);
   CHECK(paper.heading_estimator.compass_time_constant_s == 0.0F);
+  CHECK(n.steering_blend == 0.0F);
 }

@@ -66,7 +66,8 @@ TEST_CASE("Keys left out keep their documented defaults") {
   CHECK(load.config.memory.autosave_period_s == 60.0);
   CHECK(load.config.controller.navigator.place_recruitment_floor == 0.4F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.5F);
-  CHECK(load.config.controller.navigator.steering_blend == 0.0F);
+  CHECK(load.config.controller.navigator.steering_blend == 0.25F);
+  CHECK(load.config.controller.navigator.steering_window_rad == 1.0F);
   CHECK(load.config.controller.heading_estimator.compass_time_constant_s == 1.0F);
   CHECK(load.config.controller.navigator.network.inhibition.gripper_contexts);
   CHECK(load.config.controller.navigator.network.inhibition.width_specific_couples);
@@ -80,7 +81,8 @@ TEST_CASE("Tuned controller parameters reach the controller's parameter structs"
   joystick_dead_zone: 0.2
   track_width_m: 0.3
   panorama_weight: 0.7
-  steering_blend: 0.25
+  steering_blend: 0.1
+  steering_window_rad: 1.2
   heading_time_constant_s: 1.5
   model: leash-gripper_contexts-width_specific_couples
 control:
@@ -98,7 +100,8 @@ telemetry:
   CHECK(load.config.controller.teaching.dead_zone == 0.2F);
   CHECK(load.config.controller.drive.track_width_m == 0.3F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.7F);
-  CHECK(load.config.controller.navigator.steering_blend == 0.25F);
+  CHECK(load.config.controller.navigator.steering_blend == 0.1F);
+  CHECK(load.config.controller.navigator.steering_window_rad == 1.2F);
   CHECK(load.config.controller.heading_estimator.compass_time_constant_s == 1.5F);
   CHECK_FALSE(load.config.controller.navigator.network.inhibition.gripper_contexts);
   CHECK_FALSE(load.config.controller.navigator.network.inhibition.width_specific_couples);
