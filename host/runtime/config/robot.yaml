@@ -47,6 +47,8 @@ controller:
   obstacle_range_m: 0.5
   place_recruitment_floor: 0.4
   panorama_weight: 0.5    # PC^R <- w * the new panorama's recognition + (1 - w) * PC^R
+  steering_blend: 0.25    # steer by the couples within this much PC^I of the winner (0: the winner alone)
+  steering_window_rad: 1.0  # ...whose orientation is within this of the winner's
   model: leash  # ours; paper: Sec. II as written; +switch / -switch to change one (docs/model.md)
   joystick_dead_zone: 0.15
   joystick_turn_rate_radps: 1.0
