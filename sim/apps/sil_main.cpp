@@ -136,7 +136,8 @@ void add_options(CLI::App& app, Options& options) {
                  "the robot's forward speed with nothing ahead, as the runtime's controller.cruise_speed_mps")
       ->check(CLI::Range(0.02F, 0.5F));
   app.add_option("--steering-blend", options.steering_blend,
-                 "steer by the couples within this much PC^I of the winner, as the runtime's controller.steering_blend")
+                 "steer by the couples within this much PC^I of the winner (0: the winner alone, as --model paper or "
+                 "-steering_by_nearby_couples), as the runtime's controller.steering_blend")
       ->check(CLI::Range(0.0F, 1.0F));
   app.add_option("--steering-window-rad", options.steering_window_rad,
                  "with --steering-blend, only the couples whose orientation is within this of the winner's, as the "
@@ -226,12 +227,13 @@ bool set_up(const Options& options, Experiment& experiment) {
   experiment.simulation.devices.compass.noise_sigma_rad = options.compass_noise_rad;
   experiment.simulation.devices.wheels.odometry_scale_sigma = options.odometry_scale_sigma;
   experiment.simulation.controller.heading_estimator.compass_time_constant_s = options.heading_time_constant_s;
+  experiment.simulation.controller.navigator.steering_blend = options.steering_blend;
+  experiment.simulation.controller.navigator.steering_window_rad = options.steering_window_rad;
+  // After the options a switch implements, so that a switch turned off sets the paper's value over theirs.
   std::string model_error;
   experiment.model = *leash::parse_model_description(options.model, model_error);
   leash::apply_model_description(experiment.model, experiment.simulation.controller);
   experiment.simulation.controller.navigator.heading.cruise_speed_mps = options.cruise_speed_mps;
-  experiment.simulation.controller.navigator.steering_blend = options.steering_blend;
-  experiment.simulation.controller.navigator.steering_window_rad = options.steering_window_rad;
   experiment.simulation.controller.navigator.place_recruitment_floor = options.place_recruitment_floor;
   SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
