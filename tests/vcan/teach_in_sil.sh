@@ -25,7 +25,8 @@ timeout 300 "$sil" --scenario circuit --world "$world" --radius-m 0.6 --seed 1 -
 cat "$out/sil-circuit.log"
 [ "$rc" = 0 ] || { echo "teach_in_sil: leash_sil exit code $rc: the circuit was not learned"; exit 1; }
 # One lap from the memory per seed (one teaching round, so exit 1: not taught in one round; the lap is what counts).
-for seed in 1 2 3 4 5 6 7 8; do
+seeds="1 2 3 4 5 6 7 8"
+for seed in $seeds; do
   rc=0
   timeout 300 "$sil" --scenario circuit --world "$world" --radius-m 0.6 --seed "$seed" --max-rounds 1 --reproduce 0 \
     --load-memory "$out/sil-circuit.leash" --out "$out/sil-fresh-lap-$seed" > "$out/sil-fresh-lap-$seed.log" 2>&1 ||
@@ -37,11 +38,12 @@ for seed in 1 2 3 4 5 6 7 8; do
   }
 done
 cat "$out/sil-fresh-lap-1.log"
-/usr/bin/python3 - "$out" > "$out/sil-circuit.txt" << 'PY'
+# shellcheck disable=SC2086  # one argument per seed
+/usr/bin/python3 - "$out" $seeds > "$out/sil-circuit.txt" << 'PY'
 import json, sys
 out = sys.argv[1]
 taught = json.load(open(f"{out}/sil-circuit/result.json"))
-laps = [json.load(open(f"{out}/sil-fresh-lap-{seed}/result.json"))["rounds"][0]["corrections"] for seed in range(1, 9)]
+laps = [json.load(open(f"{out}/sil-fresh-lap-{seed}/result.json"))["rounds"][0]["corrections"] for seed in sys.argv[2:]]
 print(f"place_cells={taught['place_cells']}")
 print(f"reproduction_rounds={taught['reproduction']['rounds']}")
 print(f"reproduction_corrections={taught['reproduction']['corrections']}")
