@@ -4,7 +4,7 @@
     host/tools/results.py [--jobs 2] [--suites default,worlds,circuit,varied,excursions,detour,paper,switches]
                           [--seeds 60] [--first-seed 1] [--worlds 20] [--first-world 1] [--seeds-per-world 5]
                           [--excursions 10] [--switch-seeds 10] [--out out/results] [--page docs/results.md]
-                          [--readme README.md]
+                          [--readme README.md] [--reuse]
 
 The suites (each run: taught for at most --max-rounds rounds, then --reproduce rounds reproduced):
 
@@ -27,7 +27,9 @@ A run is learned when leash_sil says so (exit status 0: taught, then every repro
 correction). The page holds the targets and, per suite, the numbers they are judged on; its header says the
 command, the date, the commit and the machine. With --readme the block between the README's
 `<!-- results:begin -->` and `<!-- results:end -->` is rewritten with the one-line summary of each suite, so the
-README never carries a number the page does not. Every run's result.json stays under OUT/SUITE/. Only the standard
+README never carries a number the page does not. Every run's result.json stays under OUT/SUITE/, with a stamp of
+what made it; --reuse reads a run again when its stamp matches (the same leash_sil, arguments and world file),
+so that the model page made after the results page into the same OUT does not run their shared suites twice. Only the standard
 library: it runs anywhere python3 does.
 """
 
@@ -146,13 +148,16 @@ def plan(arguments: argparse.Namespace, worlds: list[Path], switches: list[str])
     return planned
 
 
-def run_all(leash_sil: Path, suites: list[Suite], jobs: int) -> None:
-    """Every run of every suite through one pool, so the cores stay busy across suites; results keep their order."""
+def run_all(leash_sil: Path, suites: list[Suite], jobs: int, reuse: bool) -> None:
+    """Every run of every suite through one pool, so the cores stay busy across suites; results keep their order.
+    With `reuse`, a run that OUT already holds, made by the same program with the same arguments and world, is read
+    again rather than made again (sil_seeds.run_stamp)."""
     runs = [run for suite in suites for run in suite.runs]
     done = [0]
 
     def one(run: Run) -> dict:
-        result = run_seed(leash_sil, run.scenario, run.seed, run.folder, ["--world", str(run.world), *run.options])
+        result = run_seed(leash_sil, run.scenario, run.seed, run.folder, ["--world", str(run.world), *run.options],
+                          reuse)
         done[0] += 1
         print(f"results: {done[0]}/{len(runs)} {run.suite} {run.world.stem} seed {run.seed}: "
               f"{'learned' if result['learned'] else 'not learned'}", flush=True)
@@ -510,6 +515,9 @@ def main() -> int:
     parser.add_argument("--out", type=Path, default=Path("out/results"))
     parser.add_argument("--page", type=Path, default=Path("docs/results.md"))
     parser.add_argument("--readme", type=Path, default=None, help="rewrite this README's results block")
+    parser.add_argument("--reuse", action="store_true",
+                        help="read the runs OUT already holds from the same leash_sil, arguments and world files "
+                             "instead of making them again (the two pages share the default world and the circuit)")
     arguments = parser.parse_args()
     arguments.suites = [name.strip() for name in arguments.suites.split(",") if name.strip()]
     unknown = sorted(set(arguments.suites) - set(SUITES))
@@ -533,7 +541,7 @@ def main() -> int:
                               arguments.out / "world-files") if "worlds" in arguments.suites else [])
     switches = model_switches(arguments.leash_sil) if "switches" in arguments.suites else []
     suites = plan(arguments, worlds, switches)
-    run_all(arguments.leash_sil, suites, arguments.jobs)
+    run_all(arguments.leash_sil, suites, arguments.jobs, arguments.reuse)
     summaries = [summarise(suite) for suite in suites]
     minutes = (datetime.datetime.now(datetime.timezone.utc) - started).total_seconds() / 60.0
     command = " ".join(["host/tools/results.py", *map(shlex.quote, sys.argv[1:])])

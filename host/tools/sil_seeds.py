@@ -15,6 +15,8 @@ runs anywhere python3 does.
 """
 
 import argparse
+import functools
+import hashlib
 import json
 import math
 import statistics
@@ -25,20 +27,54 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 
-def run_seed(leash_sil: Path, scenario: str, seed: int, out: Path, extra: list[str]) -> dict:
-    """The seed's result.json, with `learned` added from leash_sil's exit status."""
+STAMP_FILE = "run-stamp.json"
+
+
+@functools.lru_cache(maxsize=None)
+def file_digest(path: Path) -> str:
+    """The file's SHA-256, or "unreadable" (leash_sil will say why when it runs)."""
+    try:
+        return hashlib.sha256(path.read_bytes()).hexdigest()
+    except OSError:
+        return "unreadable"
+
+
+def run_stamp(leash_sil: Path, arguments: list[str]) -> dict:
+    """What makes two runs the same run: the program's bytes, its arguments, and the bytes of the world it reads
+    (the SIL is deterministic given these)."""
+    stamp = {"leash_sil_sha256": file_digest(leash_sil.resolve()), "arguments": arguments}
+    if "--world" in arguments[:-1]:
+        stamp["world_sha256"] = file_digest(Path(arguments[arguments.index("--world") + 1]).resolve())
+    return stamp
+
+
+def run_seed(leash_sil: Path, scenario: str, seed: int, out: Path, extra: list[str], reuse: bool = False) -> dict:
+    """The seed's result.json, with `learned` added from leash_sil's exit status. With `reuse`, a run already in the
+    seed's folder with the same stamp (run_stamp) is read instead of made again."""
     folder = out / f"seed-{seed}"
-    command = [str(leash_sil), "--scenario", scenario, "--seed", str(seed), "--out", str(folder), *extra]
-    completed = subprocess.run(command, capture_output=True, text=True, check=False)
-    if completed.returncode == 2:
-        sys.exit(f"sil_seeds: leash_sil refused seed {seed}: {completed.stderr.strip()}")
+    arguments = ["--scenario", scenario, "--seed", str(seed), "--out", str(folder), *extra]
+    stamp = run_stamp(leash_sil, arguments)
+    returncode = None
+    if reuse:
+        try:
+            kept = json.loads((folder / STAMP_FILE).read_text(encoding="utf-8"))
+            if kept.get("run") == stamp:
+                returncode = kept["returncode"]
+        except (OSError, json.JSONDecodeError, KeyError):
+            returncode = None
+    if returncode is None:
+        (folder / STAMP_FILE).unlink(missing_ok=True)
+        completed = subprocess.run([str(leash_sil), *arguments], capture_output=True, text=True, check=False)
+        if completed.returncode == 2:
+            sys.exit(f"sil_seeds: leash_sil refused seed {seed}: {completed.stderr.strip()}")
+        returncode = completed.returncode
     try:
         with open(folder / "result.json", encoding="utf-8") as file:
             result = json.load(file)
     except (OSError, json.JSONDecodeError) as error:
-        sys.exit(f"sil_seeds: seed {seed} left no readable result (leash_sil exit status {completed.returncode}): "
-                 f"{error}")
-    result["learned"] = completed.returncode == 0
+        sys.exit(f"sil_seeds: seed {seed} left no readable result (leash_sil exit status {returncode}): {error}")
+    (folder / STAMP_FILE).write_text(json.dumps({"run": stamp, "returncode": returncode}), encoding="utf-8")
+    result["learned"] = returncode == 0
     return result
 
 

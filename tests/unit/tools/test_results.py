@@ -136,6 +136,31 @@ class ResultsTest(unittest.TestCase):
                       "3 / 4 |", page)
         self.assertIn("| runs taught and then reproduced with zero corrections >= 95 % | 2 of 2 (100 %) | met |", page)
 
+    def test_reuse_reads_again_only_the_runs_made_by_the_same_program_and_arguments(self):
+        calls = self.folder / "calls.txt"
+        self.assertEqual(self.run_tool("--suites", "default,circuit", "--seeds", "2").returncode, 0)
+        self.assertEqual(len(calls.read_text().splitlines()), 4)
+        first_page = self.page.read_text()
+        # The model page's suites after the results page's: default and circuit are read again, paper is run.
+        completed = self.run_tool("--suites", "default,circuit,paper", "--seeds", "2", "--reuse")
+        self.assertEqual(completed.returncode, 0, completed.stderr)
+        made = calls.read_text().splitlines()[4:]
+        self.assertEqual(len(made), 2)
+        self.assertTrue(all("--model paper" in call for call in made))
+        self.assertIn(first_page.split("## Pick-and-place, default world")[1].split("##")[0], self.page.read_text())
+        # Other arguments (here --reproduce) or another program: made again.
+        self.assertEqual(self.run_tool("--suites", "default", "--seeds", "2", "--reuse", "--reproduce",
+                                       "10").returncode, 0)
+        self.assertEqual(len(calls.read_text().splitlines()), 8)
+        with open(self.folder / "leash_sil", "a") as program:
+            program.write("# another build\n")
+        self.assertEqual(self.run_tool("--suites", "default", "--seeds", "2", "--reuse", "--reproduce",
+                                       "10").returncode, 0)
+        self.assertEqual(len(calls.read_text().splitlines()), 10)
+        # Without --reuse every run is made again.
+        self.assertEqual(self.run_tool("--suites", "default", "--seeds", "2", "--reproduce", "10").returncode, 0)
+        self.assertEqual(len(calls.read_text().splitlines()), 12)
+
     def test_the_paper_and_its_switches_are_compared_on_the_same_seeds(self):
         completed = self.run_tool("--suites", "default,paper,switches", "--seeds", "4", "--switch-seeds", "2",
                                   "--readme", str(self.readme))
