@@ -79,7 +79,7 @@ void SilScenario::step() {
   if (observer_ != nullptr) observer_->on_step(simulation_);
   if (trace_ != nullptr) {
     trace_->write(simulation_.pose(), {rounds_, right_heading_rad, axis}, simulation_.command(),
-                  simulation_.controller().navigator().state());
+                  simulation_.controller().navigator().state(), simulation_.collisions());
   }
 }
 

@@ -7,11 +7,11 @@ StepTrace::StepTrace(std::ostream& out) : out_(out) {
           "raw_winner,raw_activity,winner,winner_activity,desired_orientation_rad,context_best,"
           "context_best_activity,context_recognised,context_active,context_recruited,inhibited_in_active,"
           "wrong_winner,new_correction,vigilance,recruit_couple,recruited_place_cell,competing_context,"
-          "context_free_winner\n";
+          "context_free_winner,forward_mps,turn_radps,collisions\n";
 }
 
 void StepTrace::write(const Pose2D& pose, const TraceTeacher& teacher, const ControllerCommand& command,
-                      const NavigatorState& state) {
+                      const NavigatorState& state, std::uint32_t collisions) {
   const EvaluationResult& evaluation = state.evaluation;
   const ContextUpdate& context = evaluation.context;
   out_ << state.time_s << ',' << teacher.round << ',' << to_string(command.safety_stop) << ',' << pose.x_m << ',' << pose.y_m << ',' << pose.heading_rad << ','
@@ -22,7 +22,8 @@ void StepTrace::write(const Pose2D& pose, const TraceTeacher& teacher, const Con
        << ',' << context.recognised << ',' << context.active << ',' << context.recruited << ','
        << state.inhibited_in_active << ',' << evaluation.wrong_winner << ',' << evaluation.new_correction << ','
        << evaluation.vigilance << ',' << evaluation.recruit_couple << ',' << state.recruited_place_cell << ','
-       << state.competing_context << ',' << state.context_free_winner << '\n';
+       << state.competing_context << ',' << state.context_free_winner << ',' << state.motion.forward_mps << ','
+       << state.motion.turn_radps << ',' << collisions << '\n';
 }
 
 }  // namespace leash::sim
