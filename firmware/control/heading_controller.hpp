@@ -16,6 +16,16 @@ struct HeadingControlParameters {
   /// leaves it within the teacher's tolerance, and a turn between couples is a smooth arc. Slower and faster clips
   /// measured worse (docs/experiment-log.md, the eighth round: 0.4 to 1.0 rad/s).
   float max_turn_rate_radps = 0.6F;
+  /// Past a quarter turn of error, gain * sin falls as the error grows, below the clip beyond 2.73 rad at the
+  /// defaults, and is 0 at pi: an unstable equilibrium. A robot whose way on lies straight behind it (after the drop
+  /// at B the way back to P is the way it came) turns there at 0.2 rad/s or less, or not at all, and a teacher takes
+  /// it for a robot that will not turn. On, a robot facing more than a quarter turn away turns on the spot, and
+  /// where the sin law would slow below the clip it turns at the clip, on the side of the error, or on the side of
+  /// a turn already going at the clip, so that a desired orientation wobbling about pi does not flip the turn.
+  /// Off (the default): the sin law all the way round, driving on. On, the generated rooms took half the
+  /// reproduction corrections and three times the collisions, at block corners (docs/experiment-log.md,
+  /// 2026-12-25), so it is not the default.
+  bool full_rate_turn_around = false;
   float cruise_speed_mps = 0.15F;     ///< forward speed with nothing ahead
   float slow_down_range_m = 0.60F;    ///< below this range the forward speed falls linearly...
   float stop_range_m = 0.20F;         ///< ...to zero at this range
@@ -33,10 +43,23 @@ inline float obstacle_limited_speed(float range_m, const HeadingControlParameter
   return parameters.cruise_speed_mps * std::clamp(fraction, 0.0F, 1.0F);
 }
 
-/// Turn rate toward theta_d.
-inline float heading_turn_rate(float desired_rad, float heading_rad, const HeadingControlParameters& parameters) {
+/// True when the robot faces more than a quarter turn away from theta_d: it turns on the spot
+/// (HeadingControlParameters::full_rate_turn_around).
+inline bool turning_around(float desired_rad, float heading_rad, const HeadingControlParameters& parameters) {
+  return parameters.full_rate_turn_around && std::fabs(wrap_to_pi(desired_rad - heading_rad)) > kPi / 2.0F;
+}
+
+/// Turn rate toward theta_d. `previous_turn_radps`, the turn rate of the step before, keeps the side of a
+/// turn-around under way (HeadingControlParameters::full_rate_turn_around).
+inline float heading_turn_rate(float desired_rad, float heading_rad, const HeadingControlParameters& parameters,
+                               float previous_turn_radps = 0.0F) {
+  const float clip_radps = parameters.max_turn_rate_radps;
   const float omega = parameters.turn_gain_radps * std::sin(desired_rad - heading_rad);
-  return std::clamp(omega, -parameters.max_turn_rate_radps, parameters.max_turn_rate_radps);
+  if (!turning_around(desired_rad, heading_rad, parameters) || std::fabs(omega) >= clip_radps) {
+    return std::clamp(omega, -clip_radps, clip_radps);
+  }
+  const bool under_way = std::fabs(previous_turn_radps) >= clip_radps;
+  return std::copysign(clip_radps, under_way ? previous_turn_radps : wrap_to_pi(desired_rad - heading_rad));
 }
 
 }  // namespace leash

@@ -211,7 +211,9 @@ class Navigator {
       const float steering_rad = network_.couples.steering_orientation(biased_, network_.place_cells.size(),
                                                                        state_.competition, parameters_.steering_blend,
                                                                        parameters_.steering_window_rad);
-      state_.motion.turn_radps = heading_turn_rate(steering_rad, heading_rad, parameters_.heading);
+      state_.motion.turn_radps = heading_turn_rate(steering_rad, heading_rad, parameters_.heading,
+                                                     state_.motion.turn_radps);
+      if (turning_around(steering_rad, heading_rad, parameters_.heading)) state_.motion.forward_mps = 0.0F;
     } else {
       state_.motion.turn_radps = 0.0F;
     }

@@ -178,7 +178,8 @@ void read_control(const Field& field, ControlConfig& out) {
 }
 
 void read_controller(const Field& field, ControllerParameters& out) {
-  const Mapping controller(field, {"cruise_speed_mps", "turn_gain_radps", "max_turn_rate_radps", "slow_down_range_m",
+  const Mapping controller(field, {"cruise_speed_mps", "turn_gain_radps", "max_turn_rate_radps", "full_rate_turn_around",
+                                   "slow_down_range_m",
                                    "stop_range_m", "obstacle_range_m", "place_recruitment_floor", "panorama_weight", "steering_blend",
                                    "steering_window_rad", "heading_time_constant_s", "model", "joystick_dead_zone",
                                    "joystick_turn_rate_radps",
@@ -187,6 +188,7 @@ void read_controller(const Field& field, ControllerParameters& out) {
   optional_within(controller, "cruise_speed_mps", 0.0F, 2.0F, heading.cruise_speed_mps);
   optional_within(controller, "turn_gain_radps", 0.0F, 20.0F, heading.turn_gain_radps);
   optional_within(controller, "max_turn_rate_radps", 0.0F, 10.0F, heading.max_turn_rate_radps);
+  optional_bool(controller, "full_rate_turn_around", heading.full_rate_turn_around);
   optional_within(controller, "slow_down_range_m", 0.0F, 5.0F, heading.slow_down_range_m);
   optional_within(controller, "stop_range_m", 0.0F, 5.0F, heading.stop_range_m);
   if (heading.stop_range_m > heading.slow_down_range_m) {

@@ -56,6 +56,7 @@ struct Options {
   std::uint64_t seed = 1;
   float circuit_radius_m = 1.2F;
   float cruise_speed_mps = leash::HeadingControlParameters{}.cruise_speed_mps;
+  bool full_rate_turn_around = leash::HeadingControlParameters{}.full_rate_turn_around;
   float steering_blend = leash::NavigatorParameters{}.steering_blend;
   float steering_window_rad = leash::NavigatorParameters{}.steering_window_rad;
   float place_recruitment_floor = leash::NavigatorParameters{}.place_recruitment_floor;
@@ -135,6 +136,9 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--cruise-speed-mps", options.cruise_speed_mps,
                  "the robot's forward speed with nothing ahead, as the runtime's controller.cruise_speed_mps")
       ->check(CLI::Range(0.02F, 0.5F));
+  app.add_option("--full-rate-turn-around", options.full_rate_turn_around,
+                 "facing more than a quarter turn away, turn on the spot, at the clip where the sin law slows (default "
+                 "false), as the runtime's controller.full_rate_turn_around");
   app.add_option("--steering-blend", options.steering_blend,
                  "steer by the couples within this much PC^I of the winner (0: the winner alone, as --model paper or "
                  "-steering_by_nearby_couples), as the runtime's controller.steering_blend")
@@ -234,6 +238,7 @@ bool set_up(const Options& options, Experiment& experiment) {
   experiment.model = *leash::parse_model_description(options.model, model_error);
   leash::apply_model_description(experiment.model, experiment.simulation.controller);
   experiment.simulation.controller.navigator.heading.cruise_speed_mps = options.cruise_speed_mps;
+  experiment.simulation.controller.navigator.heading.full_rate_turn_around = options.full_rate_turn_around;
   experiment.simulation.controller.navigator.place_recruitment_floor = options.place_recruitment_floor;
   SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};

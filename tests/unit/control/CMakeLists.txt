@@ -1,5 +1,6 @@
 leash_add_test(test_control LABEL unit
   SOURCES test_controller.cpp test_heading_estimator.cpp test_model_switches.cpp test_navigator_load.cpp
+          test_navigator_turn_around.cpp
   LIBRARIES leash_firmware leash_model_text)
 
 # Its own binary: it interposes the allocator, and compiles Eigen with run-time malloc checks armed

@@ -40,6 +40,39 @@ TEST_CASE("heading control: omega = K sin(theta_d - theta), clipped, and speed f
   CHECK(obstacle_limited_speed(0.1F, parameters) == 0.0F);
 }
 
+TEST_CASE("heading control: past the clip's far end a turn-around goes at the clip, keeping its side") {
+  HeadingControlParameters parameters;  // gain 1.5, clip 0.6: the sin law falls below the clip beyond 2.73 rad
+  REQUIRE_FALSE(parameters.full_rate_turn_around);
+  parameters.full_rate_turn_around = true;
+  const float beyond_rad = kPi - 0.2F;  // 1.5 sin(pi - 0.2) = 0.298 rad/s, half the clip
+  SECTION("more than a quarter turn away is turning around") {
+    CHECK(turning_around(beyond_rad, 0.0F, parameters));
+    CHECK(turning_around(1.6F, 0.0F, parameters));
+    CHECK_FALSE(turning_around(1.5F, 0.0F, parameters));
+    CHECK_FALSE(turning_around(0.1F, kTwoPi - 0.1F, parameters));
+  }
+  SECTION("from a standstill or a slow turn, on the error's side") {
+    CHECK_THAT(heading_turn_rate(beyond_rad, 0.0F, parameters), WithinAbs(0.6, 1e-6));
+    CHECK_THAT(heading_turn_rate(-beyond_rad, 0.0F, parameters), WithinAbs(-0.6, 1e-6));
+    CHECK_THAT(heading_turn_rate(-beyond_rad, 0.0F, parameters, 0.05F), WithinAbs(-0.6, 1e-6));
+    CHECK(heading_turn_rate(kPi, 0.0F, parameters) != 0.0F);
+  }
+  SECTION("a turn already at the clip keeps its side, though the error has wrapped to the other") {
+    CHECK_THAT(heading_turn_rate(beyond_rad, 0.0F, parameters, -0.6F), WithinAbs(-0.6, 1e-6));
+    CHECK_THAT(heading_turn_rate(-beyond_rad, 0.0F, parameters, 0.6F), WithinAbs(0.6, 1e-6));
+  }
+  SECTION("within the clip's range the sin law is unchanged, whichever way the robot turned before") {
+    CHECK_THAT(heading_turn_rate(2.0F, 0.0F, parameters, -0.6F), WithinAbs(0.6, 1e-6));
+    CHECK_THAT(heading_turn_rate(0.3F, 0.0F, parameters, -0.6F), WithinAbs(1.5 * std::sin(0.3), 1e-6));
+  }
+  SECTION("off: the sin law all the way round, 0 at pi") {
+    parameters.full_rate_turn_around = false;
+    CHECK_FALSE(turning_around(beyond_rad, 0.0F, parameters));
+    CHECK_THAT(heading_turn_rate(beyond_rad, 0.0F, parameters, -0.6F), WithinAbs(1.5 * std::sin(0.2), 1e-5));
+    CHECK_THAT(heading_turn_rate(kPi, 0.0F, parameters), WithinAbs(0.0, 1e-5));
+  }
+}
+
 TEST_CASE("drive kinematics: body motion to wheel speeds, scaled together at the wheel limit") {
   const DriveGeometry geometry;  // r = 0.035 m, track 0.2 m, max 12 rad/s
   const WheelCommand straight = wheel_command({0.14F, 0.0F}, geometry);
