@@ -58,10 +58,10 @@ def run_seed(leash_sil: Path, scenario: str, seed: int, out: Path, extra: list[s
     if reuse:
         try:
             kept = json.loads((folder / STAMP_FILE).read_text(encoding="utf-8"))
-            if kept.get("run") == stamp:
-                returncode = kept["returncode"]
-        except (OSError, json.JSONDecodeError, KeyError):
-            returncode = None
+        except (OSError, json.JSONDecodeError):
+            kept = None
+        if isinstance(kept, dict) and kept.get("run") == stamp and isinstance(kept.get("returncode"), int):
+            returncode = kept["returncode"]
     if returncode is None:
         (folder / STAMP_FILE).unlink(missing_ok=True)
         completed = subprocess.run([str(leash_sil), *arguments], capture_output=True, text=True, check=False)

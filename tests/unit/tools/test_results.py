@@ -157,9 +157,16 @@ class ResultsTest(unittest.TestCase):
         self.assertEqual(self.run_tool("--suites", "default", "--seeds", "2", "--reuse", "--reproduce",
                                        "10").returncode, 0)
         self.assertEqual(len(calls.read_text().splitlines()), 10)
+        # A stamp that is not one (truncated, or another JSON value) makes the run again, with no crash.
+        for text in ('{"run": ', '[1, 2]'):
+            for stamp in (self.folder / "out" / "default").glob("seed-*/run-stamp.json"):
+                stamp.write_text(text)
+            completed = self.run_tool("--suites", "default", "--seeds", "2", "--reuse", "--reproduce", "10")
+            self.assertEqual(completed.returncode, 0, completed.stderr)
+        self.assertEqual(len(calls.read_text().splitlines()), 14)
         # Without --reuse every run is made again.
         self.assertEqual(self.run_tool("--suites", "default", "--seeds", "2", "--reproduce", "10").returncode, 0)
-        self.assertEqual(len(calls.read_text().splitlines()), 12)
+        self.assertEqual(len(calls.read_text().splitlines()), 16)
 
     def test_the_paper_and_its_switches_are_compared_on_the_same_seeds(self):
         completed = self.run_tool("--suites", "default,paper,switches", "--seeds", "4", "--switch-seeds", "2",
