@@ -22,10 +22,10 @@ struct HeadingControlParameters {
   /// it for a robot that will not turn. On, a robot facing more than a quarter turn away turns on the spot, and
   /// where the sin law would slow below the clip it turns at the clip, on the side of the error, or on the side of
   /// a turn already going at the clip, so that a desired orientation wobbling about pi does not flip the turn.
-  /// Off (the default): the sin law all the way round, driving on. On, the reproduction corrections halved on
-  /// four sets of runs, and the collisions at block corners tripled on one set of rooms and fell on another
-  /// (docs/experiment-log.md, 2026-12-25); it is not yet the default.
-  bool full_rate_turn_around = false;
+  /// Off: the sin law all the way round, driving on. On (the default), the reproduction corrections halved on
+  /// four sets of runs; the collisions at block corners tripled on one set of rooms and fell on the others
+  /// (docs/experiment-log.md, 2026-12-25 and 2026-12-26).
+  bool full_rate_turn_around = true;
   float cruise_speed_mps = 0.15F;     ///< forward speed with nothing ahead
   float slow_down_range_m = 0.60F;    ///< below this range the forward speed falls linearly...
   float stop_range_m = 0.20F;         ///< ...to zero at this range

@@ -138,7 +138,7 @@ void add_options(CLI::App& app, Options& options) {
       ->check(CLI::Range(0.02F, 0.5F));
   app.add_option("--full-rate-turn-around", options.full_rate_turn_around,
                  "facing more than a quarter turn away, turn on the spot, at the clip where the sin law slows (default "
-                 "false), as the runtime's controller.full_rate_turn_around");
+                 "true), as the runtime's controller.full_rate_turn_around");
   app.add_option("--steering-blend", options.steering_blend,
                  "steer by the couples within this much PC^I of the winner (0: the winner alone, as --model paper or "
                  "-steering_by_nearby_couples), as the runtime's controller.steering_blend")

@@ -42,7 +42,7 @@ controller:
   cruise_speed_mps: 0.15
   turn_gain_radps: 1.5
   max_turn_rate_radps: 0.6
-  full_rate_turn_around: false  # true: beyond a quarter turn of error turn on the spot, at the clip near pi
+  full_rate_turn_around: true  # true: beyond a quarter turn of error turn on the spot, at the clip near pi
   slow_down_range_m: 0.6
   stop_range_m: 0.2
   obstacle_range_m: 0.5

@@ -42,8 +42,7 @@ TEST_CASE("heading control: omega = K sin(theta_d - theta), clipped, and speed f
 
 TEST_CASE("heading control: past the clip's far end a turn-around goes at the clip, keeping its side") {
   HeadingControlParameters parameters;  // gain 1.5, clip 0.6: the sin law falls below the clip beyond 2.73 rad
-  REQUIRE_FALSE(parameters.full_rate_turn_around);
-  parameters.full_rate_turn_around = true;
+  REQUIRE(parameters.full_rate_turn_around);
   const float beyond_rad = kPi - 0.2F;  // 1.5 sin(pi - 0.2) = 0.298 rad/s, half the clip
   SECTION("more than a quarter turn away is turning around") {
     CHECK(turning_around(beyond_rad, 0.0F, parameters));

@@ -1,4 +1,4 @@
-// The navigator's turn-around (HeadingControlParameters::full_rate_turn_around, off by default): on, a robot whose
+// The navigator's turn-around (HeadingControlParameters::full_rate_turn_around, on by default): on, a robot whose
 // winning couple points more than a quarter turn away turns on the spot, at the clip even where the sin law would
 // nearly stop, and keeps driving when the couple is ahead.
 #include <catch2/catch.hpp>
@@ -44,14 +44,9 @@ struct Walk {
 
 }  // namespace
 
-NavigatorParameters turning_around_on() {
-  NavigatorParameters parameters;
-  parameters.heading.full_rate_turn_around = true;
-  return parameters;
-}
-
 TEST_CASE("a couple nearly behind: the robot turns on the spot at the clip, on the error's side") {
-  const NavigatorParameters parameters = turning_around_on();
+  const NavigatorParameters parameters;
+  REQUIRE(parameters.heading.full_rate_turn_around);
   const HeadingControlParameters& heading = parameters.heading;
   for (const float side : {1.0F, -1.0F}) {
     const Walk walk(kHeading_rad + side * (kPi - 0.1F), parameters);
@@ -62,14 +57,15 @@ TEST_CASE("a couple nearly behind: the robot turns on the spot at the clip, on t
 }
 
 TEST_CASE("a couple ahead: the robot drives on at cruise speed, turning by the sin law") {
-  const NavigatorParameters parameters = turning_around_on();
+  const NavigatorParameters parameters;
   const Walk walk(kHeading_rad + 0.2F, parameters);
   CHECK(walk.first.forward_mps == Approx(parameters.heading.cruise_speed_mps));
   CHECK(walk.first.turn_radps == Approx(parameters.heading.turn_gain_radps * std::sin(0.2F)));
 }
 
-TEST_CASE("turn-around off, the default: the sin law's slow turn, driving on") {
-  const NavigatorParameters parameters;
+TEST_CASE("turn-around off: the sin law's slow turn, driving on") {
+  NavigatorParameters parameters;
+  parameters.heading.full_rate_turn_around = false;
   const Walk walk(kHeading_rad + kPi - 0.1F, parameters);
   CHECK(walk.first.forward_mps == Approx(parameters.heading.cruise_speed_mps));
   CHECK(walk.first.turn_radps == Approx(parameters.heading.turn_gain_radps * std::sin(0.1F)).epsilon(1e-3));

@@ -68,7 +68,7 @@ TEST_CASE("Keys left out keep their documented defaults") {
   CHECK(load.config.controller.navigator.panorama_weight == 0.5F);
   CHECK(load.config.controller.navigator.steering_blend == 0.25F);
   CHECK(load.config.controller.navigator.steering_window_rad == 1.0F);
-  CHECK_FALSE(load.config.controller.navigator.heading.full_rate_turn_around);
+  CHECK(load.config.controller.navigator.heading.full_rate_turn_around);
   CHECK(load.config.controller.heading_estimator.compass_time_constant_s == 1.0F);
   CHECK(load.config.controller.navigator.network.inhibition.gripper_contexts);
   CHECK(load.config.controller.navigator.network.inhibition.width_specific_couples);
@@ -79,7 +79,7 @@ TEST_CASE("Keys left out keep their documented defaults") {
 TEST_CASE("Tuned controller parameters reach the controller's parameter structs") {
   const ConfigLoad load = parse_config(std::string(kMinimal) + R"(controller:
   cruise_speed_mps: 0.1
-  full_rate_turn_around: true
+  full_rate_turn_around: false
   joystick_dead_zone: 0.2
   track_width_m: 0.3
   panorama_weight: 0.7
@@ -99,7 +99,7 @@ telemetry:
   INFO(load.error);
   REQUIRE(load.ok());
   CHECK(load.config.controller.navigator.heading.cruise_speed_mps == 0.1F);
-  CHECK(load.config.controller.navigator.heading.full_rate_turn_around);
+  CHECK_FALSE(load.config.controller.navigator.heading.full_rate_turn_around);
   CHECK(load.config.controller.teaching.dead_zone == 0.2F);
   CHECK(load.config.controller.drive.track_width_m == 0.3F);
   CHECK(load.config.controller.navigator.panorama_weight == 0.7F);
