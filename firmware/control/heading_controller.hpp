@@ -24,7 +24,7 @@ struct HeadingControlParameters {
   /// a turn already going at the clip, so that a desired orientation wobbling about pi does not flip the turn.
   /// Off: the sin law all the way round, driving on. On (the default), the reproduction corrections halved on
   /// four sets of runs; the collisions at block corners tripled on one set of rooms and fell on the others
-  /// (docs/experiment-log.md, 2026-12-25 and 2026-12-26).
+  /// (docs/experiment-log.md, the two entries of 2026-12-25).
   bool full_rate_turn_around = true;
   float cruise_speed_mps = 0.15F;     ///< forward speed with nothing ahead
   float slow_down_range_m = 0.60F;    ///< below this range the forward speed falls linearly...
