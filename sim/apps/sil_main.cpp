@@ -53,6 +53,7 @@ struct Options {
   std::string model = "leash";
   bool list_model_switches = false;
   std::string teacher = "scripted";
+  float teacher_block_overshoot_rad = PickAndPlaceParameters{}.into_block_overshoot_rad;
   std::uint64_t seed = 1;
   float circuit_radius_m = 1.2F;
   float cruise_speed_mps = leash::HeadingControlParameters{}.cruise_speed_mps;
@@ -175,6 +176,10 @@ void add_options(CLI::App& app, Options& options) {
                  "scripted (the same threshold and reaction time every correction) or varied (drawn per correction, "
                  "as a human's; docs/sil.md)")
       ->check(CLI::IsMember({"scripted", "varied"}));
+  app.add_option("--teacher-block-overshoot-rad", options.teacher_block_overshoot_rad,
+                 "pick-and-place: a correction that keeps the robot off a block goes this far past the way round "
+                 "(default 0.35; 0: to the way round only; docs/sil.md)")
+      ->check(CLI::Range(0.0F, 1.0F));
   app.add_option("--out", options.out, "folder for result.json and run-data.json");
   app.add_option("--max-rounds", options.max_rounds, "give up teaching after this many rounds")->check(CLI::PositiveNumber);
   app.add_option("--clean-rounds", options.clean_rounds, "rounds without correction, per object size, that end the teaching")
@@ -242,6 +247,7 @@ bool set_up(const Options& options, Experiment& experiment) {
   experiment.simulation.controller.navigator.place_recruitment_floor = options.place_recruitment_floor;
   SilScenarioParameters& parameters = experiment.parameters;
   if (options.teacher == "varied") parameters.teacher.variability = TeacherVariability{.seed = options.seed};
+  parameters.pick_and_place.into_block_overshoot_rad = options.teacher_block_overshoot_rad;
   parameters.kind = options.scenario == "circuit" ? ScenarioKind::circuit : ScenarioKind::pick_and_place;
   parameters.circuit.radius_m = options.circuit_radius_m;
   parameters.excursions.per_gripper_state = options.excursions;

@@ -137,8 +137,9 @@ void CanBridge::teach() {
     rounds_.push_back({object, teacher_.corrections() - corrections_at_round_start_, robot_.time_s()});
     corrections_at_round_start_ = teacher_.corrections();
   }
+  const bool standing = standing_still_.update(pose, robot_.time_s());
   const float axis = teacher_.turn_axis(pose.heading_rad, guidance.desired_heading_rad, robot_.time_s(), true,
-                                        standing_still_.update(pose, robot_.time_s()));
+                                        standing || guidance.into_block, guidance.overshoot_rad);
   if (guidance.press != GripperAction::hold_current) {
     held_press_ = guidance.press;
     press_released_s_ = robot_.time_s() + parameters_.button_hold_s;

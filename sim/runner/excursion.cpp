@@ -80,8 +80,11 @@ ExcursionReport run_excursion(const WorldDescription& world, const SimulationPar
     }
     const float to_target_rad = wrap_to_two_pi(std::atan2(target->y_m - pose.y_m, target->x_m - pose.x_m));
     const float desired_rad = detour.heading_rad(pose, to_target_rad, target_name);
+    const bool standing = standing_still.update(pose, excursion->time_s());
+    const bool into_block = detour.runs_into_block(pose, target_name);
     excursion->set_joystick(teacher.turn_axis(pose.heading_rad, desired_rad, excursion->time_s(), true,
-                                              standing_still.update(pose, excursion->time_s())),
+                                              standing || into_block,
+                                              into_block ? task.into_block_overshoot_rad : 0.0F),
                             GripperAction::hold_current);
     excursion->step();
     const NavigatorState& state = excursion->controller().navigator().state();

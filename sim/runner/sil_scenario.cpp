@@ -71,7 +71,8 @@ void SilScenario::step() {
   const float right_heading_rad = nearest_right_heading_rad(heading_rad, guidance);
   const bool standing_still = standing_still_.update(simulation_.pose(), simulation_.time_s());
   const float axis = teacher_.turn_axis(heading_rad, right_heading_rad, simulation_.time_s(), guidance.may_correct,
-                                        standing_still);
+                                        standing_still || guidance.into_block,
+                                        guidance.overshoot_rad);
   if (teacher_.corrections() != corrections_before) record_correction();
   simulation_.set_joystick(axis, guidance.press);
   simulation_.step();

@@ -41,6 +41,27 @@ bool BlockDetour::near(const Obstacle& obstacle, const Pose2D& pose, float dista
          parameters_.occasional_sensed_range_m;
 }
 
+bool BlockDetour::runs_into_block(const Pose2D& pose, const std::string& goal_block) const {
+  constexpr float kStep_m = 0.02F;
+  const float cos_heading = std::cos(pose.heading_rad);
+  const float sin_heading = std::sin(pose.heading_rad);
+  for (const Obstacle& obstacle : obstacles_) {
+    if (obstacle.name == goal_block || !obstacle.present) continue;
+    const float distance_m = std::hypot(obstacle.centre.x_m - pose.x_m, obstacle.centre.y_m - pose.y_m);
+    if (distance_m > obstacle.radius_m + parameters_.contact_look_ahead_m || !near(obstacle, pose, distance_m)) {
+      continue;
+    }
+    for (float along_m = 0.0F; along_m <= parameters_.contact_look_ahead_m; along_m += kStep_m) {
+      const FloorPoint centre{pose.x_m + along_m * cos_heading, pose.y_m + along_m * sin_heading};
+      if (distance_to_footprint_m(centre, obstacle.centre, obstacle.half_x_m, obstacle.half_y_m, obstacle.yaw_rad) <
+          parameters_.contact_m) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 float BlockDetour::heading_rad(const Pose2D& pose, float desired_rad, const std::string& goal_block) const {
   const Obstacle* nearest = nullptr;
   float nearest_m = INFINITY;

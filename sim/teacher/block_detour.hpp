@@ -28,6 +28,12 @@ struct BlockDetourParameters {
   float occasional_sensed_range_m = 0.45F;
   /// Where the sonar sits: this far ahead of the robot's centre, on its front (RobotBody::body_radius_m).
   float sonar_ahead_m = 0.12F;
+  /// The robot's body radius (RobotBody::body_radius_m) and a margin: a path whose centre passes a footprint nearer
+  /// than this runs the body into it.
+  float contact_m = 0.14F;
+  /// How far along its heading the teacher looks for a block the robot would run into: about 3 s of driving at
+  /// the cruise speed, time for a reaction and a turn.
+  float contact_look_ahead_m = 0.45F;
 };
 
 class BlockDetour {
@@ -37,6 +43,10 @@ class BlockDetour {
   /// `desired_rad`, or the heading that passes around the nearest block in the way; `goal_block` is never
   /// avoided. Compass frame, [0, 2 pi).
   float heading_rad(const Pose2D& pose, float desired_rad, const std::string& goal_block) const;
+  /// The robot, driving straight on, would run into a block within contact_look_ahead_m (`goal_block` is never
+  /// counted; an occasional block only once it is near, as for heading_rad): the sonar, which sees only ahead,
+  /// misses a corner the side of the body will meet.
+  bool runs_into_block(const Pose2D& pose, const std::string& goal_block) const;
   /// Block `index` (of the blocks given at construction) stands in the room, or not; every block stands at first.
   void set_present(std::size_t index, bool present) { obstacles_[index].present = present; }
 

@@ -16,6 +16,11 @@ struct Guidance {
   std::optional<float> goal_heading_rad;
   /// False: the teacher starts no correction now (one under way goes on to the desired heading).
   bool may_correct = true;
+  /// The robot, driving on, would run into a block: the teacher corrects a smaller error than its threshold...
+  bool into_block = false;
+  /// ...and carries such a correction this far past the right heading, away from the block, so that it turns the
+  /// robot beyond what the wrong-action detection (Eq. 3's t_E) can see.
+  float overshoot_rad = 0.0F;
   GripperAction press = GripperAction::hold_current;  ///< hold_current: press nothing
   bool round_completed = false;
 };

@@ -1,6 +1,7 @@
 #include "sim/teacher/heading_teacher.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "firmware/common/angles.hpp"
 
@@ -48,7 +49,7 @@ float HeadingTeacher::deflected_axis(float error_rad) {
 }
 
 float HeadingTeacher::turn_axis(float heading_rad, float desired_rad, double time_s, bool may_start,
-                                bool standing_still) {
+                                bool close_watch, float overshoot_rad) {
   const float error_rad = wrap_to_pi(desired_rad - heading_rad);
   const float magnitude_rad = error_rad < 0.0F ? -error_rad : error_rad;
   const float dt_s = static_cast<float>(time_s - previous_time_s_);
@@ -63,15 +64,18 @@ float HeadingTeacher::turn_axis(float heading_rad, float desired_rad, double tim
   previous_heading_rad_ = heading_rad;
   previous_time_s_ = time_s;
   if (correcting_) {
-    if (magnitude_rad < parameters_.release_below_rad) {
+    const float aim_error_rad = wrap_to_pi(desired_rad + overshoot_rad_ - heading_rad);
+    if (std::fabs(aim_error_rad) < parameters_.release_below_rad) {
       correcting_ = false;
       wrong_ = false;
+      overshoot_rad_ = 0.0F;
       draw_next_correction();
       return 0.0F;
     }
+    return deflected_axis(aim_error_rad);
   } else {
     const float threshold_rad =
-        standing_still ? std::min(correct_above_rad_, parameters_.standing_still_correct_above_rad) : correct_above_rad_;
+        close_watch ? std::min(correct_above_rad_, parameters_.close_watch_correct_above_rad) : correct_above_rad_;
     if (!may_start || magnitude_rad <= threshold_rad || improving) {
       wrong_ = false;
       return 0.0F;
@@ -82,6 +86,7 @@ float HeadingTeacher::turn_axis(float heading_rad, float desired_rad, double tim
     }
     if (time_s - wrong_since_s_ < reaction_time_s_) return 0.0F;
     correcting_ = true;
+    overshoot_rad_ = error_rad > 0.0F ? overshoot_rad : -overshoot_rad;
     ++corrections_;
   }
   return deflected_axis(error_rad);

@@ -6,7 +6,8 @@
 // making a U-turn on its own is not heading wrong whichever way it turns. Scripted, it is the same at every
 // correction; varied (TeacherVariability), each correction has its own threshold and reaction time and the hand on
 // the joystick is not quite steady, as a human's. A robot standing still (StandingStill) is corrected beyond a
-// smaller error: it will not put itself right, and a human would not wait for it to.
+// smaller error: it will not put itself right, and a human would not wait for it to. So is a robot about to run
+// into a block the sonar does not see (Guidance::into_block): a human would not let it.
 
 #include <cstdint>
 #include <optional>
@@ -44,8 +45,9 @@ struct HeadingTeacherParameters {
   float deflection = 0.8F;           ///< joystick turn axis while correcting, in (0, 1]
   float min_progress_radps = 0.3F;   ///< an error shrinking at least this fast is the robot correcting itself
   float u_turn_above_rad = 2.5F;     ///< beyond this error (about 145 degrees) turning either way is progress
-  /// A robot standing still is corrected beyond this error (about 11 degrees) rather than the threshold.
-  float standing_still_correct_above_rad = 0.2F;
+  /// A robot the teacher watches closely (standing still, or about to run into a block) is corrected beyond this
+  /// error (about 11 degrees) rather than the threshold.
+  float close_watch_correct_above_rad = 0.2F;
   /// None (the default): scripted, correct_above_rad and reaction_time_s every time, bit for bit as before it
   /// existed. Set: those two are drawn per correction instead, and the deflection trembles.
   std::optional<TeacherVariability> variability;
@@ -56,10 +58,12 @@ class HeadingTeacher {
   explicit HeadingTeacher(const HeadingTeacherParameters& parameters = {});
 
   /// The joystick turn axis for this step: 0 when not correcting. With `may_start` false no correction starts, but
-  /// one under way goes on until the robot is aligned with `desired_rad`. `standing_still`: the robot has not moved
-  /// for a while (StandingStill), and a correction starts beyond standing_still_correct_above_rad.
+  /// one under way goes on until the robot is aligned with `desired_rad`. `close_watch`: the robot has not moved
+  /// for a while (StandingStill) or is about to run into a block (Guidance::into_block), and a correction starts
+  /// beyond close_watch_correct_above_rad. A correction started with `overshoot_rad` goes on until the robot is
+  /// that far past `desired_rad`, on the side it turns to.
   float turn_axis(float heading_rad, float desired_rad, double time_s, bool may_start = true,
-                  bool standing_still = false);
+                  bool close_watch = false, float overshoot_rad = 0.0F);
 
   std::uint32_t corrections() const { return corrections_; }
   bool correcting() const { return correcting_; }
@@ -80,6 +84,7 @@ class HeadingTeacher {
   SplitMix64 correction_draws_;
   SplitMix64 tremor_;
   bool correcting_ = false;
+  float overshoot_rad_ = 0.0F;
   bool wrong_ = false;
   double wrong_since_s_ = 0.0;
   bool has_previous_ = false;

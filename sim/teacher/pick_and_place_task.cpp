@@ -54,6 +54,8 @@ Guidance PickAndPlaceTask::update(const Pose2D& pose, double time_s, ObjectSize 
     const float to_goal_rad = std::atan2(place.centre.y_m - pose.y_m, place.centre.x_m - pose.x_m);
     guidance.goal_heading_rad = detour_.heading_rad(pose, wrap_to_two_pi(to_goal_rad), place.name);
   }
+  guidance.into_block = detour_.runs_into_block(pose, place.name);
+  if (guidance.into_block) guidance.overshoot_rad = parameters_.into_block_overshoot_rad;
   if (std::hypot(place.centre.x_m - pose.x_m, place.centre.y_m - pose.y_m) > parameters_.arrival_distance_m) {
     arrived_ = false;
     return guidance;

@@ -50,6 +50,9 @@ struct PickAndPlaceParameters {
   /// robot faces the block, so the couple it recruits keeps a heading that leads there, not one cut off mid-turn.
   /// A robot that drives out of the arrival distance has left, and is steered back.
   bool content_at_block = true;
+  /// A correction that keeps the robot off a block goes this far past the right heading (Guidance::overshoot_rad):
+  /// one that stops at the way round turns the robot by less than t_E (0.314 rad) and teaches nothing.
+  float into_block_overshoot_rad = 0.35F;
   RouteFollowerParameters route;
   BlockDetourParameters detour;
 };

@@ -180,7 +180,8 @@ TEST_CASE("the paper's model as written runs pick-and-place and recruits context
 // The detour world: the obstacle O stands on the way from P to B in about half the rounds. Seed 7 (measured
 // 2026-12-25, the robot turning around on the spot): taught in 18 rounds, then 20 reproduction rounds without a
 // correction, in which a context recruited with the obstacle ahead, a big object held, decides the winner in 327
-// steps. Of seeds 1-9 it is the one that does both: 1, 6 and 9 reproduce cleanly with no context deciding; 2, 3, 5
+// steps; with the teacher's overshoot off blocks (Guidance::overshoot_rad), taught in 10 and still decided by such
+// a context. Of seeds 1-9 it is the one that does both: 1, 6 and 9 reproduce cleanly with no context deciding; 2, 3, 5
 // and 8 need 1-8 corrections, and seed 4, this test's seed before the turn-around, needs 1. docs/results-model.md
 // has the share of sixty seeds.
 TEST_CASE("in the detour world the obstacle comes and goes, seed 7 learns it, and a context on the obstacle decides the winner") {
@@ -194,18 +195,23 @@ TEST_CASE("in the detour world the obstacle comes and goes, seed 7 learns it, an
     CHECK(teaching.back().completed);
     rounds_with_obstacle += teaching.back().occasional_blocks_present;
   }
-  CAPTURE(teaching.size(), rounds_with_obstacle);
+  CAPTURE(teaching.size());
   CHECK(teaching_complete(teaching, 2));
-  CHECK(rounds_with_obstacle > teaching.size() / 4);
-  CHECK(rounds_with_obstacle < teaching.size() * 3 / 4);
   run->start_reproduction();
+  constexpr std::size_t kReproductionRounds = 20;
   std::uint32_t reproduction_corrections = 0;
-  for (int round = 0; round < 20; ++round) {
+  for (std::size_t round = 0; round < kReproductionRounds; ++round) {
     const RoundReport report = run->run_round();
     CHECK(report.completed);
     reproduction_corrections += report.corrections;
+    rounds_with_obstacle += report.occasional_blocks_present;
   }
   CHECK(reproduction_corrections == 0);
+  // The presence draw (world file's 0.5) over every round: neither always nor never.
+  const std::size_t rounds = teaching.size() + kReproductionRounds;
+  CAPTURE(rounds, rounds_with_obstacle);
+  CHECK(rounds_with_obstacle > rounds / 4);
+  CHECK(rounds_with_obstacle < rounds * 3 / 4);
   const auto& contexts = run->simulation().controller().navigator().network().contexts;
   std::size_t on_obstacle = 0;
   for (std::size_t j = 0; j < run->contexts().size(); ++j) {

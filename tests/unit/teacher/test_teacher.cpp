@@ -195,6 +195,33 @@ TEST_CASE("the teacher leads the robot around a block in the way, but not around
   CHECK_THAT(detour.heading_rad({-0.5F, 0.0F, 0.0F}, 0.0F, "P"), WithinAbs(0.0, 1e-6));
 }
 
+TEST_CASE("the teacher sees a robot about to run its side into a block the sonar does not see") {
+  // A 0.3 m block at (2, 0), its north-west corner at (1.85, 0.15). The body's radius is 0.12 m, 0.14 m with the
+  // margin.
+  const std::vector<Block> blocks = {{"Q", {}, 2.0F, 0.0F, 0.3F, 0.3F}};
+  const BlockDetour detour(blocks, {});
+  // Driving east 0.27 m north of the centre: the path's centre line passes the corner 0.12 m off, 0.2 m ahead.
+  CHECK(detour.runs_into_block({1.65F, 0.27F, 0.0F}, "P"));
+  // 0.30 m north: 0.15 m off the corner, the body clears it.
+  CHECK_FALSE(detour.runs_into_block({1.65F, 0.30F, 0.0F}, "P"));
+  // Heading for it is not running into it; nor is a robot facing away, nor one beyond the 0.45 m look-ahead.
+  CHECK_FALSE(detour.runs_into_block({1.65F, 0.27F, 0.0F}, "Q"));
+  CHECK_FALSE(detour.runs_into_block({1.65F, 0.27F, kPi}, "P"));
+  CHECK_FALSE(detour.runs_into_block({1.2F, 0.27F, 0.0F}, "P"));
+  // The task tells its teacher. P is at (3, 5), its north-west corner at (2.85, 5.15). With the object, on the way
+  // to A, a robot driving south 0.1 m west of P's west face meets that corner; 0.25 m west, it passes.
+  PickAndPlaceTask task(pick_and_place_world(), {});
+  const Pose2D at_p{3.0F, 4.5F, 0.0F};
+  task.update(at_p, 0.0, ObjectSize::small);
+  task.update(at_p, 1.1, ObjectSize::small);  // picked: to A
+  const Guidance into_p = task.update({2.75F, 5.45F, 1.5F * kPi}, 2.2, ObjectSize::small);
+  CHECK(into_p.into_block);
+  CHECK(into_p.overshoot_rad == PickAndPlaceParameters{}.into_block_overshoot_rad);
+  const Guidance past_p = task.update({2.6F, 5.45F, 1.5F * kPi}, 2.3, ObjectSize::small);
+  CHECK_FALSE(past_p.into_block);
+  CHECK(past_p.overshoot_rad == 0.0F);
+}
+
 TEST_CASE("the teacher leads the robot around an occasional block only while it stands there and the sonar reads it") {
   // The detour world's O: 0.5 x 0.3 m at (4.45, 2.7), its north face at y = 2.85; the robot drives south past it.
   Block o{"O", {}, 4.45F, 2.7F, 0.5F, 0.3F};
@@ -267,8 +294,8 @@ TEST_CASE("a teacher told not to start a correction starts none, but finishes th
   CHECK(teacher.corrections() == 1);
 }
 
-TEST_CASE("a robot standing still is corrected beyond 0.2 rad, one moving only beyond the threshold") {
-  HeadingTeacherParameters parameters;  // 0.6 rad for 1 s; standing still, 0.2 rad
+TEST_CASE("a robot watched closely is corrected beyond 0.2 rad, one moving on only beyond the threshold") {
+  HeadingTeacherParameters parameters;  // 0.6 rad for 1 s; standing still or about to run into a block, 0.2 rad
   HeadingTeacher moving(parameters);
   HeadingTeacher standing(parameters);
   for (int step = 0; step <= 40; ++step) {
@@ -282,6 +309,30 @@ TEST_CASE("a robot standing still is corrected beyond 0.2 rad, one moving only b
   // Within 0.2 rad even a robot standing still is left alone.
   HeadingTeacher close_enough(parameters);
   for (int step = 0; step <= 40; ++step) CHECK(close_enough.turn_axis(0.0F, 0.15F, 0.05 * step, true, true) == 0.0F);
+}
+
+TEST_CASE("a correction with an overshoot goes on past the right heading, on the side it turns to") {
+  HeadingTeacherParameters parameters;  // 0.6 rad for 1 s, release within 0.08 rad
+  constexpr float kOvershoot_rad = 0.35F;
+  // Wanted 1.5 rad, the robot at 0: it must turn left (positive), and is held until 1.85 rad, not 1.5.
+  HeadingTeacher left(parameters);
+  left.turn_axis(0.0F, 1.5F, 0.0, true, false, kOvershoot_rad);
+  CHECK(left.turn_axis(0.0F, 1.5F, 1.05, true, false, kOvershoot_rad) == parameters.deflection);
+  CHECK(left.turn_axis(1.5F, 1.5F, 1.10, true, false, kOvershoot_rad) == parameters.deflection);  // on the heading: on
+  CHECK(left.turn_axis(1.7F, 1.5F, 1.15, true, false, kOvershoot_rad) == parameters.deflection);
+  CHECK(left.turn_axis(1.8F, 1.5F, 1.20, true, false, kOvershoot_rad) == 0.0F);  // within 0.08 of 1.85: released
+  CHECK(left.corrections() == 1);
+  // Wanted 4.0 rad, the robot at 5.0: it turns right (negative), and is held until 3.65 rad.
+  HeadingTeacher right(parameters);
+  right.turn_axis(5.0F, 4.0F, 0.0, true, false, kOvershoot_rad);
+  CHECK(right.turn_axis(5.0F, 4.0F, 1.05, true, false, kOvershoot_rad) == -parameters.deflection);
+  CHECK(right.turn_axis(3.8F, 4.0F, 1.10, true, false, kOvershoot_rad) == -parameters.deflection);
+  CHECK(right.turn_axis(3.68F, 4.0F, 1.15, true, false, kOvershoot_rad) == 0.0F);
+  // The overshoot is the one latched at the start: a later value does not move the aim.
+  HeadingTeacher latched(parameters);
+  latched.turn_axis(0.0F, 1.5F, 0.0);
+  CHECK(latched.turn_axis(0.0F, 1.5F, 1.05) == parameters.deflection);  // started without one
+  CHECK(latched.turn_axis(1.48F, 1.5F, 1.10, true, false, kOvershoot_rad) == 0.0F);
 }
 
 TEST_CASE("standing still: within 3 cm for 3 s, and moving on starts the count again") {
