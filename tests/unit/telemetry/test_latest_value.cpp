@@ -72,6 +72,7 @@ TEST_CASE("Producers killed in the middle of a store, one after another, never l
   bool growing = true;
   std::uint64_t last = 0;
   std::uint64_t taken = 0;
+  std::uint64_t producers_seen = 0;  ///< producers whose values were taken before they were killed
   Pair value;
   const auto take_for = [&](std::chrono::microseconds duration) {
     const auto end = std::chrono::steady_clock::now() + duration;
@@ -91,7 +92,14 @@ TEST_CASE("Producers killed in the middle of a store, one after another, never l
       for (std::uint64_t i = producer * kPerProducer; i < (producer + 1) * kPerProducer; ++i) latest->store({i, i * 3});
       ::_exit(0);
     }
-    take_for(std::chrono::microseconds(300 + 97 * producer));  // killed at a different point each time
+    // Once it is storing (a forked child under a sanitizer, on a loaded machine, can take milliseconds to start),
+    // killed at a different point each time.
+    const auto started_by = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (last < producer * kPerProducer && std::chrono::steady_clock::now() < started_by) {
+      take_for(std::chrono::microseconds(100));
+    }
+    if (last >= producer * kPerProducer) ++producers_seen;
+    take_for(std::chrono::microseconds(300 + 97 * producer));
     ::kill(child, SIGKILL);
     ::waitpid(child, nullptr, 0);
     take_for(std::chrono::microseconds(100));
@@ -103,5 +111,6 @@ TEST_CASE("Producers killed in the middle of a store, one after another, never l
   CHECK(whole);
   CHECK(growing);
   CHECK(last == ~0ULL / 4);
+  CHECK(producers_seen == kProducers);
   CHECK(taken > kProducers);
 }
