@@ -1,6 +1,7 @@
 #include "sim/runner/round_statistics.hpp"
 
 #include <map>
+#include <utility>
 
 namespace leash::sim {
 
@@ -12,13 +13,19 @@ std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundR
 
 bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds) {
   std::map<std::string, int> clean_tail;
+  std::map<std::pair<std::string, std::uint32_t>, bool> situation_last_clean;
   for (const RoundReport& round : rounds) {
+    const bool clean = round.completed && round.corrections == 0;
     int& tail = clean_tail[round.object];
-    tail = (round.completed && round.corrections == 0) ? tail + 1 : 0;
+    tail = clean ? tail + 1 : 0;
+    situation_last_clean[{round.object, round.occasional_blocks_present}] = clean;
   }
   if (clean_tail.empty()) return false;
   for (const auto& [object, tail] : clean_tail) {
     if (tail < clean_rounds) return false;
+  }
+  for (const auto& [situation, clean] : situation_last_clean) {
+    if (!clean) return false;
   }
   return true;
 }

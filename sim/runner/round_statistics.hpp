@@ -11,7 +11,10 @@
 
 namespace leash::sim {
 
-/// Teaching ends when the last `clean_rounds` rounds of every object kind seen were completed without a correction.
+/// Teaching ends when the last `clean_rounds` rounds of every object kind seen were completed without a correction,
+/// and so was the last round of every situation seen: an object kind with a count of occasional blocks standing.
+/// A teacher does not end on two clean rounds that both happened to be without the obstacle: the robot has not
+/// shown yet that it goes around it (docs/experiment-log.md, 2026-12-25).
 bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds);
 
 /// Rounds of one object kind ("none", "small", "big") after which none needed a correction: the count of that

@@ -11,11 +11,13 @@ using leash::sim::RoundReport;
 
 namespace {
 
-RoundReport round(const char* object, std::uint32_t corrections, bool completed = true) {
+RoundReport round(const char* object, std::uint32_t corrections, bool completed = true,
+                  std::uint32_t occasional_blocks_present = 0) {
   RoundReport result;
   result.object = object;
   result.corrections = corrections;
   result.completed = completed;
+  result.occasional_blocks_present = occasional_blocks_present;
   return result;
 }
 
@@ -32,6 +34,21 @@ TEST_CASE("teaching is complete once every object kind's last rounds needed no c
   CHECK(teaching_complete(rounds, 2));
   rounds.push_back(round("big", 0, false));  // a round not completed is not clean
   CHECK_FALSE(teaching_complete(rounds, 2));
+}
+
+TEST_CASE("teaching is not complete while the last round with an obstacle standing still needed a correction") {
+  using leash::sim::teaching_complete;
+  // The big object's last two rounds are clean, but both without the obstacle; its last round with it was not.
+  std::vector<RoundReport> rounds{round("small", 0), round("big", 2, true, 1), round("small", 0),
+                                  round("big", 0),   round("small", 0),        round("big", 0)};
+  CHECK_FALSE(teaching_complete(rounds, 2));
+  rounds.push_back(round("small", 0));
+  rounds.push_back(round("big", 0, true, 1));  // around the obstacle without a correction
+  CHECK(teaching_complete(rounds, 2));
+  // A clean round with the obstacle does not stand for one without it.
+  const std::vector<RoundReport> obstacle_only{round("small", 0), round("big", 1), round("small", 0),
+                                               round("big", 0, true, 1), round("small", 0), round("big", 0, true, 1)};
+  CHECK_FALSE(teaching_complete(obstacle_only, 2));
 }
 
 TEST_CASE("correction-free after counts a kind's rounds up to its last corrected one") {

@@ -181,9 +181,9 @@ TEST_CASE("the paper's model as written runs pick-and-place and recruits context
 // 2026-12-25, the robot turning around on the spot): taught in 18 rounds, then 20 reproduction rounds without a
 // correction, in which a context recruited with the obstacle ahead, a big object held, decides the winner in 327
 // steps; with the teacher's overshoot off blocks (Guidance::overshoot_rad), taught in 10 and still decided by such
-// a context. Of seeds 1-9 it is the one that does both: 1, 6 and 9 reproduce cleanly with no context deciding; 2, 3, 5
-// and 8 need 1-8 corrections, and seed 4, this test's seed before the turn-around, needs 1. docs/results-model.md
-// has the share of sixty seeds.
+// a context; with the teaching's end waiting for a clean round with O as well as without, taught in 12, the context
+// deciding in 365 steps. Of seeds 1-9, 1, 2, 4 and 6 do both as well; 3, 5, 8 and 9 need 1-8 corrections.
+// docs/results-model.md has the share of sixty seeds.
 TEST_CASE("in the detour world the obstacle comes and goes, seed 7 learns it, and a context on the obstacle decides the winner") {
   SimulationParameters simulation;
   simulation.devices.seed = 7;
