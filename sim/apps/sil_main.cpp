@@ -182,7 +182,9 @@ void add_options(CLI::App& app, Options& options) {
       ->check(CLI::Range(0.0F, 1.0F));
   app.add_option("--out", options.out, "folder for result.json and run-data.json");
   app.add_option("--max-rounds", options.max_rounds, "give up teaching after this many rounds")->check(CLI::PositiveNumber);
-  app.add_option("--clean-rounds", options.clean_rounds, "rounds without correction, per object size, that end the teaching")
+  app.add_option("--clean-rounds", options.clean_rounds,
+                 "rounds in a row without correction, per object size, that end the teaching (and the last round "
+                 "with and without an occasional block clean)")
       ->check(CLI::PositiveNumber);
   app.add_option("--reproduce", options.reproduce, "rounds to reproduce after teaching")->check(CLI::NonNegativeNumber);
   app.add_option("--excursions", options.excursions,
