@@ -36,7 +36,7 @@ TEST_CASE("teaching is complete once every object kind's last rounds needed no c
   CHECK_FALSE(teaching_complete(rounds, 2));
 }
 
-TEST_CASE("teaching is not complete while the last round with an obstacle standing still needed a correction") {
+TEST_CASE("teaching is not complete while the last round with the obstacle in the room still needed a correction") {
   using leash::sim::teaching_complete;
   // The big object's last two rounds are clean, but both without the obstacle; its last round with it was not.
   std::vector<RoundReport> rounds{round("small", 0), round("big", 2, true, 1), round("small", 0),
