@@ -49,11 +49,11 @@ wait_for() {  # wait_for FILE TEXT SECONDS PID: until TEXT is in FILE, the proce
   return 1
 }
 
-# The robot's config, with the bridge's frame file for a camera. No SCHED_FIFO: the VM has one vCPU, and the bridge
-# (the robot's hardware here) must not wait behind the controller. stall_after_s 1.0: on that one vCPU the bridge's
-# renderer holds the runtime off for up to 0.4 s (docs/can/bridge.md), which would latch loop_stalled.
-# recover_after_s 0.1: there too, about one step in six finds a compass or wheel frame late (stale), and the
-# default 0.5 s of good samples before driving again left the robot standing half the time (a lap not done in 45 s).
+# The robot's config, with the bridge's frame file for a camera. No SCHED_FIFO: the bridge (the robot's hardware
+# here) must not wait behind the controller on the VM's two emulated vCPUs, which a loaded host slows down.
+# stall_after_s 1.0 and recover_after_s 0.1 are margins for such a host (docs/runtime.md): with one vCPU the bridge's
+# renderer held the runtime off for up to 0.4 s, and the default 0.5 s of good samples before driving again left
+# the robot standing half the time.
 cat > "$dir/robot.yaml" << EOF2
 version: 1
 devices: can
@@ -124,8 +124,8 @@ teach() {
   start_pair 20
   grep -q "starting with an empty memory" "$dir/runtime_out.txt" || fail "the runtime did not start empty"
   # check beside the running runtime (it only listens): every device of the bus and the camera ok. The table is one
-  # probe at one instant, and on the VM's one vCPU the bridge's renderer can hold a wheel estimate (every 10 ms,
-  # stale after 20) past its time (docs/can/bridge.md): a table with a device not ok is taken again, three at most.
+  # probe at one instant, and in the VM the bridge's renderer can hold a wheel estimate (every 10 ms, stale after
+  # 20) past its time (docs/can/bridge.md): a table with a device not ok is taken again, three at most.
   for attempt in 1 2 3; do
     leash_runtime check --config "$dir/robot.yaml" > "$dir/check_out.txt" 2>&1 || fail "check: $(cat "$dir/check_out.txt")"
     cat "$dir/check_out.txt"
@@ -198,10 +198,11 @@ from_sil() {
   at_least "$dir/bridge_report.txt" rounds_completed 1
   corrections=$(value "$dir/bridge_report.txt" corrections)
   # At most one correction more than leash_sil's worst lap from the same memory, started the same way. One more:
-  # leash_sil runs in lockstep, and here the runtime misses its 50 ms period 5-84 times a lap and stops for late
-  # sensor frames (the one vCPU), which leash_sil does not model. In 17 boots (2026-12-24) the bridge's lap needed
-  # 1 or 2 corrections 14 times and 3 once; twice more it failed this test's old bound (leash_sil's seed-1 lap, 2)
-  # after a lap done in 21 s, so on its corrections (the count was cut from those logs).
+  # leash_sil runs in lockstep, and here the runtime runs on the wall clock and, on a loaded host, misses its 50 ms
+  # period and stops for late sensor frames, which leash_sil does not model. In 17 boots (2026-12-24, one vCPU:
+  # 5-84 missed periods a lap) the bridge's lap needed 1 or 2 corrections 14 times and 3 once; twice more it failed
+  # this test's old bound (leash_sil's seed-1 lap, 2) after a lap done in 21 s, so on its corrections (the count was
+  # cut from those logs).
   awk -v c="$corrections" -v s="$sil_worst" 'BEGIN { exit !(c + 0 <= s + 1) }' ||
     fail "$corrections corrections on the bridge, at worst $sil_worst in leash_sil's laps from the same memory"
   echo "runtime_sil_memory: ok: lap with $corrections corrections from the memory leash_sil taught" \

@@ -78,7 +78,7 @@ def qemu_command(kernel: pathlib.Path, initramfs: pathlib.Path, test_timeout_s: 
     if shell:
         append += " leash.shell=1"
     return ["timeout", "--kill-after", str(QEMU_KILL_GRACE_S), f"{boot_timeout_s:.0f}",
-            "qemu-system-x86_64", "-accel", "tcg", "-nographic", "-no-reboot", "-m", "512", "-smp", "1",
+            "qemu-system-x86_64", "-accel", "tcg,thread=multi", "-nographic", "-no-reboot", "-m", "512", "-smp", "2",
             "-nic", "none", "-kernel", str(kernel), "-initrd", str(initramfs), "-append", append]
 
 
