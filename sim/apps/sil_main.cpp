@@ -183,8 +183,8 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--out", options.out, "folder for result.json and run-data.json");
   app.add_option("--max-rounds", options.max_rounds, "give up teaching after this many rounds")->check(CLI::PositiveNumber);
   app.add_option("--clean-rounds", options.clean_rounds,
-                 "rounds in a row without correction, per object size, that end the teaching (and the last round "
-                 "with and without an occasional block clean)")
+                 "rounds in a row without correction, per object size, that end the teaching (and, in a world with "
+                 "an occasional block, each object met with and without it, the last round of each clean)")
       ->check(CLI::PositiveNumber);
   app.add_option("--reproduce", options.reproduce, "rounds to reproduce after teaching")->check(CLI::NonNegativeNumber);
   app.add_option("--excursions", options.excursions,
@@ -309,13 +309,14 @@ RunSummary teach_and_reproduce(const Options& options, Experiment& experiment) {
   auto teach = [&](std::size_t first) {
     auto since_first = [&] { return std::vector<RoundReport>(summary.learning.begin() + static_cast<long>(first),
                                                              summary.learning.end()); };
+    const bool occasional_blocks = scenario.simulation().world().has_occasional_blocks();
     while (static_cast<int>(summary.learning.size()) < options.max_rounds &&
-           !teaching_complete(since_first(), options.clean_rounds)) {
+           !teaching_complete(since_first(), options.clean_rounds, occasional_blocks)) {
       summary.learning.push_back(scenario.run_round());
       print_round("teaching", summary.learning.back());
       pace();
     }
-    return teaching_complete(since_first(), options.clean_rounds);
+    return teaching_complete(since_first(), options.clean_rounds, occasional_blocks);
   };
   summary.taught = teach(0);
   if (summary.taught && options.excursions > 0) {

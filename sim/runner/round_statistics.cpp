@@ -11,18 +11,23 @@ std::uint32_t total(const std::vector<RoundReport>& rounds, std::uint32_t RoundR
   return sum;
 }
 
-bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds) {
+bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds, bool world_has_occasional_blocks) {
   std::map<std::string, int> clean_tail;
+  std::map<std::string, std::pair<bool, bool>> seen_without_and_with_blocks;
   std::map<std::pair<std::string, std::uint32_t>, bool> situation_last_clean;
   for (const RoundReport& round : rounds) {
     const bool clean = round.completed && round.corrections == 0;
     int& tail = clean_tail[round.object];
     tail = clean ? tail + 1 : 0;
+    auto& [seen_without, seen_with] = seen_without_and_with_blocks[round.object];
+    (round.occasional_blocks_present == 0 ? seen_without : seen_with) = true;
     situation_last_clean[{round.object, round.occasional_blocks_present}] = clean;
   }
   if (clean_tail.empty()) return false;
   for (const auto& [object, tail] : clean_tail) {
     if (tail < clean_rounds) return false;
+    const auto [seen_without, seen_with] = seen_without_and_with_blocks[object];
+    if (world_has_occasional_blocks && !(seen_without && seen_with)) return false;
   }
   for (const auto& [situation, clean] : situation_last_clean) {
     if (!clean) return false;

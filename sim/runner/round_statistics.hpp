@@ -13,9 +13,10 @@ namespace leash::sim {
 
 /// Teaching ends when the last `clean_rounds` rounds of every object kind seen were completed without a correction,
 /// and so was the last round of every situation seen: an object kind with a count of occasional blocks standing.
-/// A teacher does not end on two clean rounds that both happened to be without the obstacle: the robot has not
-/// shown yet that it goes around it (docs/experiment-log.md, 2026-12-25).
-bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds);
+/// In a world with occasional blocks, every object kind seen must also have been seen both with none of them
+/// standing and with one or more. A teacher does not end on clean rounds that all happened to be without the
+/// obstacle: the robot has not shown yet that it goes around it (docs/experiment-log.md, 2026-12-25).
+bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds, bool world_has_occasional_blocks);
 
 /// Rounds of one object kind ("none", "small", "big") after which none needed a correction: the count of that
 /// kind's rounds up to and including its last corrected one (0: never corrected). nullopt when the kind's last

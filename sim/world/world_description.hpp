@@ -92,6 +92,13 @@ struct WorldDescription {
     }
     return nullptr;
   }
+  /// Whether any block stands in some rounds only (Block::occasional).
+  bool has_occasional_blocks() const {
+    for (const Block& candidate : blocks) {
+      if (candidate.occasional()) return true;
+    }
+    return false;
+  }
 
   /// Room for the robot at (x, y): at least `wall_clearance_m` inside the walls and `block_clearance_m` from
   /// every block's centre.

@@ -25,30 +25,44 @@ RoundReport round(const char* object, std::uint32_t corrections, bool completed 
 
 TEST_CASE("teaching is complete once every object kind's last rounds needed no correction") {
   using leash::sim::teaching_complete;
-  CHECK_FALSE(teaching_complete({}, 2));
+  constexpr bool kNoOccasionalBlocks = false;
+  CHECK_FALSE(teaching_complete({}, 2, kNoOccasionalBlocks));
   std::vector<RoundReport> rounds{round("small", 3), round("big", 1), round("small", 0), round("big", 0)};
-  CHECK_FALSE(teaching_complete(rounds, 2));  // one clean round of each
+  CHECK_FALSE(teaching_complete(rounds, 2, kNoOccasionalBlocks));  // one clean round of each
   rounds.push_back(round("small", 0));
-  CHECK_FALSE(teaching_complete(rounds, 2));  // big has one only
+  CHECK_FALSE(teaching_complete(rounds, 2, kNoOccasionalBlocks));  // big has one only
   rounds.push_back(round("big", 0));
-  CHECK(teaching_complete(rounds, 2));
+  CHECK(teaching_complete(rounds, 2, kNoOccasionalBlocks));
   rounds.push_back(round("big", 0, false));  // a round not completed is not clean
-  CHECK_FALSE(teaching_complete(rounds, 2));
+  CHECK_FALSE(teaching_complete(rounds, 2, kNoOccasionalBlocks));
 }
 
 TEST_CASE("teaching is not complete while the last round with the obstacle in the room still needed a correction") {
   using leash::sim::teaching_complete;
+  constexpr bool kOccasionalBlocks = true;
   // The big object's last two rounds are clean, but both without the obstacle; its last round with it was not.
-  std::vector<RoundReport> rounds{round("small", 0), round("big", 2, true, 1), round("small", 0),
+  std::vector<RoundReport> rounds{round("small", 0), round("big", 2, true, 1), round("small", 0, true, 1),
                                   round("big", 0),   round("small", 0),        round("big", 0)};
-  CHECK_FALSE(teaching_complete(rounds, 2));
+  CHECK_FALSE(teaching_complete(rounds, 2, kOccasionalBlocks));
   rounds.push_back(round("small", 0));
   rounds.push_back(round("big", 0, true, 1));  // around the obstacle without a correction
-  CHECK(teaching_complete(rounds, 2));
+  CHECK(teaching_complete(rounds, 2, kOccasionalBlocks));
   // A clean round with the obstacle does not stand for one without it.
-  const std::vector<RoundReport> obstacle_only{round("small", 0), round("big", 1), round("small", 0),
+  const std::vector<RoundReport> obstacle_only{round("small", 0), round("big", 1), round("small", 0, true, 1),
                                                round("big", 0, true, 1), round("small", 0), round("big", 0, true, 1)};
-  CHECK_FALSE(teaching_complete(obstacle_only, 2));
+  CHECK_FALSE(teaching_complete(obstacle_only, 2, kOccasionalBlocks));
+}
+
+TEST_CASE("in a world with an occasional block, teaching waits until each object kind has met it and not met it") {
+  using leash::sim::teaching_complete;
+  // Clean rounds of both kinds, but the big object never with the obstacle standing.
+  std::vector<RoundReport> rounds{round("small", 2), round("big", 1), round("small", 0, true, 1),
+                                  round("big", 0),   round("small", 0), round("big", 0)};
+  CHECK(teaching_complete(rounds, 2, false));  // a world without one: nothing more to show
+  CHECK_FALSE(teaching_complete(rounds, 2, true));
+  rounds.push_back(round("small", 0));
+  rounds.push_back(round("big", 0, true, 1));
+  CHECK(teaching_complete(rounds, 2, true));
 }
 
 TEST_CASE("correction-free after counts a kind's rounds up to its last corrected one") {

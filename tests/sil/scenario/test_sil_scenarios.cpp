@@ -37,6 +37,21 @@ std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed, con
   return std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
 }
 
+/// Teaching rounds, each checked completed, until teaching_complete() for the scenario's world (two clean rounds a
+/// kind) or 40 rounds.
+std::vector<RoundReport> teach(SilScenario& run) {
+  const bool occasional_blocks = run.simulation().world().has_occasional_blocks();
+  std::vector<RoundReport> teaching;
+  while (teaching.size() < 40 && !teaching_complete(teaching, 2, occasional_blocks)) {
+    teaching.push_back(run.run_round());
+    CHECK(teaching.back().completed);
+  }
+  return teaching;
+}
+bool taught(const SilScenario& run, const std::vector<RoundReport>& teaching) {
+  return teaching_complete(teaching, 2, run.simulation().world().has_occasional_blocks());
+}
+
 }  // namespace
 
 TEST_CASE("a SIL run with the same seed gives the same trajectory, bit for bit, and two seeds differ") {
@@ -87,12 +102,8 @@ TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and co
 // seed 1 is taught in 8 rounds (measured 2026-12-20).
 TEST_CASE("pick-and-place is learned, then 20 consecutive rounds are reproduced with zero corrections") {
   auto run = scenario(ScenarioKind::pick_and_place, 1);
-  std::vector<RoundReport> teaching;
-  while (teaching.size() < 40 && !teaching_complete(teaching, 2)) {
-    teaching.push_back(run->run_round());
-    CHECK(teaching.back().completed);
-  }
-  REQUIRE(teaching_complete(teaching, 2));
+  const std::vector<RoundReport> teaching = teach(*run);
+  REQUIRE(taught(*run, teaching));
   CHECK(teaching.front().corrections > 3);  // there was something to learn
   run->start_reproduction();
   std::uint32_t reproduction_corrections = 0;
@@ -188,15 +199,10 @@ TEST_CASE("in the detour world the obstacle comes and goes, seed 7 learns it, an
   SimulationParameters simulation;
   simulation.devices.seed = 7;
   auto run = std::make_unique<SilScenario>(world_named("detour.yaml"), simulation, SilScenarioParameters{});
-  std::vector<RoundReport> teaching;
-  std::uint32_t rounds_with_obstacle = 0;
-  while (teaching.size() < 40 && !teaching_complete(teaching, 2)) {
-    teaching.push_back(run->run_round());
-    CHECK(teaching.back().completed);
-    rounds_with_obstacle += teaching.back().occasional_blocks_present;
-  }
+  const std::vector<RoundReport> teaching = teach(*run);
+  std::uint32_t rounds_with_obstacle = total(teaching, &RoundReport::occasional_blocks_present);
   CAPTURE(teaching.size());
-  CHECK(teaching_complete(teaching, 2));
+  CHECK(taught(*run, teaching));
   run->start_reproduction();
   constexpr std::size_t kReproductionRounds = 20;
   std::uint32_t reproduction_corrections = 0;
@@ -230,13 +236,9 @@ TEST_CASE("pick-and-place is taught by the varied teacher within 40 rounds") {
   parameters.kind = ScenarioKind::pick_and_place;
   parameters.teacher.variability = TeacherVariability{.seed = simulation.devices.seed};
   auto run = std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
-  std::vector<RoundReport> teaching;
-  while (teaching.size() < 40 && !teaching_complete(teaching, 2)) {
-    teaching.push_back(run->run_round());
-    CHECK(teaching.back().completed);
-  }
+  const std::vector<RoundReport> teaching = teach(*run);
   CAPTURE(teaching.size());
-  REQUIRE(teaching_complete(teaching, 2));
+  REQUIRE(taught(*run, teaching));
   CHECK(total(teaching, &RoundReport::corrections) > 5);  // there was something to learn
 }
 
@@ -269,9 +271,8 @@ TEST_CASE("excursions teach from elsewhere: each gripper state in turn, led to i
   SilScenarioParameters parameters;
   parameters.excursions.per_gripper_state = 2;
   SilScenario excursions(fig4_world(), simulation, parameters);
-  std::vector<RoundReport> teaching;
-  while (teaching.size() < 40 && !teaching_complete(teaching, 2)) teaching.push_back(excursions.run_round());
-  REQUIRE(teaching_complete(teaching, 2));
+  const std::vector<RoundReport> teaching = teach(excursions);
+  REQUIRE(taught(excursions, teaching));
   const std::size_t cells_before = excursions.simulation().controller().navigator().network().place_cells.size();
   const std::vector<ExcursionReport> reports = excursions.run_excursions();
   REQUIRE(reports.size() == 6);
