@@ -457,8 +457,9 @@ def write_page(path: Path, suites: list[Suite], summaries: list[Summary], comman
              "work: [sil.md](sil.md); the model: [model.md](model.md); what was tried before: "
              "[experiment-log.md](experiment-log.md).")
     definitions = ("A run is learned when it is taught (two rounds in a row without a correction for each object "
-                   "size and, where an obstacle comes and goes, the last round with it and the last without it "
-                   "clean, within the rounds allowed) and then reproduces every reproduction round without a "
+                   "size and, where an obstacle comes and goes, each object met with it and without it and the last "
+                   "round of each clean, within the rounds allowed) and then reproduces every reproduction round "
+                   "without a "
                    "correction. Correction-free after: for each object, the count of its rounds up to its last "
                    "corrected one (the paper: about 15 small and 11 big, one run). Basins (the paper's Fig. 7): after "
                    "teaching, the robot starts with no teacher from a 4 x 4 grid, once per gripper state; a start "
