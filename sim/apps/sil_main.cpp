@@ -309,14 +309,13 @@ RunSummary teach_and_reproduce(const Options& options, Experiment& experiment) {
   auto teach = [&](std::size_t first) {
     auto since_first = [&] { return std::vector<RoundReport>(summary.learning.begin() + static_cast<long>(first),
                                                              summary.learning.end()); };
-    const bool occasional_blocks = scenario.simulation().world().has_occasional_blocks();
     while (static_cast<int>(summary.learning.size()) < options.max_rounds &&
-           !teaching_complete(since_first(), options.clean_rounds, occasional_blocks)) {
+           !teaching_complete(scenario, since_first(), options.clean_rounds)) {
       summary.learning.push_back(scenario.run_round());
       print_round("teaching", summary.learning.back());
       pace();
     }
-    return teaching_complete(since_first(), options.clean_rounds, occasional_blocks);
+    return teaching_complete(scenario, since_first(), options.clean_rounds);
   };
   summary.taught = teach(0);
   if (summary.taught && options.excursions > 0) {

@@ -35,6 +35,10 @@ bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds,
   return true;
 }
 
+bool teaching_complete(const SilScenario& scenario, const std::vector<RoundReport>& rounds, int clean_rounds) {
+  return teaching_complete(rounds, clean_rounds, scenario.simulation().world().has_occasional_blocks());
+}
+
 std::optional<int> correction_free_after(const std::vector<RoundReport>& rounds, const std::string& object) {
   int seen = 0;
   int last_corrected = 0;

@@ -17,6 +17,8 @@ namespace leash::sim {
 /// standing and with one or more. A teacher does not end on clean rounds that all happened to be without the
 /// obstacle: the robot has not shown yet that it goes around it (docs/experiment-log.md, 2026-12-25).
 bool teaching_complete(const std::vector<RoundReport>& rounds, int clean_rounds, bool world_has_occasional_blocks);
+/// The same for `scenario`'s rounds, its world saying whether it has occasional blocks.
+bool teaching_complete(const SilScenario& scenario, const std::vector<RoundReport>& rounds, int clean_rounds);
 
 /// Rounds of one object kind ("none", "small", "big") after which none needed a correction: the count of that
 /// kind's rounds up to and including its last corrected one (0: never corrected). nullopt when the kind's last

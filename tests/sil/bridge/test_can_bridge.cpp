@@ -68,12 +68,9 @@ std::unique_ptr<leash::sim::SilScenario> sil_circuit(const leash::Network<leash:
 /// --seed 8 --clean-rounds 3` saves (tests/vcan/teach_in_sil.sh asks for five).
 std::unique_ptr<leash::Network<leash::DefaultCapacity>> taught_in_sil() {
   auto scenario = sil_circuit(nullptr, kTeachingSeed);
-  const bool occasional_blocks = scenario->simulation().world().has_occasional_blocks();
   std::vector<leash::sim::RoundReport> rounds;
-  while (rounds.size() < 40 && !leash::sim::teaching_complete(rounds, 3, occasional_blocks)) {
-    rounds.push_back(scenario->run_round());
-  }
-  REQUIRE(leash::sim::teaching_complete(rounds, 3, occasional_blocks));
+  while (rounds.size() < 40 && !leash::sim::teaching_complete(*scenario, rounds, 3)) rounds.push_back(scenario->run_round());
+  REQUIRE(leash::sim::teaching_complete(*scenario, rounds, 3));
   return std::make_unique<leash::Network<leash::DefaultCapacity>>(scenario->simulation().controller().navigator().network());
 }
 

@@ -37,19 +37,14 @@ std::unique_ptr<SilScenario> scenario(ScenarioKind kind, std::uint64_t seed, con
   return std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
 }
 
-/// Teaching rounds, each checked completed, until teaching_complete() for the scenario's world (two clean rounds a
-/// kind) or 40 rounds.
+/// Teaching rounds, each checked completed, until teaching_complete() (two clean rounds a kind) or 40 rounds.
 std::vector<RoundReport> teach(SilScenario& run) {
-  const bool occasional_blocks = run.simulation().world().has_occasional_blocks();
   std::vector<RoundReport> teaching;
-  while (teaching.size() < 40 && !teaching_complete(teaching, 2, occasional_blocks)) {
+  while (teaching.size() < 40 && !teaching_complete(run, teaching, 2)) {
     teaching.push_back(run.run_round());
     CHECK(teaching.back().completed);
   }
   return teaching;
-}
-bool taught(const SilScenario& run, const std::vector<RoundReport>& teaching) {
-  return teaching_complete(teaching, 2, run.simulation().world().has_occasional_blocks());
 }
 
 }  // namespace
@@ -103,7 +98,7 @@ TEST_CASE("a pick-and-place round fetches at P, drops at A (small object) and co
 TEST_CASE("pick-and-place is learned, then 20 consecutive rounds are reproduced with zero corrections") {
   auto run = scenario(ScenarioKind::pick_and_place, 1);
   const std::vector<RoundReport> teaching = teach(*run);
-  REQUIRE(taught(*run, teaching));
+  REQUIRE(teaching_complete(*run, teaching, 2));
   CHECK(teaching.front().corrections > 3);  // there was something to learn
   run->start_reproduction();
   std::uint32_t reproduction_corrections = 0;
@@ -202,7 +197,7 @@ TEST_CASE("in the detour world the obstacle comes and goes, seed 7 learns it, an
   const std::vector<RoundReport> teaching = teach(*run);
   std::uint32_t rounds_with_obstacle = total(teaching, &RoundReport::occasional_blocks_present);
   CAPTURE(teaching.size());
-  CHECK(taught(*run, teaching));
+  CHECK(teaching_complete(*run, teaching, 2));
   run->start_reproduction();
   constexpr std::size_t kReproductionRounds = 20;
   std::uint32_t reproduction_corrections = 0;
@@ -238,7 +233,7 @@ TEST_CASE("pick-and-place is taught by the varied teacher within 40 rounds") {
   auto run = std::make_unique<SilScenario>(fig4_world(), simulation, parameters);
   const std::vector<RoundReport> teaching = teach(*run);
   CAPTURE(teaching.size());
-  REQUIRE(taught(*run, teaching));
+  REQUIRE(teaching_complete(*run, teaching, 2));
   CHECK(total(teaching, &RoundReport::corrections) > 5);  // there was something to learn
 }
 
@@ -272,7 +267,7 @@ TEST_CASE("excursions teach from elsewhere: each gripper state in turn, led to i
   parameters.excursions.per_gripper_state = 2;
   SilScenario excursions(fig4_world(), simulation, parameters);
   const std::vector<RoundReport> teaching = teach(excursions);
-  REQUIRE(taught(excursions, teaching));
+  REQUIRE(teaching_complete(excursions, teaching, 2));
   const std::size_t cells_before = excursions.simulation().controller().navigator().network().place_cells.size();
   const std::vector<ExcursionReport> reports = excursions.run_excursions();
   REQUIRE(reports.size() == 6);
