@@ -123,6 +123,8 @@ struct NavigatorState {
   GripperWidthClass gripper = GripperWidthClass::open;  ///< GS
   EvaluationResult evaluation;
   int recruited_place_cell = kNone;    ///< the couple recruited this step
+  /// With recruited_place_cell: the place cell it copies (a couple on a known place), or kNone for a new place cell.
+  int recruited_copy_of = kNone;
   std::uint32_t inhibited_in_active = 0;  ///< how many place cells the active context inhibits (0: none active)
   bool panorama_updated = false;
   RecruitmentCounters counters;
@@ -160,6 +162,7 @@ class Navigator {
     state_.heading_rad = heading_rad;
     state_.interaction = teacher.interaction;
     state_.recruited_place_cell = kNone;
+    state_.recruited_copy_of = kNone;
     state_.panorama_updated = panorama != nullptr;
     has_stepped_ = true;
 
@@ -335,6 +338,7 @@ class Navigator {
       if (asked_by_vigilance) network_.inhibition.recruited_in_context(j);
     }
     state_.recruited_place_cell = index;
+    state_.recruited_copy_of = on_known_place ? static_cast<int>(source) : kNone;
     ++state_.counters.place_cells;
   }
 

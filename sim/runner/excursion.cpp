@@ -88,9 +88,11 @@ ExcursionReport run_excursion(const WorldDescription& world, const SimulationPar
                             GripperAction::hold_current);
     excursion->step();
     const NavigatorState& state = excursion->controller().navigator().state();
-    if (state.recruited_place_cell != kNone) report.recruitments.push_back({false, excursion->pose(), kNone});
+    if (state.recruited_place_cell != kNone) {
+      report.recruitments.push_back({false, excursion->pose(), kNone, state.recruited_copy_of, state.gripper});
+    }
     if (state.evaluation.context.recruited) {
-      report.recruitments.push_back({true, excursion->pose(), state.raw_winner});
+      report.recruitments.push_back({true, excursion->pose(), state.raw_winner, kNone, state.gripper});
     }
   }
   report.corrections = teacher.corrections();

@@ -37,6 +37,8 @@ struct ExcursionRecruitment {
   bool context = false;       ///< a context (else a couple)
   Pose2D pose;
   int raw_winner = kNone;     ///< for a context: the place cell it encodes
+  int copy_of = kNone;        ///< for a couple: the place cell it copies, kNone for a new place cell
+  GripperWidthClass gripper = GripperWidthClass::open;  ///< GS at the recruitment
 };
 
 struct ExcursionReport {

@@ -198,9 +198,11 @@ nlohmann::json run_data_json(const SilScenario& scenario, const RunSummary& summ
   };
   for (std::size_t i = 0; i < scenario.place_cells().size() && i < network.place_cells.size(); ++i) {
     if (scenario.place_cells()[i].loaded) continue;
-    const Pose2D& at = scenario.place_cells()[i].recruited_at;
-    place_cells.push_back({{"index", i}, {"x_m", at.x_m}, {"y_m", at.y_m},
-                           {"orientation_rad", network.couples.orientation_rad(i)}});
+    const PlaceCellRecord& cell = scenario.place_cells()[i];
+    place_cells.push_back({{"index", i}, {"x_m", cell.recruited_at.x_m}, {"y_m", cell.recruited_at.y_m},
+                           {"orientation_rad", network.couples.orientation_rad(i)},
+                           {"copy_of", cell.copy_of == kNone ? nlohmann::json() : nlohmann::json(cell.copy_of)},
+                           {"gripper", to_string(cell.gripper)}});
   }
   nlohmann::json contexts = nlohmann::json::array();
   for (std::size_t j = 0; j < scenario.contexts().size(); ++j) {

@@ -112,7 +112,9 @@ void SilScenario::record() {
     (reproducing_ ? reproduction_trajectory_ : learning_trajectory_).push_back({pose.x_m, pose.y_m});
   }
   const NavigatorState& state = simulation_.controller().navigator().state();
-  if (state.recruited_place_cell != kNone) place_cells_.push_back({pose});
+  if (state.recruited_place_cell != kNone) {
+    place_cells_.push_back({pose, false, state.recruited_copy_of, state.gripper});
+  }
   if (state.evaluation.context.recruited) {
     contexts_.push_back({{pose.x_m, pose.y_m}, state.raw_winner, 0});
   }
@@ -144,7 +146,7 @@ std::vector<ExcursionReport> SilScenario::run_excursions() {
       if (recruitment.context) {
         contexts_.push_back({{recruitment.pose.x_m, recruitment.pose.y_m}, recruitment.raw_winner, 0});
       } else {
-        place_cells_.push_back({recruitment.pose});
+        place_cells_.push_back({recruitment.pose, false, recruitment.copy_of, recruitment.gripper});
       }
     }
   }

@@ -53,6 +53,8 @@ struct RoundReport {
 struct PlaceCellRecord {
   Pose2D recruited_at;  ///< ground truth where (and heading when) the cell was recruited
   bool loaded = false;  ///< from a loaded memory (load_memory): recruited by an earlier run, where is not known
+  int copy_of = kNone;  ///< the place cell it copies (a couple on a known place); kNone: a new place cell
+  GripperWidthClass gripper = GripperWidthClass::open;  ///< GS when its couple was taught
 };
 
 /// One teacher correction, as it started: where, in which part of the task, and what the controller saw.

@@ -115,17 +115,21 @@ TEST_CASE("exhausted place: ours recruits where the place's only couple is inhib
 TEST_CASE("place copies: ours puts the couple on the known place's cell, while the paper learns a new place cell") {
   Rig ours(with_ours(), true, 0.0F, true, view_near_place_0());
   ours.step(true);
-  ours.step(true);
+  const NavigatorState& copied = ours.step(true);
   REQUIRE(ours.network().place_cells.size() == 2);
   CHECK(ours.network().place_cells.same_place(0, 1));
+  CHECK(copied.recruited_place_cell == 1);
+  CHECK(copied.recruited_copy_of == 0);  // the state says which cell the couple copies
 
   NavigatorParameters parameters = with_ours();
   parameters.copy_known_places = false;
   Rig paper(parameters, true, 0.0F, true, view_near_place_0());
   paper.step(true);
-  paper.step(true);
+  const NavigatorState& learned = paper.step(true);
   REQUIRE(paper.network().place_cells.size() == 2);
   CHECK_FALSE(paper.network().place_cells.same_place(0, 1));
+  CHECK(learned.recruited_place_cell == 1);
+  CHECK(learned.recruited_copy_of == kNone);
 }
 
 TEST_CASE("home-context ties: a copy recruited in the active context wins its tie, while the paper's argmax takes cell 0") {
