@@ -69,7 +69,9 @@ std::unique_ptr<leash::sim::SilScenario> sil_circuit(const leash::Network<leash:
 std::unique_ptr<leash::Network<leash::DefaultCapacity>> taught_in_sil() {
   auto scenario = sil_circuit(nullptr, kTeachingSeed);
   std::vector<leash::sim::RoundReport> rounds;
-  while (rounds.size() < 40 && !leash::sim::teaching_complete(*scenario, rounds, 3)) rounds.push_back(scenario->run_round());
+  while (rounds.size() < 40 && !leash::sim::teaching_complete(*scenario, rounds, 3)) {
+    rounds.push_back(scenario->run_round());
+  }
   REQUIRE(leash::sim::teaching_complete(*scenario, rounds, 3));
   return std::make_unique<leash::Network<leash::DefaultCapacity>>(scenario->simulation().controller().navigator().network());
 }

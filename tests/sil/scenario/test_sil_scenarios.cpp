@@ -48,21 +48,27 @@ std::vector<RoundReport> teach(SilScenario& run) {
   return teaching;
 }
 
+struct PlaceCellCounts {
+  std::array<int, 3> taught_at{};  ///< couples taught at each gripper width (open, small, big)
+  int copies = 0;                  ///< couples on a known place
+};
+
 /// The run's place-cell records (run-data.json's place_cells) agree with its network: one per cell, and a couple
-/// recorded as a copy shares its place with an older cell. Returns how many couples each gripper width was taught.
-std::array<int, 3> check_place_cell_records(const SilScenario& run) {
+/// recorded as a copy shares its place with an older cell.
+PlaceCellCounts check_place_cell_records(const SilScenario& run) {
   const auto& cells = run.simulation().controller().navigator().network().place_cells;
   REQUIRE(run.place_cells().size() == cells.size());
-  std::array<int, 3> taught_at{};
+  PlaceCellCounts counts;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const PlaceCellRecord& record = run.place_cells()[i];
-    ++taught_at[static_cast<std::size_t>(record.gripper)];
+    ++counts.taught_at[static_cast<std::size_t>(record.gripper)];
     if (record.copy_of == leash::kNone) continue;
+    ++counts.copies;
     CAPTURE(i, record.copy_of);
     REQUIRE(static_cast<std::size_t>(record.copy_of) < i);
     CHECK(cells.same_place(static_cast<std::size_t>(record.copy_of), i));
   }
-  return taught_at;
+  return counts;
 }
 
 }  // namespace
@@ -119,11 +125,9 @@ TEST_CASE("pick-and-place is learned, then 20 consecutive rounds are reproduced 
   REQUIRE(teaching_complete(*run, teaching, 2));
   CHECK(teaching.front().corrections > 3);  // there was something to learn
   // Every width is taught couples of its own, some of them on known places (copies).
-  const std::array<int, 3> taught_at = check_place_cell_records(*run);
-  for (int couples : taught_at) CHECK(couples > 0);
-  std::size_t copies = 0;
-  for (const PlaceCellRecord& record : run->place_cells()) copies += record.copy_of == leash::kNone ? 0U : 1U;
-  CHECK(copies > 0);
+  const PlaceCellCounts cells = check_place_cell_records(*run);
+  for (int couples : cells.taught_at) CHECK(couples > 0);
+  CHECK(cells.copies > 0);
   run->start_reproduction();
   std::uint32_t reproduction_corrections = 0;
   std::uint32_t collisions = 0;
